@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.21)
+project(meltable VERSION 0.1.0 LANGUAGES C CXX)
+
+# meltable: Meltable-DEM (Gan, Rognon & Einav 2012) compiled into LIGGGHTS 3.8.0.
+# Builds one MPI executable, lmp_meltable = stock LIGGGHTS + the package's styles.
+# See docs/building.md.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# LIGGGHTS's own makefiles use -O2; keep the same so stock timings compare.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS ON)
+
+option(MELTABLE_USE_CCACHE "Compile through ccache when it is installed" ON)
+if(MELTABLE_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(CCACHE_PROGRAM ccache)
+  if(CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+    message(STATUS "meltable: compiling through ${CCACHE_PROGRAM}")
+  endif()
+endif()
+option(MELTABLE_BUILD_TESTS "Build the unit tests and register the deck tests with ctest" ON)
+
+find_package(MPI COMPONENTS CXX)
+if(NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR
+    "meltable: no MPI C++ compiler/library was found; LIGGGHTS needs MPI.\n"
+    "Fix: install Open MPI (Debian: apt-get install libopenmpi-dev openmpi-bin, "
+    "or run scripts/setup.sh), or point MPI_CXX_COMPILER at your mpicxx.")
+endif()
+
+set(MELTABLE_PACKAGE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/src_meltable")
+include(cmake/LiggghtsSource.cmake)
+include(cmake/LiggghtsStage.cmake)
+
+# The package's sources.  Reconfigure when files are added or removed.
+file(GLOB MELTABLE_SOURCES CONFIGURE_DEPENDS "${MELTABLE_PACKAGE_DIR}/*.cpp")
+file(GLOB MELTABLE_HEADERS CONFIGURE_DEPENDS "${MELTABLE_PACKAGE_DIR}/*.h")
+# The style headers depend on which package headers register styles.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MELTABLE_HEADERS})
+
+# Stock LIGGGHTS: compiled once into an object library, warnings silenced
+# (they are upstream's, not ours).
+add_library(liggghts_stock OBJECT ${LIGGGHTS_STAGE_SOURCES})
+target_include_directories(liggghts_stock PUBLIC "${LIGGGHTS_STAGE_DIR}" "${MELTABLE_PACKAGE_DIR}")
+target_link_libraries(liggghts_stock PUBLIC MPI::MPI_CXX)
+target_compile_options(liggghts_stock PRIVATE -w)
+
+add_executable(lmp_meltable $<TARGET_OBJECTS:liggghts_stock> ${MELTABLE_SOURCES})
+target_include_directories(lmp_meltable PRIVATE "${LIGGGHTS_STAGE_DIR}" "${MELTABLE_PACKAGE_DIR}")
+target_link_libraries(lmp_meltable PRIVATE MPI::MPI_CXX)
+target_compile_options(lmp_meltable PRIVATE -Wall -Wno-unused-parameter)
+install(TARGETS lmp_meltable RUNTIME DESTINATION bin)
+
+if(MELTABLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

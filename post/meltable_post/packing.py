@@ -1,0 +1,84 @@
+"""Rank-independent initial states written as LIGGGHTS data files.
+
+`random()` in a LIGGGHTS atom variable draws per MPI rank, so decks that must
+give the same result on 1 and N ranks read their grains from a data file
+written here (numpy generator, reproducible by seed).
+
+Atom types of a shear cell: 1 = gouge, 2 = bottom wall, 3 = top wall.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class Grain:
+    type: int
+    diameter: float
+    density: float
+    x: float
+    y: float
+    z: float
+
+
+def write_data(path: str, grains: list[Grain], box: tuple[tuple[float, float], ...],
+               ntypes: int, title: str = "meltable data file") -> None:
+    """Write an `atom_style granular` data file (id type diameter density x y z)."""
+    (xlo, xhi), (ylo, yhi), (zlo, zhi) = box
+    with open(path, "w") as fh:
+        fh.write(f"{title}\n\n{len(grains)} atoms\n{ntypes} atom types\n\n")
+        fh.write(f"{float(xlo)!r} {float(xhi)!r} xlo xhi\n{float(ylo)!r} {float(yhi)!r} ylo yhi\n"
+                 f"{float(zlo)!r} {float(zhi)!r} zlo zhi\n\n")
+        fh.write("Atoms\n\n")
+        for k, g in enumerate(grains, start=1):
+            vals = " ".join(repr(float(v)) for v in (g.diameter, g.density, g.x, g.y, g.z))
+            fh.write(f"{k} {g.type} {vals}\n")
+
+
+def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: float = 1.0,
+               d_min: float = 0.8, d_max: float = 1.0, density: float = 1.0,
+               spacing: float = 1.1, seed: int = 1) -> dict:
+    """A gouge of polydisperse grains (diameters uniform in [d_min, d_max]) on a
+    loose cubic lattice of cell `spacing`, each shifted at random inside its
+    cell so that compression gives a disordered packing, between two flat
+    layers of wall grains (diameter `d_wall`, square lattice, `nx*nz` each).
+
+    The box is periodic in x and z (length nx*d_wall, nz*d_wall) and bounded in
+    y.  Returns a dict of the geometry (box, wall heights, counts).
+    """
+    if not d_min <= d_max <= spacing:
+        raise ValueError("need d_min <= d_max <= spacing")
+    rng = np.random.default_rng(seed)
+    lx, lz = nx * d_wall, nz * d_wall
+    grains: list[Grain] = []
+    y_bottom = 0.5 * d_wall
+    for ix in range(nx):
+        for iz in range(nz):
+            grains.append(Grain(2, d_wall, density, (ix + 0.5) * d_wall, y_bottom, (iz + 0.5) * d_wall))
+    gx, gz = int(lx // spacing), int(lz // spacing)
+    sx, sz = lx / gx, lz / gz
+    y0 = d_wall + 0.5 * spacing
+    for layer in range(layers):
+        for ix in range(gx):
+            for iz in range(gz):
+                d = float(rng.uniform(d_min, d_max))
+                jx, jy, jz = rng.uniform(-0.5, 0.5, 3) * (np.array([sx, spacing, sz]) - d)
+                grains.append(Grain(1, d, density, (ix + 0.5) * sx + jx,
+                                    y0 + layer * spacing + jy, (iz + 0.5) * sz + jz))
+    y_top = y0 + (layers - 0.5) * spacing + 0.5 * d_wall
+    for ix in range(nx):
+        for iz in range(nz):
+            grains.append(Grain(3, d_wall, density, (ix + 0.5) * d_wall, y_top, (iz + 0.5) * d_wall))
+    box = ((0.0, lx), (-0.5 * d_wall, y_top + 4.0 * d_wall), (0.0, lz))
+    write_data(path, grains, box, ntypes=3, title=f"shear cell seed {seed}")
+    return {"box": box, "lx": lx, "lz": lz, "area": lx * lz, "y_bottom": y_bottom,
+            "y_top": y_top, "n_gouge": layers * gx * gz, "n_wall": nx * nz,
+            "n_atoms": len(grains)}
+
+
+if __name__ == "__main__":  # python -m meltable_post.packing out.data
+    import sys
+    info = shear_cell(sys.argv[1], seed=int(sys.argv[2]) if len(sys.argv) > 2 else 1)
+    print(info)

@@ -1,0 +1,215 @@
+/* meltable: per-contact physics of Meltable-DEM as pure functions.
+ *
+ * No LIGGGHTS types here: every function takes plain numbers and returns
+ * plain numbers, so the unit tests (tests/unit/) call them directly and
+ * check them against closed forms.  The pair style
+ * (pair_gran_meltable.cpp) is thin glue around these.
+ *
+ * Equations refer to docs/meltable-model.md (sections 2 and 3), which
+ * restates Gan, Rognon & Einav (Phil. Mag. 2012):
+ *   Eq. 3  normal force with bonded branch
+ *   Eq. 4  effective modulus E* (the 4/3 is inside E*)
+ *
+ * Sign conventions: n is the unit normal from j to i; a positive normal
+ * force pushes i away from j; vn = (v_i - v_j) . n (< 0 while approaching).
+ */
+#ifndef MELTABLE_CONTACT_KERNEL_H
+#define MELTABLE_CONTACT_KERNEL_H
+
+#include <cmath>
+
+namespace meltable {
+namespace contact {
+
+constexpr double kPi = 3.14159265358979323846;
+/* sqrt(5/6), the factor in LIGGGHTS's Hertz damping (normal_model_hertz.h) */
+constexpr double kSqrtFiveOverSix = 0.91287092917527685576161630466800355658790782499663875;
+
+/* ---- material combinations --------------------------------------------- */
+
+/* LIGGGHTS's Y_eff = [ (1-nu_i^2)/E_i + (1-nu_j^2)/E_j ]^-1 (global_properties.cpp). */
+inline double hertz_yeff(double E_i, double nu_i, double E_j, double nu_j)
+{
+  return 1. / ((1. - nu_i * nu_i) / E_i + (1. - nu_j * nu_j) / E_j);
+}
+
+/* Model Eq. 4: E* = 4/3 Y_eff. */
+inline double effective_modulus_from_yeff(double yeff) { return 4. / 3. * yeff; }
+
+inline double effective_modulus(double E_i, double nu_i, double E_j, double nu_j)
+{
+  return effective_modulus_from_yeff(hertz_yeff(E_i, nu_i, E_j, nu_j));
+}
+
+/* LIGGGHTS's G_eff = [ 2(2-nu_i)(1+nu_i)/E_i + 2(2-nu_j)(1+nu_j)/E_j ]^-1. */
+inline double hertz_geff(double E_i, double nu_i, double E_j, double nu_j)
+{
+  return 1. / (2. * (2. - nu_i) * (1. + nu_i) / E_i + 2. * (2. - nu_j) * (1. + nu_j) / E_j);
+}
+
+/* beta = ln(e) / sqrt(ln(e)^2 + pi^2), the restitution factor of the Hertz damping. */
+inline double restitution_beta(double e)
+{
+  const double l = std::log(e);
+  return l / std::sqrt(l * l + kPi * kPi);
+}
+
+/* Effective radius R* = R_i R_j / (R_i + R_j) (0 if either is 0). */
+inline double effective_radius(double R_i, double R_j)
+{
+  const double s = R_i + R_j;
+  return s > 0. ? R_i * R_j / s : 0.;
+}
+
+/* Harmonic mean 2 k_i k_j / (k_i + k_j), used to mix two types' conductivity. */
+inline double harmonic_mean(double k_i, double k_j)
+{
+  const double s = k_i + k_j;
+  return s > 0. ? 2. * k_i * k_j / s : 0.;
+}
+
+/* ---- geometry (model section 2) --------------------------------------- */
+
+struct Geometry {
+  double delta;      /* total overlap R_i + R_j - r */
+  double delta_s;    /* solid-core overlap delta - D_i - D_j (may be < 0) */
+  double reff;       /* R*   */
+  double reff_s;     /* R*_s (solid cores) */
+  double a;          /* total contact radius sqrt(R* delta) */
+  double a_s;        /* solid contact radius sqrt(R*_s delta_s), 0 if delta_s <= 0 */
+  double a_b;        /* bond radius sqrt(R*_s delta_b), 0 if delta_b <= 0 */
+  bool melt_involved;/* D_i + D_j > 0 */
+};
+
+inline Geometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
+                                 double r, double delta_b)
+{
+  Geometry g;
+  g.delta = R_i + R_j - r;
+  g.delta_s = g.delta - D_i - D_j;
+  g.reff = R_i * R_j / (R_i + R_j);
+  g.reff_s = effective_radius(R_i - D_i, R_j - D_j);
+  g.a = g.delta > 0. ? std::sqrt(g.reff * g.delta) : 0.;
+  g.a_s = g.delta_s > 0. ? std::sqrt(g.reff_s * g.delta_s) : 0.;
+  g.a_b = delta_b > 0. ? std::sqrt(g.reff_s * delta_b) : 0.;
+  g.melt_involved = (D_i + D_j) > 0.;
+  return g;
+}
+
+/* ---- normal elastic force, model Eq. 3 ----------------------------------
+ *   F_n = E* (a_s delta_s - a_b delta_b)       delta_s >  delta_b
+ *   F_n = 3/2 E* a_b (delta_s - delta_b)       delta_s <= delta_b  (bonded)
+ * with a_s = sqrt(R*_s delta_s), a_b = sqrt(R*_s delta_b).  No contact
+ * force without solid overlap or bond.  Written as E* a_s delta_s - E* a_b
+ * delta_b so that with delta_b = 0 it is bit-for-bit LIGGGHTS's Hertz
+ * kn * delta with kn = 4/3 Y_eff sqrt(R* delta). */
+inline double normal_elastic_force(double e_star, double reff_s, double delta_s, double delta_b)
+{
+  if (delta_b > 0.) {
+    const double a_b = std::sqrt(reff_s * delta_b);
+    if (delta_s > delta_b) {
+      const double a_s = std::sqrt(reff_s * delta_s);
+      return e_star * a_s * delta_s - e_star * a_b * delta_b;
+    }
+    return 1.5 * e_star * a_b * (delta_s - delta_b);
+  }
+  if (delta_s <= 0.) return 0.;
+  const double a_s = std::sqrt(reff_s * delta_s);
+  return e_star * a_s * delta_s;
+}
+
+/* dF_n / d delta_s of Eq. 3: 3/2 E* a_s above the bond, 3/2 E* a_b below. */
+inline double normal_elastic_stiffness(double e_star, double reff_s, double delta_s, double delta_b)
+{
+  if (delta_b > 0. && delta_s <= delta_b) return 1.5 * e_star * std::sqrt(reff_s * delta_b);
+  if (delta_s <= 0.) return 0.;
+  return 1.5 * e_star * std::sqrt(reff_s * delta_s);
+}
+
+/* Elastic energy stored in the normal spring of Eq. 3, relative to the
+ * unloaded state delta_s = delta_b (integral of F_n d delta_s):
+ *   delta_s > delta_b:  E* sqrt(R*_s) [ 2/5 (ds^5/2 - db^5/2) - db^1/2 db (ds - db) ] ...
+ * written out below; delta_s <= delta_b: 3/4 E* a_b (delta_s - delta_b)^2. */
+inline double normal_elastic_energy(double e_star, double reff_s, double delta_s, double delta_b)
+{
+  const double sr = std::sqrt(reff_s);
+  if (delta_b > 0. && delta_s <= delta_b) {
+    const double d = delta_s - delta_b;
+    return 0.75 * e_star * sr * std::sqrt(delta_b) * d * d;
+  }
+  if (delta_s <= 0.) return 0.;
+  const double db = delta_b > 0. ? delta_b : 0.;
+  const double p5 = std::pow(delta_s, 2.5) - std::pow(db, 2.5);
+  return e_star * sr * (0.4 * p5 - std::pow(db, 1.5) * (delta_s - db));
+}
+
+/* ---- damping of the solid core (stock LIGGGHTS Hertz) ---------------------
+ * gamma_n = -2 sqrt(5/6) beta sqrt(S_n m_eff), S_n = 2 Y_eff a_s
+ * gamma_t = -2 sqrt(5/6) beta sqrt(S_t m_eff), S_t = 8 G_eff a_s
+ * (beta < 0 for e < 1, so gamma >= 0).  Same expressions as
+ * normal_model_hertz.h, evaluated in the same order. */
+inline double hertz_normal_damping(double yeff, double beta, double a_s, double meff)
+{
+  const double Sn = 2. * yeff * a_s;
+  return -2. * kSqrtFiveOverSix * beta * std::sqrt(Sn * meff);
+}
+
+inline double hertz_tangential_stiffness(double geff, double a_s) { return 8. * geff * a_s; }
+
+inline double hertz_tangential_damping(double geff, double beta, double a_s, double meff)
+{
+  const double St = 8. * geff * a_s;
+  return -2. * kSqrtFiveOverSix * beta * std::sqrt(St * meff);
+}
+
+/* ---- melt viscous force -------------------------------------------------
+ * F_vis = -zeta v_c on every melt-involved contact with delta > 0, v_c the
+ * full relative velocity at the contact point.  The package's choice of
+ * geometric factor (documented in docs/pair_gran_meltable.md):
+ *   zeta = c_vis * 6 pi eta R*         (Stokes-like drag, c_vis default 1)
+ * with eta the mean of the two types' melt viscosity. */
+inline double melt_viscous_coefficient(double eta, double reff, double c_vis)
+{
+  return c_vis * 6. * kPi * eta * reff;
+}
+
+/* Optional Arrhenius viscosity eta(theta) = eta_ref exp[ (E_a/R_g)(1/theta - 1/theta_ref) ]
+ * with the activation temperature T_a = E_a/R_g; T_a = 0 gives the constant eta_ref. */
+inline double arrhenius_viscosity(double eta_ref, double t_activation, double theta, double theta_ref)
+{
+  if (t_activation == 0.) return eta_ref;
+  return eta_ref * std::exp(t_activation * (1. / theta - 1. / theta_ref));
+}
+
+/* ---- friction (Mindlin spring with Coulomb limit) ------------------------
+ * Given the elastic tangential force magnitude |F_t,el| = k_t |xi| of the
+ * spring and the limit mu |F_n|, return the factor that scales the spring
+ * back onto the Coulomb cone (1 when sticking). */
+inline double coulomb_scale(double ft_spring, double mu, double fn)
+{
+  const double limit = mu * std::fabs(fn);
+  return ft_spring > limit && ft_spring > 0. ? limit / ft_spring : 1.;
+}
+
+/* Coulomb rule of the model: dry solid contacts carry friction, melt-involved
+ * ones none (mu = 0). */
+inline bool has_friction(bool melt_involved, double delta_s) { return !melt_involved && delta_s > 0.; }
+
+/* ---- dissipated power (model section 4: becomes heat) --------------------- */
+
+/* Dashpot gamma on velocity v: P = gamma v^2 (>= 0). */
+inline double dashpot_power(double gamma, double v_sq) { return gamma * v_sq; }
+
+/* Energy released per step when the tangential spring is cut back from
+ * |F| = ft_spring to the Coulomb limit ft_limit: (ft_spring^2 - ft_limit^2)/(2 k_t),
+ * as power over the step dt. */
+inline double slip_power(double ft_spring, double ft_limit, double kt, double dt)
+{
+  if (ft_spring <= ft_limit || kt <= 0. || dt <= 0.) return 0.;
+  return (ft_spring - ft_limit) * (ft_spring + ft_limit) / (2. * kt * dt);
+}
+
+}  // namespace contact
+}  // namespace meltable
+
+#endif

@@ -1,0 +1,37 @@
+# ctest drives every test: C++ unit tests of the package's pure functions
+# (GoogleTest) and deck tests that run lmp_meltable on 1 and 2 MPI ranks and
+# check its output with pytest.
+
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(FATAL_ERROR "meltable: GoogleTest not found.\n"
+    "Fix: apt-get install libgtest-dev (or run scripts/setup.sh), or configure with -DMELTABLE_BUILD_TESTS=OFF.")
+endif()
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+file(GLOB _unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(meltable_unit_tests ${_unit_sources})
+target_include_directories(meltable_unit_tests PRIVATE "${MELTABLE_PACKAGE_DIR}")
+target_link_libraries(meltable_unit_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_options(meltable_unit_tests PRIVATE -Wall)
+include(GoogleTest)
+gtest_discover_tests(meltable_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+
+# Python tests: one ctest entry per pytest file.  decks/ run lmp_meltable
+# under MPI (executable and launcher come through the environment); build/
+# checks the configure's error messages.
+set(MELTABLE_MPIEXEC "${MPIEXEC_EXECUTABLE}")
+foreach(kind_dir deck:decks build:build)
+  string(REPLACE ":" ";" _kd "${kind_dir}")
+  list(GET _kd 0 kind)
+  list(GET _kd 1 dir)
+  file(GLOB _py_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.py")
+  foreach(t IN LISTS _py_tests)
+    get_filename_component(_name "${t}" NAME_WE)
+    add_test(NAME "${kind}.${_name}"
+             COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${t}"
+             WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties("${kind}.${_name}" PROPERTIES LABELS ${kind} TIMEOUT 1800
+      ENVIRONMENT "MELTABLE_LMP=$<TARGET_FILE:lmp_meltable>;MELTABLE_MPIEXEC=${MELTABLE_MPIEXEC};MELTABLE_WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/deck-runs;PYTHONPATH=${PROJECT_SOURCE_DIR}/post:${CMAKE_CURRENT_SOURCE_DIR}/decks")
+  endforeach()
+endforeach()

@@ -1,0 +1,61 @@
+"""Run lmp_meltable decks under MPI from pytest and read their output."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+from meltable_post.logfile import read_thermo
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def lmp_executable() -> str:
+    exe = os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable")
+    if not Path(exe).is_file():
+        raise FileNotFoundError(f"lmp_meltable not found at {exe}; build first (scripts/setup.sh)")
+    return exe
+
+
+def mpi_env() -> dict:
+    env = dict(os.environ)
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    return env
+
+
+def workdir(name: str) -> Path:
+    base = Path(os.environ.get("MELTABLE_WORKDIR") or (REPO / "build" / "tests" / "deck-runs"))
+    d = base / name
+    if d.exists():
+        shutil.rmtree(d)
+    d.mkdir(parents=True)
+    return d
+
+
+class LammpsError(RuntimeError):
+    pass
+
+
+def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None = None,
+             log: str = "log.liggghts", timeout: float = 1200, check: bool = True):
+    """Run `deck` on `nranks` MPI ranks in `wdir`; return (thermo blocks, log text).
+
+    With check=False an error exit is returned, not raised (for bad-input tests).
+    """
+    mpiexec = os.environ.get("MELTABLE_MPIEXEC") or shutil.which("mpirun") or "mpirun"
+    cmd = [mpiexec, "-np", str(nranks), lmp_executable(), "-in", str(deck), "-log", log,
+           "-echo", "none", "-screen", "none"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    proc = subprocess.run(cmd, cwd=wdir, env=mpi_env(), capture_output=True, text=True,
+                          timeout=timeout)
+    logpath = Path(wdir) / log
+    text = logpath.read_text(errors="replace") if logpath.exists() else ""
+    if check and (proc.returncode != 0 or "ERROR" in text):
+        errs = [l for l in text.splitlines() if "ERROR" in l]
+        raise LammpsError(f"{' '.join(cmd)} failed (rc={proc.returncode}):\n"
+                          + "\n".join(errs[-5:]) + "\n" + proc.stdout[-2000:] + proc.stderr[-2000:])
+    return (read_thermo(str(logpath)) if logpath.exists() else []), text, proc
