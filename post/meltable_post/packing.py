@@ -24,8 +24,10 @@ class Grain:
 
 
 def write_data(path: str, grains: list[Grain], box: tuple[tuple[float, float], ...],
-               ntypes: int, title: str = "meltable data file") -> None:
-    """Write an `atom_style granular` data file (id type diameter density x y z)."""
+               ntypes: int, title: str = "meltable data file",
+               velocities: list[tuple[float, ...]] | None = None) -> None:
+    """Write an `atom_style granular` data file (id type diameter density x y z),
+    with an optional Velocities section (vx vy vz omegax omegay omegaz per grain)."""
     (xlo, xhi), (ylo, yhi), (zlo, zhi) = box
     with open(path, "w") as fh:
         fh.write(f"{title}\n\n{len(grains)} atoms\n{ntypes} atom types\n\n")
@@ -35,6 +37,12 @@ def write_data(path: str, grains: list[Grain], box: tuple[tuple[float, float], .
         for k, g in enumerate(grains, start=1):
             vals = " ".join(repr(float(v)) for v in (g.diameter, g.density, g.x, g.y, g.z))
             fh.write(f"{k} {g.type} {vals}\n")
+        if velocities is not None:
+            if len(velocities) != len(grains):
+                raise ValueError("one velocity row per grain")
+            fh.write("\nVelocities\n\n")
+            for k, row in enumerate(velocities, start=1):
+                fh.write(f"{k} " + " ".join(repr(float(v)) for v in row) + "\n")
 
 
 def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: float = 1.0,

@@ -46,16 +46,20 @@ def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None =
     With check=False an error exit is returned, not raised (for bad-input tests).
     """
     mpiexec = os.environ.get("MELTABLE_MPIEXEC") or shutil.which("mpirun") or "mpirun"
+    screen = log + ".screen"
     cmd = [mpiexec, "-np", str(nranks), lmp_executable(), "-in", str(deck), "-log", log,
-           "-echo", "none", "-screen", "none"]
+           "-echo", "none", "-screen", screen]
     for k, v in (variables or {}).items():
         cmd += ["-var", k, str(v)]
     proc = subprocess.run(cmd, cwd=wdir, env=mpi_env(), capture_output=True, text=True,
                           timeout=timeout)
     logpath = Path(wdir) / log
     text = logpath.read_text(errors="replace") if logpath.exists() else ""
+    screen_path = Path(wdir) / screen
+    screen_text = screen_path.read_text(errors="replace") if screen_path.exists() else ""
     if check and (proc.returncode != 0 or "ERROR" in text):
-        errs = [l for l in text.splitlines() if "ERROR" in l]
+        errs = [l for l in (text + screen_text).splitlines() if "ERROR" in l]
         raise LammpsError(f"{' '.join(cmd)} failed (rc={proc.returncode}):\n"
                           + "\n".join(errs[-5:]) + "\n" + proc.stdout[-2000:] + proc.stderr[-2000:])
-    return (read_thermo(str(logpath)) if logpath.exists() else []), text, proc
+    proc.screen = screen_text
+    return (read_thermo(str(logpath)) if logpath.exists() else []), text + screen_text, proc

@@ -1,0 +1,530 @@
+/* meltable: pair loop of `pair_style gran model meltable tangential history`.
+ * Physics: meltable_contact_kernel.h (model sections 2-3); docs:
+ * docs/pair_gran_meltable.md. */
+#include "pair_gran_meltable.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "contact_interface.h"
+#include "contact_model_constants.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "global_properties.h"
+#include "meltable_contact_kernel.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_gran.h"
+#include "property_registry.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+namespace mc = meltable::contact;
+
+namespace LIGGGHTS {
+namespace PairStyles {
+
+static const char *const kCaller = "pair_style gran model meltable";
+static const char *const kMeltThickness = "meltThickness";
+static const char *const kDissipatedPower = "dissipatedPower";
+
+int64_t GranularMeltable::model_hashcode()
+{
+  return Utils::generate_gran_hashcode(ContactModels::MELTABLE, ContactModels::TANGENTIAL_HISTORY,
+                                       ContactModels::COHESION_OFF, ContactModels::ROLLING_OFF,
+                                       ContactModels::SURFACE_DEFAULT);
+}
+
+GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
+  : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
+    tangential_damping_(true), viscosity_law_(VISCOSITY_CONSTANT),
+    yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
+    melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
+    viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_temp_(NULL)
+{
+  /* history slots, in the order of HistorySlot; "1" = antisymmetric under i<->j */
+  history_offset_ = parent_->add_history_value("shearx", "1");
+  parent_->add_history_value("sheary", "1");
+  parent_->add_history_value("shearz", "1");
+  parent_->add_history_value("delta_b", "0");
+  parent_->add_history_value("contact_radius", "0");
+  parent_->add_history_value("delta_s", "0");
+  parent_->add_history_value("melt_involved", "0");
+  parent_->add_history_value("dissipated_power", "0");
+}
+
+GranularMeltable::~GranularMeltable() {}
+
+void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
+{
+  for (int iarg = 0; iarg < nargs; iarg += 2) {
+    const std::string key = args[iarg];
+    if (key != "tangential_damping" && key != "viscosity") {
+      const std::string msg = std::string(kCaller) + ": unknown keyword '" + key +
+                              "' (allowed: tangential_damping on|off, viscosity constant|arrhenius)";
+      error->all(FLERR, msg.c_str());
+    }
+    if (iarg + 1 >= nargs) {
+      const std::string msg = std::string(kCaller) + ": keyword '" + key + "' needs a value";
+      error->all(FLERR, msg.c_str());
+    }
+    const std::string val = args[iarg + 1];
+    if (key == "tangential_damping") {
+      if (val == "on") tangential_damping_ = true;
+      else if (val == "off") tangential_damping_ = false;
+      else {
+        const std::string msg = std::string(kCaller) + ": tangential_damping '" + val +
+                                "' (allowed: on, off)";
+        error->all(FLERR, msg.c_str());
+      }
+    } else {
+      if (val == "constant") viscosity_law_ = VISCOSITY_CONSTANT;
+      else if (val == "arrhenius") viscosity_law_ = VISCOSITY_ARRHENIUS;
+      else {
+        const std::string msg = std::string(kCaller) + ": viscosity '" + val +
+                                "' (allowed: constant, arrhenius)";
+        error->all(FLERR, msg.c_str());
+      }
+    }
+  }
+
+  /* per-atom storage: melt thickness (read; created at 0 if the deck has none)
+   * and dissipated power (written) */
+  if (!modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false)) {
+    const char *fixarg[] = {kMeltThickness, "all", "property/atom", kMeltThickness, "scalar",
+                            "yes", "yes", "no", "0.0"};
+    modify->add_fix_property_atom(9, const_cast<char **>(fixarg), kCaller);
+  }
+  if (!modify->find_fix_property(kDissipatedPower, "property/atom", "scalar", 0, 0, kCaller, false)) {
+    const char *fixarg[] = {kDissipatedPower, "all", "property/atom", kDissipatedPower, "scalar",
+                            "no", "no", "no", "0.0"};
+    modify->add_fix_property_atom(9, const_cast<char **>(fixarg), kCaller);
+  }
+}
+
+void GranularMeltable::require_positive_per_type(const char *name, const double *values, bool allow_zero)
+{
+  const int ntypes = atom->ntypes;
+  for (int t = 1; t <= ntypes; t++) {
+    const double v = values[t];
+    if (!(std::isfinite(v) && (v > 0. || (allow_zero && v == 0.)))) {
+      char buf[512];
+      snprintf(buf, sizeof(buf), "%s: %s of atom type %d is %g (allowed: %s)", kCaller, name, t, v,
+               allow_zero ? ">= 0" : "> 0");
+      error->all(FLERR, buf);
+    }
+  }
+}
+
+void GranularMeltable::init_granular()
+{
+  if (force->newton_pair)
+    error->all(FLERR, "pair_style gran model meltable: needs 'newton off' "
+                      "(a pair across ranks is computed on both)");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "pair_style gran model meltable: needs ghost velocities "
+                      "('communicate single vel yes' or 'comm_modify vel yes')");
+
+  PropertyRegistry &registry = force->registry;
+  registry.registerProperty("Yeff", &MODEL_PARAMS::createYeff, kCaller);
+  registry.registerProperty("Geff", &MODEL_PARAMS::createGeff, kCaller);
+  registry.registerProperty("betaeff", &MODEL_PARAMS::createBetaEff, kCaller);
+  registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict, kCaller);
+  registry.connect("Yeff", yeff_, kCaller);
+  registry.connect("Geff", geff_, kCaller);
+  registry.connect("betaeff", betaeff_, kCaller);
+  registry.connect("coeffFrict", coeff_frict_, kCaller);
+
+  const int ntypes = atom->ntypes;
+  require_positive_per_type("youngsModulus", registry.getVectorProperty("youngsModulus", kCaller)->data, false);
+  {
+    const double *nu = registry.getVectorProperty("poissonsRatio", kCaller)->data;
+    for (int t = 1; t <= ntypes; t++)
+      if (!(nu[t] > -1. && nu[t] < 0.5)) {
+        char buf[256];
+        snprintf(buf, sizeof(buf), "%s: poissonsRatio of atom type %d is %g (allowed: -1 < nu < 0.5)",
+                 kCaller, t, nu[t]);
+        error->all(FLERR, buf);
+      }
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      if (!std::isfinite(betaeff_[i][j])) {
+        char buf[256];
+        snprintf(buf, sizeof(buf), "%s: coefficientRestitution of types %d %d gives no finite damping "
+                 "(allowed: 0 < e <= 1)", kCaller, i, j);
+        error->all(FLERR, buf);
+      }
+      if (!(coeff_frict_[i][j] >= 0.)) {
+        char buf[256];
+        snprintf(buf, sizeof(buf), "%s: coefficientFriction of types %d %d is %g (allowed: >= 0)",
+                 kCaller, i, j, coeff_frict_[i][j]);
+        error->all(FLERR, buf);
+      }
+    }
+
+  /* melt viscosity per type (fix property/global meltViscosity peratomtype ...) */
+  FixPropertyGlobal *fvisc = registry.getGlobalProperty("meltViscosity", "property/global", "vector",
+                                                        ntypes, 0, kCaller);
+  melt_viscosity_ = fvisc->get_values() - 1;  /* 1-based */
+  require_positive_per_type("meltViscosity", melt_viscosity_, false);
+
+  viscous_factor_ = 1.0;
+  if (Fix *f = modify->find_fix_property("meltViscousFactor", "property/global", "scalar", 0, 0, kCaller, false)) {
+    viscous_factor_ = static_cast<FixPropertyGlobal *>(f)->compute_scalar();
+    if (!(viscous_factor_ > 0. && std::isfinite(viscous_factor_))) {
+      char buf[256];
+      snprintf(buf, sizeof(buf), "%s: meltViscousFactor is %g (allowed: > 0)", kCaller, viscous_factor_);
+      error->all(FLERR, buf);
+    }
+  }
+
+  fix_temp_ = NULL;
+  if (viscosity_law_ == VISCOSITY_ARRHENIUS) {
+    FixPropertyGlobal *fa = registry.getGlobalProperty("meltViscosityActivationTemperature", "property/global",
+                                                       "vector", ntypes, 0, kCaller);
+    FixPropertyGlobal *fr = registry.getGlobalProperty("meltViscosityReferenceTemperature", "property/global",
+                                                       "vector", ntypes, 0, kCaller);
+    activation_temp_ = fa->get_values() - 1;
+    reference_temp_ = fr->get_values() - 1;
+    require_positive_per_type("meltViscosityActivationTemperature", activation_temp_, true);
+    require_positive_per_type("meltViscosityReferenceTemperature", reference_temp_, false);
+    fix_temp_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kCaller, false));
+    if (!fix_temp_)
+      error->all(FLERR, "pair_style gran model meltable: viscosity arrhenius needs the per-atom "
+                        "temperature 'Temp' (fix melt/layer, fix heat/gran, or fix property/atom Temp "
+                        "scalar yes yes no <theta0>)");
+  }
+
+  fix_melt_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false));
+  fix_power_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(kDissipatedPower, "property/atom", "scalar", 0, 0, kCaller, false));
+  if (!fix_melt_ || !fix_power_)
+    error->all(FLERR, "pair_style gran model meltable: per-atom meltThickness / dissipatedPower "
+                      "was removed (unfix?); they are created by the pair style");
+}
+
+void GranularMeltable::write_restart_settings(FILE *fp)
+{
+  int64_t hash = hash_;
+  fwrite(&hash, sizeof(int64_t), 1, fp);
+  int flags[2] = {tangential_damping_ ? 1 : 0, viscosity_law_};
+  fwrite(flags, sizeof(int), 2, fp);
+}
+
+void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
+{
+  int flags[2] = {1, VISCOSITY_CONSTANT};
+  if (comm->me == 0) {
+    int64_t selected = -1;
+    size_t n = fread(&selected, sizeof(int64_t), 1, fp);
+    if (n != 1 || selected != hash_ || (hashcode != -1 && hashcode != hash_))
+      error->one(FLERR, "pair_style gran model meltable: restart file holds another pair style");
+    n = fread(flags, sizeof(int), 2, fp);
+    if (n != 2) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
+  }
+  MPI_Bcast(flags, 2, MPI_INT, 0, world);
+  tangential_damping_ = flags[0] != 0;
+  viscosity_law_ = flags[1];
+}
+
+int GranularMeltable::get_history_offset(const std::string hname)
+{
+  static const char *const names[H_COUNT] = {"shearx", "sheary", "shearz", "delta_b",
+                                             "contact_radius", "delta_s", "melt_involved",
+                                             "dissipated_power"};
+  for (int k = 0; k < H_COUNT; k++)
+    if (hname == names[k]) return history_offset_ + k;
+  return -1;
+}
+
+bool GranularMeltable::contact_match(const std::string mtype, const std::string model)
+{
+  if (mtype == "normal") return model == "meltable";
+  if (mtype == "tangential") return model == "history";
+  if (mtype == "surface") return model == "default";
+  return false;
+}
+
+double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) const
+{
+  /* mean of the two types' melt viscosity (docs: "mixing") */
+  if (viscosity_law_ == VISCOSITY_CONSTANT)
+    return 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
+  const double *temp = fix_temp_->vector_atom;
+  const double eta_i = mc::arrhenius_viscosity(melt_viscosity_[itype], activation_temp_[itype],
+                                               temp[i], reference_temp_[itype]);
+  const double eta_j = mc::arrhenius_viscosity(melt_viscosity_[jtype], activation_temp_[jtype],
+                                               temp[j], reference_temp_[jtype]);
+  return 0.5 * (eta_i + eta_j);
+}
+
+void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int addflag)
+{
+  if (eflag || vflag) pg->ev_setup(eflag, vflag);
+  else pg->evflag = pg->vflag_fdotr = 0;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+
+  const int inum = pg->list->inum;
+  const int *ilist = pg->list->ilist;
+  const int *numneigh = pg->list->numneigh;
+  int **firstneigh = pg->list->firstneigh;
+  int **first_contact_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
+  double **first_contact_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  const int dnum = pg->dnum();
+  const int freeze_group_bit = pg->freeze_group_bit();
+  const bool update_history = pg->computeflag() && pg->shearupdate();
+
+  /* melt thickness of ghosts: valid after every neighbour rebuild (static
+   * melt); fix melt/layer sends it after each of its own updates. */
+  if (neighbor->ago == 0 || update->setupflag) {
+    fix_melt_->do_forward_comm();
+    if (fix_temp_) fix_temp_->do_forward_comm();
+  }
+  const double *melt = fix_melt_->vector_atom;
+  double *power_atom = fix_power_->vector_atom;
+  if (update_history)
+    for (int i = 0; i < nlocal; i++) power_atom[i] = 0.;
+
+  /* what compute pair/gran/local needs of the SurfacesIntersectData */
+  ContactModels::SurfacesIntersectData sidata;
+  ContactModels::ForceData i_forces, j_forces;
+  sidata.is_wall = false;
+  sidata.computeflag = pg->computeflag();
+  sidata.shearupdate = pg->shearupdate();
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
+    const double radi = radius[i];
+    const int itype = type[i];
+    int *const contact_flags = first_contact_flag ? first_contact_flag[i] : NULL;
+    double *const all_hist = first_contact_hist ? first_contact_hist[i] : NULL;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xtmp - x[j][0];
+      const double dely = ytmp - x[j][1];
+      const double delz = ztmp - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      /* no contact: as stock LIGGGHTS, the history of an opened contact is
+       * kept until the next neighbour rebuild drops it */
+      if (rsq >= radsum * radsum) continue;
+
+      const int jtype = type[j];
+      double *const hist = all_hist ? &all_hist[dnum * jj] : NULL;
+      if (!hist) error->one(FLERR, "pair_style gran model meltable: contact history missing");
+      double *const shear = &hist[history_offset_ + H_SHEAR];
+      double &delta_b = hist[history_offset_ + H_DELTA_B];
+      if (contact_flags)
+        contact_flags[jj] |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
+
+      const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double enx = delx * rinv, eny = dely * rinv, enz = delz * rinv;
+
+      /* effective mass, as stock (rigid bodies, frozen partner) */
+      double mi = rmass ? rmass[i] : mass[itype];
+      double mj = rmass ? rmass[j] : mass[jtype];
+      if (pg->fr_pair()) {
+        const double *mass_rigid = pg->mr_pair();
+        if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+        if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+      }
+      double meff = mi * mj / (mi + mj);
+      if (mask[i] & freeze_group_bit) meff = mj;
+      if (mask[j] & freeze_group_bit) meff = mi;
+
+      /* relative velocity at the contact point (stock surface model "default") */
+      const double vr1 = v[i][0] - v[j][0];
+      const double vr2 = v[i][1] - v[j][1];
+      const double vr3 = v[i][2] - v[j][2];
+      const double vn = vr1 * enx + vr2 * eny + vr3 * enz;
+      const double vt1 = vr1 - vn * enx;
+      const double vt2 = vr2 - vn * eny;
+      const double vt3 = vr3 - vn * enz;
+      const double deltan = radsum - r;
+      const double cri = radi - 0.5 * deltan;
+      const double crj = radj - 0.5 * deltan;
+      const double wr1 = (cri * omega[i][0] + crj * omega[j][0]) * rinv;
+      const double wr2 = (cri * omega[i][1] + crj * omega[j][1]) * rinv;
+      const double wr3 = (cri * omega[i][2] + crj * omega[j][2]) * rinv;
+      const double vtr1 = vt1 - (delz * wr2 - dely * wr3);
+      const double vtr2 = vt2 - (delx * wr3 - delz * wr1);
+      const double vtr3 = vt3 - (dely * wr1 - delx * wr2);
+
+      /* geometry with melt layers (model section 2) */
+      const double D_i = melt[i], D_j = melt[j];
+      const double delta_s = deltan - D_i - D_j;
+      const double reff = radi * radj / (radi + radj);
+      const double reff_s = mc::effective_radius(radi - D_i, radj - D_j);
+      const bool melt_involved = (D_i + D_j) > 0.;
+      const bool bonded = delta_b > 0.;
+      const bool solid = delta_s > 0. || bonded;
+
+      /* normal force: Eq. 3 + solid damping */
+      const double yeff = yeff_[itype][jtype];
+      const double e_star = mc::effective_modulus_from_yeff(yeff);
+      const double Fn_contact = mc::normal_elastic_force(e_star, reff_s, delta_s, delta_b);
+      const double a_s = delta_s > 0. ? std::sqrt(reff_s * delta_s) : 0.;
+      const double a_b = bonded ? std::sqrt(reff_s * delta_b) : 0.;
+      const double a_solid = (bonded && delta_s <= delta_b) ? a_b : a_s;
+      const double gamman = solid ? mc::hertz_normal_damping(yeff, betaeff_[itype][jtype], a_solid, meff) : 0.;
+      const double Fn_damping = -gamman * vn;
+      double Fn = Fn_damping + Fn_contact;
+      double power = mc::dashpot_power(gamman, vn * vn);
+
+      double Ft1 = 0., Ft2 = 0., Ft3 = 0.;
+      if (mc::has_friction(melt_involved, delta_s)) {
+        /* Mindlin spring with Coulomb limit on dry solid contacts (stock history) */
+        if (update_history) {
+          shear[0] += vtr1 * dt;
+          shear[1] += vtr2 * dt;
+          shear[2] += vtr3 * dt;
+          const double rsht = shear[0] * enx + shear[1] * eny + shear[2] * enz;
+          shear[0] -= rsht * enx;
+          shear[1] -= rsht * eny;
+          shear[2] -= rsht * enz;
+        }
+        const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+        const double kt = mc::hertz_tangential_stiffness(geff_[itype][jtype], a_s);
+        Ft1 = -(kt * shear[0]);
+        Ft2 = -(kt * shear[1]);
+        Ft3 = -(kt * shear[2]);
+        const double Ft_shear = kt * shrmag;
+        const double Ft_friction = coeff_frict_[itype][jtype] * std::fabs(Fn);
+        if (Ft_shear > Ft_friction) {
+          if (shrmag != 0.0) {
+            const double ratio = Ft_friction / Ft_shear;
+            power += mc::slip_power(Ft_shear, Ft_friction, kt, dt);
+            Ft1 *= ratio;
+            Ft2 *= ratio;
+            Ft3 *= ratio;
+            if (update_history) {
+              shear[0] = -Ft1 / kt;
+              shear[1] = -Ft2 / kt;
+              shear[2] = -Ft3 / kt;
+            }
+          } else Ft1 = Ft2 = Ft3 = 0.0;
+        } else {
+          const double gammat = tangential_damping_
+              ? mc::hertz_tangential_damping(geff_[itype][jtype], betaeff_[itype][jtype], a_s, meff) : 0.;
+          Ft1 -= gammat * vtr1;
+          Ft2 -= gammat * vtr2;
+          Ft3 -= gammat * vtr3;
+          power += mc::dashpot_power(gammat, vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3);
+        }
+      } else if (update_history) {
+        /* melt-involved (or no solid overlap): no friction, spring cleared */
+        shear[0] = shear[1] = shear[2] = 0.;
+      }
+
+      if (melt_involved) {
+        /* melt viscous force on the full relative contact velocity */
+        const double zeta = mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype), reff,
+                                                         viscous_factor_);
+        Fn -= zeta * vn;
+        Ft1 -= zeta * vtr1;
+        Ft2 -= zeta * vtr2;
+        Ft3 -= zeta * vtr3;
+        power += mc::dashpot_power(zeta, vn * vn + vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3);
+      }
+
+      /* forces and torques on i and j */
+      i_forces.delta_F[0] = Fn * enx + Ft1;
+      i_forces.delta_F[1] = Fn * eny + Ft2;
+      i_forces.delta_F[2] = Fn * enz + Ft3;
+      const double tor1 = eny * Ft3 - enz * Ft2;
+      const double tor2 = enz * Ft1 - enx * Ft3;
+      const double tor3 = enx * Ft2 - eny * Ft1;
+      i_forces.delta_torque[0] = -cri * tor1;
+      i_forces.delta_torque[1] = -cri * tor2;
+      i_forces.delta_torque[2] = -cri * tor3;
+
+      /* diagnostics for compute pair/gran/local */
+      hist[history_offset_ + H_CONTACT_RADIUS] = std::sqrt(reff * deltan);
+      hist[history_offset_ + H_DELTA_S] = delta_s;
+      hist[history_offset_ + H_MELT] = melt_involved ? 1. : 0.;
+      hist[history_offset_ + H_POWER] = power;
+
+      if (pg->computeflag()) {
+        const double relax_i = pg->relax(i);
+        f[i][0] += relax_i * i_forces.delta_F[0];
+        f[i][1] += relax_i * i_forces.delta_F[1];
+        f[i][2] += relax_i * i_forces.delta_F[2];
+        torque[i][0] += relax_i * i_forces.delta_torque[0];
+        torque[i][1] += relax_i * i_forces.delta_torque[1];
+        torque[i][2] += relax_i * i_forces.delta_torque[2];
+        if (j < nlocal) {
+          const double relax_j = pg->relax(j);
+          f[j][0] += relax_j * (-i_forces.delta_F[0]);
+          f[j][1] += relax_j * (-i_forces.delta_F[1]);
+          f[j][2] += relax_j * (-i_forces.delta_F[2]);
+          torque[j][0] += relax_j * (-crj * tor1);
+          torque[j][1] += relax_j * (-crj * tor2);
+          torque[j][2] += relax_j * (-crj * tor3);
+        }
+      }
+      if (update_history) {
+        /* heat: half of the contact's dissipated power to each grain */
+        power_atom[i] += 0.5 * power;
+        if (j < nlocal) power_atom[j] += 0.5 * power;
+      }
+
+      if (pg->cpl() && addflag) {
+        sidata.i = i;
+        sidata.j = j;
+        sidata.contact_history = hist;
+        pg->cpl_add_pair(sidata, i_forces);
+      }
+      if (pg->evflag)
+        pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, i_forces.delta_F[0], i_forces.delta_F[1],
+                         i_forces.delta_F[2], delx, dely, delz);
+    }
+  }
+  if (pg->cpl() && addflag) pg->cpl_pair_finalize();
+}
+
+}  // namespace PairStyles
+}  // namespace LIGGGHTS
+
+/* Registration in LIGGGHTS's granular factory (runs at program start; the
+ * factory is a function-local singleton, so the order does not matter). */
+namespace {
+LIGGGHTS::PairStyles::IGranularPairStyle *create_meltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
+{
+  return new LIGGGHTS::PairStyles::GranularMeltable(lmp, parent, hash);
+}
+struct MeltableRegistrar {
+  MeltableRegistrar()
+  {
+    LIGGGHTS::PairStyles::Factory::instance().addStyle(
+        "gran", LIGGGHTS::PairStyles::GranularMeltable::model_hashcode(), &create_meltable);
+  }
+} meltable_registrar;
+}  // namespace

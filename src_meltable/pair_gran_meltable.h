@@ -1,0 +1,90 @@
+/* meltable: `pair_style gran model meltable tangential history [keywords]`.
+ *
+ * One complete granular pair style with its own pair loop, registered in
+ * LIGGGHTS's granular factory under the hash of (meltable, history) by a
+ * static registrar in pair_gran_meltable.cpp.  The physics is in
+ * meltable_contact_kernel.h; this class only gathers per-atom and per-type
+ * data, calls the kernel, and applies forces, torques and heat.
+ *
+ * Per-contact history (offsets fixed, names for compute pair/gran/local):
+ *   0-2 shearx sheary shearz   tangential spring (Mindlin, as stock history)
+ *   3   delta_b                bond overlap (driven by fix melt/layer)
+ *   4   contact_radius         a = sqrt(R* delta)          (diagnostic)
+ *   5   delta_s                solid overlap               (diagnostic)
+ *   6   melt_involved          1 if D_i + D_j > 0          (diagnostic)
+ *   7   dissipated_power       power this contact turned into heat (diagnostic)
+ *
+ * Per-atom: reads meltThickness (fix property/atom), writes dissipatedPower
+ * (fix property/atom: half of every contact's dissipated power to each grain).
+ * See docs/pair_gran_meltable.md. */
+#ifndef PAIR_GRAN_MELTABLE_H
+#define PAIR_GRAN_MELTABLE_H
+
+#include <cstdint>
+#include <string>
+
+#include "granular_pair_style.h"
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+class FixPropertyAtom;
+class FixPropertyGlobal;
+}
+
+namespace LIGGGHTS {
+namespace PairStyles {
+
+class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle {
+ public:
+  enum HistorySlot {
+    H_SHEAR = 0, H_DELTA_B = 3, H_CONTACT_RADIUS = 4, H_DELTA_S = 5,
+    H_MELT = 6, H_POWER = 7, H_COUNT = 8
+  };
+  enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
+
+  GranularMeltable(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash);
+  ~GranularMeltable() override;
+
+  void settings(int nargs, char **args, IContactHistorySetup *hsetup) override;
+  void init_granular() override;
+  void write_restart_settings(FILE *fp) override;
+  void read_restart_settings(FILE *fp, int64_t hashcode) override;
+  void compute_force(LAMMPS_NS::PairGran *pg, int eflag, int vflag, int addflag) override;
+
+  int get_history_offset(const std::string hname) override;
+  double stressStrainExponent() override { return 1.5; }
+  int64_t hashcode() override { return hash_; }
+  bool contact_match(const std::string mtype, const std::string model) override;
+
+  /* hash of `model meltable tangential history` in LIGGGHTS's encoding */
+  static int64_t model_hashcode();
+
+ private:
+  void require_positive_per_type(const char *name, const double *values, bool allow_zero);
+  double contact_viscosity(int i, int j, int itype, int jtype) const;
+
+  LAMMPS_NS::PairGran *parent_;
+  int64_t hash_;
+  int history_offset_;            /* first slot of this style's history */
+
+  /* settings */
+  bool tangential_damping_;
+  int viscosity_law_;
+
+  /* per-type data (LIGGGHTS registry; 1-based type index) */
+  double **yeff_, **geff_, **betaeff_, **coeff_frict_;
+  const double *melt_viscosity_;        /* meltViscosity peratomtype */
+  const double *activation_temp_;       /* meltViscosityActivationTemperature (arrhenius) */
+  const double *reference_temp_;        /* meltViscosityReferenceTemperature (arrhenius) */
+  double viscous_factor_;         /* meltViscousFactor scalar, default 1 */
+
+  /* per-atom fixes */
+  LAMMPS_NS::FixPropertyAtom *fix_melt_;
+  LAMMPS_NS::FixPropertyAtom *fix_power_;
+  LAMMPS_NS::FixPropertyAtom *fix_temp_;
+};
+
+}  // namespace PairStyles
+}  // namespace LIGGGHTS
+
+#endif

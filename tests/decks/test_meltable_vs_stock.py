@@ -1,0 +1,80 @@
+"""With no melt and no bonds, `pair_style gran model meltable` is the stock
+Hertz/history contact (model section 3): on the same sheared dense deck it
+must give the trajectories of stock `gran model hertz tangential history`.
+
+Oracle: stock LIGGGHTS itself, run in the same test.  Tolerance: largest
+position difference 1e-9 of the mean diameter, on 1 and 2 ranks (each rank
+count compared with stock on 1 rank).  The deck has > 500 grains, runs
+4,000 steps and has many contacts sliding at the Coulomb limit.
+"""
+import numpy as np
+import pytest
+
+from lmprun import REPO, run_deck, workdir
+from meltable_post.packing import shear_cell
+
+DECKS = REPO / "examples" / "stock_shear"
+FINAL = REPO / "tests" / "decks" / "in.final_state"
+NSHEAR = 4000
+MU = 0.5
+
+
+def load_state(path):
+    return np.loadtxt(path, skiprows=9)
+
+
+def load_contacts(path):
+    return np.atleast_2d(np.loadtxt(path, skiprows=9))
+
+
+@pytest.fixture(scope="module")
+def runs():
+    wd = workdir("meltable_vs_stock")
+    geo = shear_cell(str(wd / "shear.data"), seed=7)
+    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
+    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data", prepared="prepared.data"),
+             log="log.prepare")
+    out = {}
+    for model, nranks in (("hertz", 1), ("meltable", 1), ("meltable", 2)):
+        tag = f"{model}.{nranks}"
+        run_deck(FINAL, nranks, wd, dict(common, deck=DECKS / "in.shear", data="prepared.data",
+                                         model=model, nshear=NSHEAR, thermo_every=500,
+                                         state=f"state.{tag}", contacts=f"contacts.{tag}"),
+                 log=f"log.{tag}")
+        out[tag] = (load_state(wd / f"state.{tag}"), load_contacts(wd / f"contacts.{tag}"))
+    out["geo"] = geo
+    return out
+
+
+def test_deck_is_dense_sheared_and_sliding(runs):
+    state, contacts = runs["hertz.1"]
+    assert runs["geo"]["n_atoms"] >= 500
+    fn = np.linalg.norm(contacts[:, 2:5], axis=1)
+    ft = np.linalg.norm(contacts[:, 5:8], axis=1)
+    at_limit = np.abs(ft - MU * fn) <= 1e-9 * fn
+    assert len(contacts) > runs["geo"]["n_atoms"]        # dense: > 1 contact per grain
+    assert at_limit.sum() >= 50, f"only {at_limit.sum()} sliding contacts"
+    gouge = state[state[:, 1] == 1]
+    assert np.abs(gouge[:, 6]).max() > 0.05               # it moves
+
+
+@pytest.mark.parametrize("tag", ["meltable.1", "meltable.2"])
+def test_same_trajectories_as_stock(runs, tag):
+    ref, _ = runs["hertz.1"]
+    got, _ = runs[tag]
+    np.testing.assert_array_equal(ref[:, 0], got[:, 0])
+    mean_d = 2 * ref[ref[:, 1] == 1, 2].mean()
+    dx = np.abs(ref[:, 3:6] - got[:, 3:6]).max()
+    assert dx <= 1e-9 * mean_d, f"{tag}: largest position difference {dx:g} = {dx / mean_d:g} d"
+    dv = np.abs(ref[:, 6:9] - got[:, 6:9]).max()
+    assert dv <= 1e-7 * np.abs(ref[:, 6:9]).max()
+
+
+def test_same_contact_forces_as_stock(runs):
+    ref = runs["hertz.1"][1]
+    got = runs["meltable.1"][1]
+    key = lambda c: np.lexsort((c[:, 1], c[:, 0]))
+    ref, got = ref[key(ref)], got[key(got)]
+    np.testing.assert_array_equal(ref[:, :2], got[:, :2])
+    scale = np.abs(ref[:, 2:8]).max()
+    assert np.abs(ref[:, 2:8] - got[:, 2:8]).max() <= 1e-9 * scale

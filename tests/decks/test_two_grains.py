@@ -1,0 +1,108 @@
+"""Two-grain decks for the meltable contact (model sections 2-3), each pair
+isolated, checked against closed forms written out here with numpy:
+
+- head-on pairs at rest with set melt thicknesses: the normal force is Eq. 3
+  on the solid cores, F = E* sqrt(R*_s) delta_s^(3/2), and zero once the solid
+  cores separate (delta_s <= 0) even though the melt layers still touch;
+- a melt-involved pair sliding: no Coulomb force, no spring; the tangential
+  force is exactly the viscous -zeta v_t with zeta = 6 pi eta R*;
+- a dry pair sliding the same way (control): spring k_t v_t dt plus the
+  tangential dashpot, as stock LIGGGHTS;
+- the dissipated power, half to each grain: zeta v_t^2 or gamma_t v_t^2.
+
+Every pair straddles the rank boundary on 2 ranks (pair computed on both
+ranks), so 1 and 2 ranks must give the same numbers.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from lmprun import REPO, run_deck, workdir
+from meltable_post.packing import Grain, write_data
+
+DECK = REPO / "tests" / "decks" / "in.pairs"
+E, NU, REST, MU, ETA, DT, RHO = 1.0e4, 0.3, 0.5, 0.5, 0.7, 1.0e-4, 1.0
+
+# (R1, R2, D1, D2, delta, v_t of grain 2 along y)
+PAIRS = [
+    (0.5, 0.5, 0.0, 0.0, 0.010, 0.0),     # Hertz
+    (0.5, 0.4, 0.02, 0.0, 0.030, 0.0),    # melt on one grain, delta_s = 0.01
+    (0.5, 0.45, 0.01, 0.015, 0.035, 0.0), # melt on both, delta_s = 0.01
+    (0.4, 0.6, 0.01, 0.01, 0.025, 0.0),   # unequal radii
+    (0.5, 0.5, 0.02, 0.02, 0.030, 0.0),   # delta_s = -0.01: melt touches, cores apart
+    (0.5, 0.5, 0.01, 0.0, 0.020, 1.0),    # melt-involved, sliding
+    (0.5, 0.5, 0.0, 0.0, 0.010, 0.3),     # dry, sliding (control)
+    (0.5, 0.5, 0.02, 0.02, 0.030, 0.3),   # melt only, sliding
+]
+SPACING = 3.0
+
+yeff = E / (2 * (1 - NU**2))
+e_star = 4.0 / 3.0 * yeff                      # Eq. 4
+geff = E / (4 * (2 - NU) * (1 + NU))
+beta = math.log(REST) / math.sqrt(math.log(REST) ** 2 + math.pi**2)
+
+
+def expected(R1, R2, D1, D2, delta, vt):
+    """Force on grain 1 (x, y), torque z on grain 1, power per grain."""
+    ds = delta - D1 - D2
+    rs = (R1 - D1) * (R2 - D2) / (R1 + R2 - D1 - D2)
+    fn = e_star * math.sqrt(rs) * ds**1.5 if ds > 0 else 0.0   # Eq. 3, no bond
+    fy, power = 0.0, 0.0
+    if vt:
+        reff = R1 * R2 / (R1 + R2)
+        if D1 + D2 > 0:                                        # viscous only
+            zeta = 6 * math.pi * ETA * reff
+            fy, power = zeta * vt, zeta * vt**2
+        else:                                                  # Mindlin + dashpot
+            a = math.sqrt(reff * delta)
+            m1, m2 = (4 / 3 * math.pi * R**3 * RHO for R in (R1, R2))
+            kt = 8 * geff * a
+            gammat = -2 * math.sqrt(5 / 6) * beta * math.sqrt(kt * m1 * m2 / (m1 + m2))
+            fy, power = kt * vt * DT + gammat * vt, gammat * vt**2
+            assert fy < MU * fn                               # sticking
+    cri = R1 - 0.5 * delta
+    return -fn, fy, cri * fy, 0.5 * power
+
+
+@pytest.fixture(scope="module", params=[1, 2])
+def state(request):
+    n = request.param
+    wd = workdir(f"two_grains.{n}")
+    grains, vel, melt = [], [], []
+    for k, (R1, R2, D1, D2, delta, vt) in enumerate(PAIRS):
+        z = k * SPACING
+        grains.append(Grain(1, 2 * R1, RHO, -(R1 - 0.5 * delta), 0.0, z))
+        grains.append(Grain(1, 2 * R2, RHO, +(R2 - 0.5 * delta), 0.0, z))
+        vel += [(0, 0, 0, 0, 0, 0), (0, vt, 0, 0, 0, 0)]
+        melt += [(2 * k + 1, D1), (2 * k + 2, D2)]
+    box = ((-1.5, 1.5), (-1.5, 1.5), (-1.5, SPACING * len(PAIRS)))
+    write_data(str(wd / "pairs.data"), grains, box, ntypes=1, velocities=vel)
+    (wd / "melt.in").write_text("".join(f"set atom {i} property/atom meltThickness {d!r}\n"
+                                        for i, d in melt))
+    run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA})
+    return np.loadtxt(wd / "state", skiprows=9)
+
+
+@pytest.mark.parametrize("k", range(len(PAIRS)))
+def test_pair(state, k):
+    fx, fy, tz, p = expected(*PAIRS[k])
+    g1, g2 = state[2 * k], state[2 * k + 1]
+    tol = 1e-12 * max(1.0, abs(fx), abs(fy))
+    assert g1[7] == pytest.approx(fx, abs=tol, rel=1e-12)      # normal, Eq. 3
+    assert g1[8] == pytest.approx(fy, abs=tol, rel=1e-12)      # tangential
+    assert abs(g1[9]) <= tol                                   # nothing out of plane
+    assert g1[12] == pytest.approx(tz, abs=tol, rel=1e-12)     # torque on grain 1
+    np.testing.assert_allclose(g2[7:10], -g1[7:10], rtol=0, atol=tol)  # Newton 3
+    assert g1[13] == pytest.approx(p, abs=1e-14, rel=1e-12)    # half the power each
+    assert g2[13] == pytest.approx(p, abs=1e-14, rel=1e-12)
+    assert g1[14] == PAIRS[k][2] and g2[14] == PAIRS[k][3]     # melt thickness as set
+
+
+def test_melt_pair_has_no_coulomb_force(state):
+    # the sliding melt pair: its tangential force exceeds mu*Fn, i.e. it is
+    # not Coulomb-limited, and equals the viscous force only
+    k = 5
+    fx, fy, _, _ = expected(*PAIRS[k])
+    assert abs(fy) > MU * abs(fx)
+    assert state[2 * k][8] == pytest.approx(fy, rel=1e-12)
