@@ -399,6 +399,17 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       double Fn = Fn_damping + Fn_contact;
       double power = mc::dashpot_power(gamman, vn * vn);
 
+      /* spring energy at the end of the previous step, 1/2 k_t,prev |xi|^2,
+       * with k_t,prev from the delta_s this contact had then (diagnostic slot) */
+      double spring_energy_prev = 0., xi_sq_prev = 0.;
+      if (update_history) {
+        const double ds_prev = hist[history_offset_ + H_DELTA_S];
+        xi_sq_prev = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+        if (ds_prev > 0. && xi_sq_prev > 0.)
+          spring_energy_prev = 0.5 * mc::hertz_tangential_stiffness(geff_[itype][jtype],
+                                                                     std::sqrt(reff_s * ds_prev)) * xi_sq_prev;
+      }
+
       double Ft1 = 0., Ft2 = 0., Ft3 = 0.;
       if (mc::has_friction(melt_involved, delta_s)) {
         /* Mindlin spring with Coulomb limit on dry solid contacts (stock history) */
@@ -413,6 +424,11 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         }
         const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
         const double kt = mc::hertz_tangential_stiffness(geff_[itype][jtype], a_s);
+        /* the stiffness k_t ~ a_s changes with the overlap: the spring energy
+         * this changes without work, 1/2 (k_t - k_t,prev) |xi_prev|^2, is
+         * booked as heat (negative when the contact loads) so that heat =
+         * mechanical energy removed (docs: energy bookkeeping) */
+        if (update_history) power += mc::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
         Ft1 = -(kt * shear[0]);
         Ft2 = -(kt * shear[1]);
         Ft3 = -(kt * shear[2]);
@@ -440,8 +456,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
           power += mc::dashpot_power(gammat, vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3);
         }
       } else if (update_history) {
-        /* melt-involved (or no solid overlap): no friction, spring cleared */
+        /* melt-involved (or no solid overlap): no friction, spring cleared;
+         * its elastic energy becomes heat */
         shear[0] = shear[1] = shear[2] = 0.;
+        power += spring_energy_prev / dt;
       }
 
       if (melt_involved) {

@@ -66,7 +66,7 @@ def expected(R1, R2, D1, D2, delta, vt):
 
 
 @pytest.fixture(scope="module", params=[1, 2])
-def state(request):
+def run(request):
     n = request.param
     wd = workdir(f"two_grains.{n}")
     grains, vel, melt = [], [], []
@@ -80,8 +80,15 @@ def state(request):
     write_data(str(wd / "pairs.data"), grains, box, ntypes=1, velocities=vel)
     (wd / "melt.in").write_text("".join(f"set atom {i} property/atom meltThickness {d!r}\n"
                                         for i, d in melt))
-    run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA})
-    return np.loadtxt(wd / "state", skiprows=9)
+    run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
+                           "contacts": "contacts"})
+    contacts = np.atleast_2d(np.loadtxt(wd / "contacts", skiprows=9))
+    return np.loadtxt(wd / "state", skiprows=9), contacts
+
+
+@pytest.fixture(scope="module")
+def state(run):
+    return run[0]
 
 
 @pytest.mark.parametrize("k", range(len(PAIRS)))
@@ -106,3 +113,20 @@ def test_melt_pair_has_no_coulomb_force(state):
     fx, fy, _, _ = expected(*PAIRS[k])
     assert abs(fy) > MU * abs(fx)
     assert state[2 * k][8] == pytest.approx(fy, rel=1e-12)
+
+
+def test_per_contact_output(run):
+    """compute pair/gran/local history: contact radius a = sqrt(R* delta),
+    delta_s, the melt-involved flag and the contact's dissipated power."""
+    _, c = run
+    touching = [k for k in range(len(PAIRS))]
+    assert len(c) == len(touching)                       # one row per contact
+    for row in c:
+        k = int(min(row[0], row[1]) - 1) // 2
+        R1, R2, D1, D2, delta, vt = PAIRS[k]
+        assert {int(row[0]), int(row[1])} == {2 * k + 1, 2 * k + 2}
+        assert row[5] == 0.0                                         # delta_b: no bond
+        assert row[6] == pytest.approx(math.sqrt(R1 * R2 / (R1 + R2) * delta), rel=1e-12)
+        assert row[7] == pytest.approx(delta - D1 - D2, rel=1e-9, abs=1e-15)
+        assert row[8] == (1.0 if D1 + D2 > 0 else 0.0)
+        assert row[9] == pytest.approx(2 * expected(*PAIRS[k])[3], rel=1e-12, abs=1e-15)

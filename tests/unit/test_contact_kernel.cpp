@@ -564,3 +564,15 @@ TEST(Power, SlipMatchesCoulombPower)
     prev = rel;
   }
 }
+
+// Heat booked when the Mindlin stiffness changes under a fixed spring:
+// -(1/2)(k_t - k_t,prev)|xi|^2 / dt, with energy_prev = (1/2) k_t,prev |xi|^2.
+TEST(Power, SpringStiffening)
+{
+  using namespace meltable::contact;
+  const double kprev = 40., k = 50., xi2 = 1e-4, dt = 1e-3;
+  const double e_prev = 0.5 * kprev * xi2;
+  EXPECT_DOUBLE_EQ(spring_stiffening_power(e_prev, k, xi2, dt), -0.5 * 10. * 1e-4 / 1e-3);  // loading
+  EXPECT_DOUBLE_EQ(spring_stiffening_power(0.5 * k * xi2, kprev, xi2, dt), 0.5);           // unloading
+  EXPECT_EQ(spring_stiffening_power(e_prev, kprev, xi2, dt), 0.0);                         // no change
+}

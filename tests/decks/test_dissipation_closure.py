@@ -1,0 +1,131 @@
+"""Dissipation closure of the meltable contact (model section 4: every joule
+the contacts remove from mechanical energy becomes heat).
+
+In the sheared shear cell, with a melt layer on a quarter of the gouge
+grains (so friction, solid damping and melt viscosity all dissipate), the
+summed per-grain dissipated power integrated over the run must equal the
+mechanical energy the contacts removed:
+
+    W_in - (KE_end - KE_start) - (U_end - U_start)
+
+W_in: work of the top wall's grains on the gouge, integral of
+-F_grains.v_wall (the bottom wall is frozen, so does no work); KE:
+translational + rotational kinetic energy of the gouge; U: elastic energy
+of the contacts, normal (Eq. 3 integrated: 2/5 E* sqrt(R*_s) delta_s^5/2)
+plus tangential springs (k_t |xi|^2 / 2), computed here with numpy from the
+dumped per-contact state and the grain radii.
+
+Tolerance: the balance is exact only as dt -> 0 (the pair style books the
+spring-energy change of the overlap-dependent Mindlin stiffness as heat, so
+nothing is lost at finite overlap).  What remains is first order in dt: the
+Coulomb slip power from the spring cut-back is F v + k_t v^2 dt / 2, and the
+once-per-step sampling of the power.  Measured here: 1.2 %, 0.6 %, 0.3 % at
+dt = 5e-4, 2.5e-4, 1.25e-4.  So the test asks (a) 2 % at dt = 5e-4, (b) the
+mismatch halves when dt halves (first order, ratio in [1.6, 2.5]), and (c)
+the Richardson extrapolation to dt = 0 closes to 0.2 %.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from lmprun import REPO, run_deck, workdir
+from meltable_post.packing import shear_cell
+
+DECKS = REPO / "examples" / "stock_shear"
+DECK = REPO / "tests" / "decks" / "in.closure"
+E, NU, D_MELT, TIME = 1.0e4, 0.3, 0.02, 1.0
+E_STAR = 4 / 3 * E / (2 * (1 - NU**2))
+G_EFF = E / (4 * (2 - NU) * (1 + NU))
+
+
+def read_atoms(path):
+    lines = open(path).read().splitlines()
+    start = next(k for k, l in enumerate(lines) if l.startswith("Atoms")) + 2
+    rows = []
+    for l in lines[start:]:
+        if not l.strip():
+            break
+        rows.append([float(w) for w in l.split()[:7]])
+    a = np.array(rows)
+    return {int(r[0]): r for r in a}
+
+
+def read_local(path):
+    """Blocks of a dump local file: list of (step, array)."""
+    out, lines, k = [], open(path).read().splitlines(), 0
+    while k < len(lines):
+        step = int(lines[k + 1])
+        n = int(lines[k + 3])
+        rows = [[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]]
+        out.append((step, np.array(rows).reshape(n, -1)))
+        k += 9 + n
+    return out
+
+
+def elastic_energy(contacts, radius, melt):
+    if len(contacts) == 0:
+        return 0.0
+    ti, tj = contacts[:, 0].astype(int), contacts[:, 1].astype(int)
+    ri = np.array([radius[t] for t in ti]) - np.array([melt.get(t, 0.0) for t in ti])
+    rj = np.array([radius[t] for t in tj]) - np.array([melt.get(t, 0.0) for t in tj])
+    rs = ri * rj / (ri + rj)
+    shear = contacts[:, 2:5]
+    delta_s = contacts[:, 7]
+    normal = np.where(delta_s > 0, 0.4 * E_STAR * np.sqrt(rs) * np.clip(delta_s, 0, None) ** 2.5, 0.0)
+    a_s = np.sqrt(rs * np.clip(delta_s, 0, None))
+    kt = 8 * G_EFF * a_s
+    return float(normal.sum() + 0.5 * (kt * (shear**2).sum(axis=1)).sum())
+
+
+def closure(dt):
+    wd = workdir(f"closure.{dt:g}")
+    geo = shear_cell(str(wd / "shear.data"), seed=3)
+    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
+    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data", prepared="prepared.data"),
+             log="log.prepare")
+    atoms = read_atoms(wd / "prepared.data")
+    radius = {t: 0.5 * r[2] for t, r in atoms.items()}
+    melt = {t: D_MELT for t, r in atoms.items() if r[1] == 1 and t % 4 == 0}
+    (wd / "melt.in").write_text("".join(f"set atom {t} property/atom meltThickness {d!r}\n"
+                                        for t, d in melt.items()))
+    nshear = int(round(TIME / dt))
+    blocks, _, _ = run_deck(DECK, 1, wd, dict(common, data="prepared.data", melt="melt.in",
+                                              nshear=nshear, contacts="contacts",
+                                              dt=dt), log="log.closure")
+    th = blocks[-1]
+    ke = th["ke_gouge"] + th["erot"]
+    power, p_in = th["pdiss"], th["p_in"]
+    # trapezoid over steps; the sample at step 0 is the setup pass (no heat), skip it
+    w_in = dt * (0.5 * p_in[1] + p_in[2:-1].sum() + 0.5 * p_in[-1])
+    heat = dt * (0.5 * power[1] + power[2:-1].sum() + 0.5 * power[-1])
+    (s0, c0), (s1, c1) = read_local(wd / "contacts")
+    u0, u1 = elastic_energy(c0, radius, melt), elastic_energy(c1, radius, melt)
+    removed = w_in - (ke[-1] - ke[1]) - (u1 - u0)
+    melt_contacts = int((c1[:, 8] > 0).sum())
+    return {"heat": heat, "removed": removed, "w_in": w_in, "melt_contacts": melt_contacts,
+            "dke": ke[-1] - ke[1], "du": u1 - u0}
+
+
+@pytest.fixture(scope="module")
+def results():
+    return {dt: closure(dt) for dt in (5e-4, 2.5e-4)}
+
+
+def test_heat_equals_removed_energy(results):
+    r = results[5e-4]
+    assert r["melt_contacts"] > 10            # melt viscosity takes part
+    assert r["heat"] > 0.5 * r["w_in"] > 0    # most of the work becomes heat
+    assert r["heat"] == pytest.approx(r["removed"], rel=0.02), r
+
+
+def test_mismatch_is_first_order_in_dt(results):
+    err = {dt: (r["heat"] - r["removed"]) / r["heat"] for dt, r in results.items()}
+    assert 1.6 <= err[5e-4] / err[2.5e-4] <= 2.5, err
+
+
+def test_extrapolated_closure(results):
+    r1, r2 = results[5e-4], results[2.5e-4]
+    heat0 = 2 * r2["heat"] - r1["heat"]          # Richardson, first order
+    removed0 = 2 * r2["removed"] - r1["removed"]
+    assert heat0 == pytest.approx(removed0, rel=2e-3)
