@@ -65,10 +65,8 @@ def expected(R1, R2, D1, D2, delta, vt):
     return -fn, fy, cri * fy, 0.5 * power
 
 
-@pytest.fixture(scope="module", params=[1, 2])
-def run(request):
-    n = request.param
-    wd = workdir(f"two_grains.{n}")
+def write_pairs(wd, temps=None):
+    """Data file and set commands for PAIRS; temps: (theta_1, theta_2) per pair."""
     grains, vel, melt = [], [], []
     for k, (R1, R2, D1, D2, delta, vt) in enumerate(PAIRS):
         z = k * SPACING
@@ -78,10 +76,21 @@ def run(request):
         melt += [(2 * k + 1, D1), (2 * k + 2, D2)]
     box = ((-1.5, 1.5), (-1.5, 1.5), (-1.5, SPACING * len(PAIRS)))
     write_data(str(wd / "pairs.data"), grains, box, ntypes=1, velocities=vel)
-    (wd / "melt.in").write_text("".join(f"set atom {i} property/atom meltThickness {d!r}\n"
-                                        for i, d in melt))
+    lines = [f"set atom {i} property/atom meltThickness {d!r}\n" for i, d in melt]
+    if temps:
+        lines += [f"set atom {2 * k + 1 + m} property/atom Temp {t[m]!r}\n"
+                  for k, t in enumerate(temps) for m in (0, 1)]
+    (wd / "melt.in").write_text("".join(lines))
+
+
+@pytest.fixture(scope="module", params=[1, 2])
+def run(request):
+    n = request.param
+    wd = workdir(f"two_grains.{n}")
+    write_pairs(wd)
+    (wd / "extra.in").write_text("")
     run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
-                           "contacts": "contacts"})
+                           "contacts": "contacts", "extra": "extra.in"})
     contacts = np.atleast_2d(np.loadtxt(wd / "contacts", skiprows=9))
     return np.loadtxt(wd / "state", skiprows=9), contacts
 
@@ -130,3 +139,25 @@ def test_per_contact_output(run):
         assert row[7] == pytest.approx(delta - D1 - D2, rel=1e-9, abs=1e-15)
         assert row[8] == (1.0 if D1 + D2 > 0 else 0.0)
         assert row[9] == pytest.approx(2 * expected(*PAIRS[k])[3], rel=1e-12, abs=1e-15)
+
+
+def test_arrhenius_viscosity():
+    """viscosity arrhenius: eta(theta) = eta_ref exp[T_a (1/theta - 1/theta_ref)]
+    per grain, the contact taking the mean of the two grains' values."""
+    t_a, theta_ref = 5.0, 2.0
+    temps = [(1.0 + 0.1 * k, 3.0 - 0.2 * k) for k in range(len(PAIRS))]
+    wd = workdir("two_grains.arrhenius")
+    write_pairs(wd, temps)
+    (wd / "extra.in").write_text(
+        f"fix m7 all property/global meltViscosityActivationTemperature peratomtype {t_a}\n"
+        f"fix m8 all property/global meltViscosityReferenceTemperature peratomtype {theta_ref}\n"
+        "fix Temp all property/atom Temp scalar yes yes no 1.0\n")
+    run_deck(DECK, 1, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
+                           "contacts": "contacts", "extra": "extra.in", "law": "arrhenius"})
+    st = np.loadtxt(wd / "state", skiprows=9)
+    for k in (5, 7):                                   # the melt pairs that slide
+        R1, R2, D1, D2, delta, vt = PAIRS[k]
+        eta = np.mean([ETA * math.exp(t_a * (1 / t - 1 / theta_ref)) for t in temps[k]])
+        zeta = 6 * math.pi * eta * R1 * R2 / (R1 + R2)
+        assert st[2 * k][8] == pytest.approx(zeta * vt, rel=1e-12)
+        assert st[2 * k][8] != pytest.approx(6 * math.pi * ETA * R1 * R2 / (R1 + R2) * vt, rel=1e-3)

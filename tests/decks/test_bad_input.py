@@ -1,0 +1,84 @@
+"""Bad input to pair_style gran model meltable stops with a LIGGGHTS ERROR
+that names the command, the keyword and what is allowed; never a crash,
+a hang or a silently ignored argument."""
+import pytest
+
+from lmprun import run_deck, workdir
+
+BASE = """
+units lj
+atom_style granular
+atom_modify map array
+boundary f f f
+{newton}
+communicate single vel yes
+region box block -2 2 -2 2 -2 2 units box
+create_box 1 box
+create_atoms 1 single -0.45 0 0 units box
+create_atoms 1 single 0.45 0 0 units box
+set group all density 1.0 diameter 1.0
+fix m1 all property/global youngsModulus peratomtype {E}
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+{visc}
+pair_style gran model meltable {model_args}
+pair_coeff * *
+{extra}
+timestep 1e-4
+fix integrate all nve/sphere
+run 10
+"""
+
+GOOD = dict(newton="newton off", E="1.0e4", visc="fix m5 all property/global meltViscosity peratomtype 1.0",
+            model_args="tangential history", extra="")
+
+CASES = {
+    "missing_viscosity": (dict(visc=""), ["meltViscosity"]),
+    "zero_modulus": (dict(E="0.0"), ["youngsModulus"]),
+    "negative_viscosity": (dict(visc="fix m5 all property/global meltViscosity peratomtype -1.0"),
+                           ["pair_style gran model meltable", "meltViscosity", "allowed: > 0"]),
+    "zero_viscous_factor": (dict(extra="fix m6 all property/global meltViscousFactor scalar 0.0"),
+                            ["meltViscousFactor", "allowed: > 0"]),
+    "unknown_keyword": (dict(model_args="tangential history colour blue"),
+                        ["pair_style gran model meltable", "unknown keyword 'colour'", "allowed"]),
+    "bad_viscosity_law": (dict(model_args="tangential history viscosity vogel"),
+                          ["viscosity 'vogel'", "allowed: constant, arrhenius"]),
+    "bad_onoff": (dict(model_args="tangential history tangential_damping maybe"),
+                  ["tangential_damping 'maybe'", "allowed: on, off"]),
+    "missing_value": (dict(model_args="tangential history viscosity"), ["'viscosity' needs a value"]),
+    "no_history": (dict(model_args="tangential no_history"), ["tangential history"]),
+    "cohesion": (dict(model_args="tangential history cohesion sjkr"), ["tangential history", "cohesion"]),
+    "newton_on": (dict(newton="newton on"), ["newton pair off"]),
+    "arrhenius_without_temperature": (
+        dict(model_args="tangential history viscosity arrhenius",
+             extra="fix m7 all property/global meltViscosityActivationTemperature peratomtype 10.0\n"
+                   "fix m8 all property/global meltViscosityReferenceTemperature peratomtype 1.0"),
+        ["viscosity arrhenius", "Temp"]),
+    "arrhenius_missing_activation": (dict(model_args="tangential history viscosity arrhenius"),
+                                     ["meltViscosityActivationTemperature"]),
+    "wall_gran": (dict(extra="fix wall all wall/gran model meltable tangential history primitive type 1 xplane -1.5"),
+                  ["wall/gran", "meltable", "not available for walls"]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_error(name):
+    changes, expected = CASES[name]
+    wd = workdir(f"bad_input/{name}")
+    deck = wd / "in.deck"
+    deck.write_text(BASE.format(**dict(GOOD, **changes)))
+    _, text, proc = run_deck(deck, 1, wd, timeout=120, check=False)
+    assert proc.returncode != 0, f"{name}: deck ran to the end"
+    errors = [l for l in text.splitlines() if "ERROR" in l]
+    assert errors, f"{name}: no ERROR line (crash?):\n{text[-2000:]}\n{proc.stderr[-2000:]}"
+    for word in expected:
+        assert word in errors[0], f"{name}: '{word}' not in {errors[0]!r}"
+
+
+def test_good_deck_runs():
+    wd = workdir("bad_input/good")
+    deck = wd / "in.deck"
+    deck.write_text(BASE.format(**GOOD))
+    blocks, text, proc = run_deck(deck, 1, wd, timeout=120)
+    assert proc.returncode == 0 and blocks[-1]["Step"][-1] == 10
