@@ -156,7 +156,7 @@ void GranularMeltable::init_granular()
   }
   for (int i = 1; i <= ntypes; i++)
     for (int j = 1; j <= ntypes; j++) {
-      if (!std::isfinite(betaeff_[i][j])) {
+      if (!std::isfinite(betaeff_[i][j]) || betaeff_[i][j] > 0.) {
         char buf[256];
         snprintf(buf, sizeof(buf), "%s: coefficientRestitution of types %d %d gives no finite damping "
                  "(allowed: 0 < e <= 1)", kCaller, i, j);

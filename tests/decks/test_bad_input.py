@@ -19,7 +19,7 @@ create_atoms 1 single 0.45 0 0 units box
 set group all density 1.0 diameter 1.0
 fix m1 all property/global youngsModulus peratomtype {E}
 fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m3 all property/global coefficientRestitution peratomtypepair 1 {e}
 fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
 {visc}
 pair_style gran model meltable {model_args}
@@ -30,12 +30,13 @@ fix integrate all nve/sphere
 run 10
 """
 
-GOOD = dict(newton="newton off", E="1.0e4", visc="fix m5 all property/global meltViscosity peratomtype 1.0",
+GOOD = dict(newton="newton off", E="1.0e4", e="0.5", visc="fix m5 all property/global meltViscosity peratomtype 1.0",
             model_args="tangential history", extra="")
 
 CASES = {
     "missing_viscosity": (dict(visc=""), ["meltViscosity"]),
     "zero_modulus": (dict(E="0.0"), ["youngsModulus"]),
+    "restitution_above_one": (dict(e="1.5"), ["coefficientRestitution", "<= 1"]),
     "negative_viscosity": (dict(visc="fix m5 all property/global meltViscosity peratomtype -1.0"),
                            ["pair_style gran model meltable", "meltViscosity", "allowed: > 0"]),
     "zero_viscous_factor": (dict(extra="fix m6 all property/global meltViscousFactor scalar 0.0"),
