@@ -1,0 +1,425 @@
+/* meltable: fix melt/layer (see fix_melt_layer.h, docs/fix_melt_layer.md). */
+#include "fix_melt_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "meltable_heat_kernel.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_gran.h"
+#include "pair_gran_proxy.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace mh = meltable::heat;
+
+static const char *const kStyle = "fix melt/layer";
+
+FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
+  : Fix(lmp, narg, arg), theta0_(0.), pair_(NULL), delta_b_offset_(-1),
+    fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
+    fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.),
+    bonds_formed_(0.), bonds_melted_(0.), n_bonds_(0.), n_melt_contacts_(0.),
+    reduced_step_(-1), sums_valid_(false)
+{
+  count_and_volume_[0] = count_and_volume_[1] = 0.;
+  bool have_theta0 = false;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (key != "theta0") {
+      const std::string msg = std::string(kStyle) + ": unknown keyword '" + key + "' (allowed: theta0)";
+      error->all(FLERR, msg.c_str());
+    }
+    if (iarg + 1 >= narg) error->all(FLERR, "fix melt/layer: keyword 'theta0' needs a value");
+    char *end = NULL;
+    theta0_ = strtod(arg[iarg + 1], &end);
+    if (end == arg[iarg + 1] || *end != '\0' || !std::isfinite(theta0_)) {
+      const std::string msg = std::string(kStyle) + ": theta0 '" + arg[iarg + 1] + "' is not a number";
+      error->all(FLERR, msg.c_str());
+    }
+    have_theta0 = true;
+  }
+  if (!have_theta0)
+    error->all(FLERR, "fix melt/layer: keyword 'theta0' is required (fix ID group melt/layer theta0 <value>)");
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "fix melt/layer: needs per-atom radius and mass (atom_style granular)");
+
+  vector_flag = 1;
+  size_vector = OUT_COUNT;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  comm_forward = 3;
+  for (int k = 0; k < OUT_COUNT; k++) local_[k] = global_[k] = 0.;
+}
+
+FixMeltLayer::~FixMeltLayer() {}
+
+int FixMeltLayer::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* Per-atom properties: created here unless the deck (or the pair style)
+ * already has them. */
+void FixMeltLayer::post_create()
+{
+  char theta0[64];
+  snprintf(theta0, sizeof(theta0), "%.17g", theta0_);
+  struct Prop { const char *name, *restart, *ghost, *value; };
+  const Prop props[] = {
+    {"Temp", "yes", "yes", theta0},
+    {"meltThickness", "yes", "yes", "0.0"},
+    {"meltVolume", "yes", "no", "0.0"},
+    {"heatSource", "yes", "no", "0.0"},
+    {"heatSink", "no", "no", "0.0"},
+    {"meltThicknessChange", "no", "no", "0.0"},
+    {"dissipatedPower", "no", "no", "0.0"},
+  };
+  for (const Prop &p : props) {
+    if (modify->find_fix_property(p.name, "property/atom", "scalar", 0, 0, kStyle, false)) continue;
+    const char *fixarg[] = {p.name, "all", "property/atom", p.name, "scalar", p.restart, p.ghost, "no", p.value};
+    modify->add_fix_property_atom(9, const_cast<char **>(fixarg), kStyle);
+  }
+}
+
+void FixMeltLayer::connect_properties()
+{
+  auto find = [this](const char *name) {
+    FixPropertyAtom *f = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property(name, "property/atom", "scalar", 0, 0, kStyle, false));
+    if (!f) {
+      const std::string msg = std::string(kStyle) + ": per-atom property '" + name + "' is missing (removed?)";
+      error->all(FLERR, msg.c_str());
+    }
+    return f;
+  };
+  fix_temp_ = find("Temp");
+  fix_melt_ = find("meltThickness");
+  fix_vm_ = find("meltVolume");
+  fix_source_ = find("heatSource");
+  fix_sink_ = find("heatSink");
+  fix_dD_ = find("meltThicknessChange");
+  fix_power_ = find("dissipatedPower");
+}
+
+void FixMeltLayer::init()
+{
+  pair_ = static_cast<PairGran *>(force->pair_match("gran", 1));
+  if (!pair_ || !pair_->contact_match("normal", "meltable"))
+    error->all(FLERR, "fix melt/layer: needs pair_style gran model meltable tangential history");
+  delta_b_offset_ = static_cast<PairGranProxy *>(pair_)->get_history_offset("delta_b");
+  if (delta_b_offset_ < 0) error->all(FLERR, "fix melt/layer: pair style has no delta_b history");
+
+  const int ntypes = atom->ntypes;
+  auto per_type = [&](const char *name, std::vector<double> &out) {
+    FixPropertyGlobal *f = static_cast<FixPropertyGlobal *>(
+        modify->find_fix_property(name, "property/global", "vector", ntypes, 0, kStyle));
+    out.assign(ntypes + 1, 0.);
+    for (int t = 1; t <= ntypes; t++) out[t] = f->compute_vector(t - 1);
+  };
+  per_type("thermalConductivity", conductivity_);
+  per_type("thermalCapacity", capacity_);
+  per_type("meltingTemperature", theta_m_);
+  latent_.assign(ntypes + 1, 0.);
+  const bool have_latent =
+      modify->find_fix_property("latentHeat", "property/global", "vector", ntypes, 0, kStyle, false) != NULL;
+  if (have_latent) per_type("latentHeat", latent_);
+
+  for (int t = 1; t <= ntypes; t++) {
+    char buf[512];
+    if (!(capacity_[t] > 0.) || !std::isfinite(capacity_[t])) {
+      snprintf(buf, sizeof(buf), "%s: thermalCapacity of atom type %d is %g (allowed: > 0)", kStyle, t, capacity_[t]);
+      error->all(FLERR, buf);
+    }
+    if (!(conductivity_[t] >= 0.) || !std::isfinite(conductivity_[t])) {
+      snprintf(buf, sizeof(buf), "%s: thermalConductivity of atom type %d is %g (allowed: >= 0)", kStyle, t,
+               conductivity_[t]);
+      error->all(FLERR, buf);
+    }
+    if (!(theta_m_[t] > theta0_) || !std::isfinite(theta_m_[t])) {
+      snprintf(buf, sizeof(buf), "%s: meltingTemperature of atom type %d is %g (allowed: > theta0 = %g)", kStyle, t,
+               theta_m_[t], theta0_);
+      error->all(FLERR, buf);
+    }
+    if (!have_latent) latent_[t] = capacity_[t] * (theta_m_[t] - theta0_);  /* default L_m = c_p dtheta_m */
+    if (!(latent_[t] > 0.) || !std::isfinite(latent_[t])) {
+      snprintf(buf, sizeof(buf), "%s: latentHeat of atom type %d is %g (allowed: > 0)", kStyle, t, latent_[t]);
+      error->all(FLERR, buf);
+    }
+  }
+  connect_properties();
+}
+
+/* The deck may have set meltThickness (set ... property/atom): the molten
+ * volume follows it, and a grain holding melt sits at theta_m. */
+void FixMeltLayer::sync_melt_volume_with_thickness()
+{
+  const int nlocal = atom->nlocal;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  double *D = fix_melt_->vector_atom;
+  double *Vm = fix_vm_->vector_atom;
+  double *T = fix_temp_->vector_atom;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double R = radius[i];
+    if (D[i] < 0. || D[i] > R) {
+      char buf[256];
+      snprintf(buf, sizeof(buf), "%s: meltThickness %g of atom %d outside [0, radius %g]", kStyle, D[i],
+               atom->tag[i], R);
+      error->one(FLERR, buf);
+    }
+    if (mh::melt_thickness(R, Vm[i]) != D[i]) Vm[i] = D[i] > 0. ? mh::melt_volume(R, D[i]) : 0.;
+    if (Vm[i] > 0. && Vm[i] < mh::sphere_volume(R) && T[i] < theta_m_[type[i]]) T[i] = theta_m_[type[i]];
+  }
+}
+
+void FixMeltLayer::setup(int)
+{
+  connect_properties();
+  sync_melt_volume_with_thickness();
+  double *dD = fix_dD_->vector_atom;
+  for (int i = 0; i < atom->nlocal; i++) dD[i] = 0.;
+  comm->forward_comm_fix(this);
+  contact_pass(false, false);
+  local_sums();
+}
+
+/* One pass over the contacts of the pair style (touching pairs of group
+ * atoms): conduction into conduction_, and/or the bond update of Eq. 5 and
+ * the contact counts (each pair counted on one rank only). */
+void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double *T = fix_temp_->vector_atom;
+  const double *D = fix_melt_->vector_atom;
+  const double *dD = fix_dD_->vector_atom;
+  NeighList *list = pair_->list;
+  double **first_hist = pair_->listgranhistory ? pair_->listgranhistory->firstdouble : NULL;
+  const int dnum = pair_->dnum();
+  if (!list || !first_hist) return;
+
+  if (conduct) conduction_.assign(nlocal, 0.);
+  if (!conduct) n_bonds_ = n_melt_contacts_ = 0.;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list->firstneigh[i];
+    double *hist_i = first_hist[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit)) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;
+      const double delta = radsum - std::sqrt(rsq);
+      if (conduct) {
+        /* Q_ij = 2 a k_s (theta_j - theta_i), a = sqrt(R* delta) (section 4) */
+        const double a = std::sqrt(radius[i] * radius[j] / radsum * delta);
+        const double q = mh::contact_conductance(a, conductivity_[type[i]], conductivity_[type[j]]) * (T[j] - T[i]);
+        conduction_[i] += q;
+        if (j < nlocal) conduction_[j] -= q;
+        continue;
+      }
+      const bool counted = j < nlocal || tag[i] < tag[j];
+      double &delta_b = hist_i[dnum * jj + delta_b_offset_];
+      if (update_bonds) {
+        const double old = delta_b;
+        delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - D[i] - D[j]);
+        if (counted && old == 0. && delta_b > 0.) bonds_formed_ += 1.;
+        if (counted && old > 0. && delta_b == 0.) bonds_melted_ += 1.;
+      }
+      if (counted) {
+        if (delta_b > 0.) n_bonds_ += 1.;
+        if (D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
+      }
+    }
+  }
+}
+
+void FixMeltLayer::end_of_step()
+{
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  /* ghosts were re-created by a neighbour rebuild this step: refresh them */
+  if (neighbor->ago == 0) comm->forward_comm_fix(this);
+
+  contact_pass(true, false);
+
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  double *T = fix_temp_->vector_atom;
+  double *D = fix_melt_->vector_atom;
+  double *Vm = fix_vm_->vector_atom;
+  const double *source = fix_source_->vector_atom;
+  double *sink = fix_sink_->vector_atom;
+  double *dD = fix_dD_->vector_atom;
+  const double *power = fix_power_->vector_atom;
+  for (int i = 0; i < nlocal; i++) {
+    dD[i] = 0.;
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int t = type[i];
+    const double R = radius[i];
+    const double V = mh::sphere_volume(R);
+    const double C = rmass[i] * capacity_[t];
+    const double rhoL = rmass[i] / V * latent_[t];
+    /* net heat power: conduction + generation + external source (section 5) */
+    const double E = (conduction_[i] + power[i] + source[i]) * dt;
+    mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, E, C, rhoL, V, theta_m_[t]);
+    /* boundary sinks (heatSink, filled each step by other fixes): never
+     * below theta0, i.e. at most the heat content above solid at theta0 */
+    if (sink[i] > 0.) {
+      const double above = mh::heat_content(s, C, rhoL) - C * theta0_;
+      const double Es = std::min(sink[i] * dt, std::max(above, 0.));
+      s = mh::add_heat(s, -Es, C, rhoL, V, theta_m_[t]);
+      heat_removed_ += Es;
+    }
+    sink[i] = 0.;
+    const double D_new = mh::melt_thickness(R, s.Vm);
+    dD[i] = D_new - D[i];
+    D[i] = D_new;
+    T[i] = s.theta;
+    Vm[i] = s.Vm;
+    heat_generated_ += power[i] * dt;
+    if (source[i] > 0.) heat_added_ += source[i] * dt;
+    else heat_removed_ -= source[i] * dt;
+  }
+  comm->forward_comm_fix(this);
+  contact_pass(false, true);
+  local_sums();
+}
+
+void FixMeltLayer::local_sums()
+{
+  const int nlocal = atom->nlocal;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const double *T = fix_temp_->vector_atom;
+  const double *Vm = fix_vm_->vector_atom;
+  double n = 0., sumT = 0., maxT = -1e300, sumVm = 0., sumV = 0., latent = 0., sensible = 0.;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int t = type[i];
+    const double V = mh::sphere_volume(radius[i]);
+    n += 1.;
+    sumT += T[i];
+    maxT = std::max(maxT, T[i]);
+    sumVm += Vm[i];
+    sumV += V;
+    latent += rmass[i] / V * latent_[t] * Vm[i];
+    sensible += rmass[i] * capacity_[t] * T[i];
+  }
+  /* sums (and the count in OUT_MEAN_TEMP's place until reduced) */
+  local_[OUT_MEAN_TEMP] = sumT;
+  local_[OUT_MAX_TEMP] = maxT;
+  local_[OUT_MELT_FRACTION] = sumVm;
+  local_[OUT_LATENT] = latent;
+  local_[OUT_SENSIBLE] = sensible;
+  local_[OUT_HEAT_GENERATED] = heat_generated_;
+  local_[OUT_HEAT_REMOVED] = heat_removed_;
+  local_[OUT_HEAT_ADDED] = heat_added_;
+  local_[OUT_BONDS] = n_bonds_;
+  local_[OUT_BONDS_FORMED] = bonds_formed_;
+  local_[OUT_BONDS_MELTED] = bonds_melted_;
+  local_[OUT_MELT_CONTACTS] = n_melt_contacts_;
+  count_and_volume_[0] = n;
+  count_and_volume_[1] = sumV;
+  sums_valid_ = true;
+  reduced_step_ = -1;
+}
+
+double FixMeltLayer::compute_vector(int k)
+{
+  if (k < 0 || k >= OUT_COUNT) return 0.;
+  if (reduced_step_ != update->ntimestep) {
+    if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
+    double sums[OUT_COUNT + 2], out[OUT_COUNT + 2];
+    for (int m = 0; m < OUT_COUNT; m++) sums[m] = local_[m];
+    sums[OUT_COUNT] = count_and_volume_[0];
+    sums[OUT_COUNT + 1] = count_and_volume_[1];
+    MPI_Allreduce(sums, out, OUT_COUNT + 2, MPI_DOUBLE, MPI_SUM, world);
+    double maxT = local_[OUT_MAX_TEMP];
+    MPI_Allreduce(&local_[OUT_MAX_TEMP], &maxT, 1, MPI_DOUBLE, MPI_MAX, world);
+    for (int m = 0; m < OUT_COUNT; m++) global_[m] = out[m];
+    global_[OUT_MEAN_TEMP] = out[OUT_COUNT] > 0. ? out[OUT_MEAN_TEMP] / out[OUT_COUNT] : 0.;
+    global_[OUT_MAX_TEMP] = maxT;
+    global_[OUT_MELT_FRACTION] = out[OUT_COUNT + 1] > 0. ? out[OUT_MELT_FRACTION] / out[OUT_COUNT + 1] : 0.;
+    reduced_step_ = update->ntimestep;
+  }
+  return global_[k];
+}
+
+/* restart: the cumulative counters (summed over ranks; rank 0 keeps them
+ * after reading) */
+void FixMeltLayer::write_restart(FILE *fp)
+{
+  double mine[5] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_};
+  double all[5];
+  MPI_Allreduce(mine, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    int size = 5 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(all, sizeof(double), 5, fp);
+  }
+}
+
+void FixMeltLayer::restart(char *buf)
+{
+  const double *v = reinterpret_cast<const double *>(buf);
+  const bool keep = comm->me == 0;
+  heat_generated_ = keep ? v[0] : 0.;
+  heat_removed_ = keep ? v[1] : 0.;
+  heat_added_ = keep ? v[2] : 0.;
+  bonds_formed_ = keep ? v[3] : 0.;
+  bonds_melted_ = keep ? v[4] : 0.;
+}
+
+/* ghosts: temperature, melt thickness and its change this step */
+int FixMeltLayer::pack_comm(int n, int *list, double *buf, int, int *)
+{
+  const double *T = fix_temp_->vector_atom;
+  const double *D = fix_melt_->vector_atom;
+  const double *dD = fix_dD_->vector_atom;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    buf[m++] = T[i];
+    buf[m++] = D[i];
+    buf[m++] = dD[i];
+  }
+  return 3;  /* this LAMMPS version wants datums per atom */
+}
+
+void FixMeltLayer::unpack_comm(int n, int first, double *buf)
+{
+  double *T = fix_temp_->vector_atom;
+  double *D = fix_melt_->vector_atom;
+  double *dD = fix_dD_->vector_atom;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    T[i] = buf[m++];
+    D[i] = buf[m++];
+    dD[i] = buf[m++];
+  }
+}

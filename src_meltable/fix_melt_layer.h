@@ -1,0 +1,81 @@
+/* meltable: fix melt/layer -- per-grain temperature, melt layer and bonding
+ * by solidification (model sections 4-6).  Physics in meltable_heat_kernel.h;
+ * docs/fix_melt_layer.md.
+ *
+ *   fix ID group melt/layer theta0 <value>
+ *
+ * Each step (end_of_step): conduction over the contacts of pair_style gran
+ * model meltable, plus the contacts' dissipated power (per-atom
+ * dissipatedPower), plus a constant external power (per-atom heatSource,
+ * set by the deck), minus boundary sinks (per-atom heatSink: the hook other
+ * fixes fill each step; consumed and zeroed here, never cooling below
+ * theta0), integrated with the exact phase split; then the
+ * melt thickness goes to ghosts and every contact's bond overlap follows
+ * Eq. 5. */
+#ifdef FIX_CLASS
+FixStyle(melt/layer,FixMeltLayer)
+#else
+
+#ifndef LMP_FIX_MELT_LAYER_H
+#define LMP_FIX_MELT_LAYER_H
+
+#include <vector>
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixMeltLayer : public Fix {
+ public:
+  FixMeltLayer(class LAMMPS *, int, char **);
+  ~FixMeltLayer() override;
+  int setmask() override;
+  void post_create() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_comm(int, int *, double *, int, int *) override;
+  void unpack_comm(int, int, double *) override;
+
+  /* global vector, 1-based in f_ID[n] */
+  enum Output {
+    OUT_MEAN_TEMP = 0, OUT_MAX_TEMP, OUT_MELT_FRACTION, OUT_LATENT, OUT_SENSIBLE,
+    OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
+    OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_COUNT
+  };
+
+ private:
+  void connect_properties();
+  void sync_melt_volume_with_thickness();
+  void contact_pass(bool conduct, bool update_bonds);
+  void local_sums();
+
+  double theta0_;
+  /* per-type (1-based) */
+  std::vector<double> conductivity_, capacity_, theta_m_, latent_;
+
+  class PairGran *pair_;
+  int delta_b_offset_;
+  class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_dD_;
+
+  std::vector<double> conduction_;   /* per local atom, this step */
+
+  /* cumulative, this rank's share (summed over ranks for output/restart) */
+  double heat_generated_, heat_removed_, heat_added_;
+  double bonds_formed_, bonds_melted_;
+  /* this step, this rank */
+  double n_bonds_, n_melt_contacts_;
+  double local_[OUT_COUNT];
+  double global_[OUT_COUNT];
+  double count_and_volume_[2];    /* grains in the group, their volume (this rank) */
+  bigint reduced_step_;
+  bool sums_valid_;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

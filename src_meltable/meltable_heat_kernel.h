@@ -1,0 +1,134 @@
+/* meltable: per-grain heat and phase change of Meltable-DEM as pure functions
+ * (no LIGGGHTS types; unit-tested in tests/unit/test_heat_kernel.cpp).
+ *
+ * Model sections 4-6 of docs (Gan, Rognon & Einav 2012):
+ *   conduction  Q_ij = 2 a k_s (theta_j - theta_i)            (section 4)
+ *   phase change, per grain, each step                        (section 5)
+ *     solid below theta_m:      m c_p dtheta/dt = Qdot
+ *     at theta_m, melt present: rho L_m dV_m/dt = Qdot         (paper Eq. 2)
+ *     fully molten:             m c_p dtheta/dt = Qdot         (superheat)
+ *   bonding by solidification  d delta_b = -(dD_i + dD_j),
+ *                              growth capped at delta_s, >= 0  (paper Eq. 5)
+ */
+#ifndef MELTABLE_HEAT_KERNEL_H
+#define MELTABLE_HEAT_KERNEL_H
+
+#include <algorithm>
+#include <cmath>
+
+namespace meltable {
+namespace heat {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/* Conductance of a contact, Q_ij = G (theta_j - theta_i) with G = 2 a k_s,
+ * a the total contact radius and k_s the harmonic mean of the two
+ * conductivities (section 4). */
+inline double contact_conductance(double a, double k_i, double k_j)
+{
+  const double s = k_i + k_j;
+  return s > 0. ? 2. * a * (2. * k_i * k_j / s) : 0.;
+}
+
+inline double sphere_volume(double R) { return 4. / 3. * kPi * R * R * R; }
+
+/* Molten volume of a grain of radius R with melt thickness D:
+ * V_m = 4/3 pi (R^3 - (R - D)^3). */
+inline double melt_volume(double R, double D)
+{
+  const double Rs = R - D;
+  return 4. / 3. * kPi * (R * R * R - Rs * Rs * Rs);
+}
+
+/* Inverse: D = R - (R^3 - 3 V_m / (4 pi))^(1/3), clipped to [0, R]. */
+inline double melt_thickness(double R, double Vm)
+{
+  if (Vm <= 0.) return 0.;   /* exactly 0: a solid grain is not melt-involved */
+  const double core3 = R * R * R - 3. * Vm / (4. * kPi);
+  if (core3 <= 0.) return R;
+  const double D = R - std::cbrt(core3);
+  return D < 0. ? 0. : (D > R ? R : D);
+}
+
+/* State of one grain. */
+struct PhaseState {
+  double theta;  /* temperature */
+  double Vm;     /* molten volume, 0 <= Vm <= V */
+};
+
+/* Heat content relative to solid at theta = 0: H = C theta + rho L Vm,
+ * C = m c_p, rhoL = rho L_m (energy per molten volume). */
+inline double heat_content(const PhaseState &s, double C, double rhoL)
+{
+  return C * s.theta + rhoL * s.Vm;
+}
+
+/* Add the energy E (>0 heating, <0 cooling) to a grain, splitting it exactly
+ * across the melting point (section 5): sensible heat up to theta_m, latent
+ * heat into melt volume, superheat only when fully molten; on cooling the
+ * superheat goes first, then the melt solidifies, then the solid cools.
+ * C = m c_p > 0, rhoL = rho L_m > 0, V = grain volume.
+ * Afterwards heat_content has changed by E (up to round-off). */
+inline PhaseState add_heat(PhaseState s, double E, double C, double rhoL, double V, double theta_m)
+{
+  if (E > 0.) {
+    if (s.Vm < V) {
+      if (s.theta < theta_m) {                       /* solid warming */
+        const double to_melt = C * (theta_m - s.theta);
+        if (E <= to_melt) { s.theta += E / C; return s; }
+        E -= to_melt;
+        s.theta = theta_m;
+      }
+      const double room = rhoL * (V - s.Vm);         /* melting at theta_m */
+      if (E <= room) { s.Vm += E / rhoL; return s; }
+      E -= room;
+      s.Vm = V;
+    }
+    s.theta += E / C;                                /* superheated melt */
+  } else if (E < 0.) {
+    if (s.theta > theta_m) {                         /* superheat goes first */
+      const double above = C * (s.theta - theta_m);
+      if (-E <= above) { s.theta += E / C; return s; }
+      E += above;
+      s.theta = theta_m;
+    }
+    if (s.Vm > 0.) {                                 /* solidification at theta_m */
+      const double latent = rhoL * s.Vm;
+      if (-E <= latent) { s.Vm += E / rhoL; return s; }
+      E += latent;
+      s.Vm = 0.;
+    }
+    s.theta += E / C;                                /* solid cooling */
+  }
+  return s;
+}
+
+/* Bond overlap update of Eq. 5 for one contact, given the change of the two
+ * melt thicknesses this step: delta_b -= dD_i + dD_j.  Freezing (dD < 0)
+ * grows the bond, but never beyond the solid overlap (freezing adds no
+ * stress), so without solid contact (delta_s <= 0) no bond forms; melting
+ * shrinks it down to 0.  A contact whose melt did not change keeps its bond
+ * whatever delta_s does (a bond in tension has delta_s < delta_b). */
+inline double bond_overlap_update(double delta_b, double dD_i, double dD_j, double delta_s)
+{
+  const double change = -(dD_i + dD_j);
+  if (change == 0.) return delta_b;
+  double b = delta_b + change;
+  if (change > 0.) {
+    const double cap = delta_s > delta_b ? delta_s : delta_b;
+    if (b > cap) b = cap;
+  }
+  return b < 0. ? 0. : b;
+}
+
+/* Boundary heat loss of one wall face (section 4): q_b = k_s (theta - theta_0)/h
+ * per area, never below theta_0 (no heating by the wall). */
+inline double wall_heat_flux(double k_s, double theta, double theta0, double h)
+{
+  return theta > theta0 ? k_s * (theta - theta0) / h : 0.;
+}
+
+}  // namespace heat
+}  // namespace meltable
+
+#endif
