@@ -73,6 +73,7 @@ def test_harmonic_mean_of_two_conductivities(tmp_path):
     write_data(str(wd / "grains.data"), grains, ((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5)), ntypes=2)
     (wd / "init.in").write_text("set atom 1 property/atom Temp 1.0\nset atom 2 property/atom Temp 0.0\n")
     (wd / "props.in").write_text("")
+    (wd / "stage2.in").write_text("")
     deck = (DECK.read_text()
             .replace("peratomtype 1.0e4", "peratomtype 1.0e4 1.0e4")
             .replace("poissonsRatio peratomtype 0.3", "poissonsRatio peratomtype 0.3 0.3")
@@ -83,6 +84,7 @@ def test_harmonic_mean_of_two_conductivities(tmp_path):
             .replace("meltingTemperature peratomtype ${theta_m}", "meltingTemperature peratomtype ${theta_m} ${theta_m}"))
     (wd / "in.deck").write_text(deck)
     run_deck(wd / "in.deck", 1, wd, dict(data="grains.data", init="init.in", props="props.in", state="state",
+                                         stage2="stage2.in",
                                          cp=CP, theta_m=10.0, theta0=0.0, dt=dt, nsteps=nsteps, every=nsteps))
     step, a = read_dumps(wd / "state")[-1]
     assert a[0, 10] - a[1, 10] == pytest.approx(math.exp(-step * dt / tau), rel=1e-7)

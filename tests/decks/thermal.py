@@ -22,11 +22,14 @@ def read_dumps(path):
     return out
 
 
-def run_thermal(wd, grains, nranks, init_lines, box, props="", velocities=None, **variables):
+def run_thermal(wd, grains, nranks, init_lines, box, props="", velocities=None, stage2="",
+                **variables):
     wd = Path(wd)
+    (wd / "stage2.in").write_text(stage2 + "\n")
     write_data(str(wd / "grains.data"), grains, box, ntypes=1, velocities=velocities)
     (wd / "init.in").write_text("\n".join(init_lines) + "\n")
     (wd / "props.in").write_text(props + "\n")
-    v = dict(data="grains.data", init="init.in", props="props.in", state="state", **variables)
+    v = dict(data="grains.data", init="init.in", props="props.in", state="state", stage2="stage2.in",
+             **variables)
     blocks, text, proc = run_deck(DECK, nranks, wd, v)
     return blocks, read_dumps(wd / "state")
