@@ -37,16 +37,18 @@ inline double sphere_volume(double R) { return 4. / 3. * kPi * R * R * R; }
 inline double melt_volume(double R, double D)
 {
   const double Rs = R - D;
-  return 4. / 3. * kPi * (R * R * R - Rs * Rs * Rs);
+  return 4. / 3. * kPi * D * (R * R + R * Rs + Rs * Rs);
 }
 
 /* Inverse: D = R - (R^3 - 3 V_m / (4 pi))^(1/3), clipped to [0, R]. */
 inline double melt_thickness(double R, double Vm)
 {
   if (Vm <= 0.) return 0.;   /* exactly 0: a solid grain is not melt-involved */
-  const double core3 = R * R * R - 3. * Vm / (4. * kPi);
+  if (Vm >= sphere_volume(R)) return R;
+  const double x = 3. * Vm / (4. * kPi), core3 = R * R * R - x;
   if (core3 <= 0.) return R;
-  const double D = R - std::cbrt(core3);
+  const double Rs = std::cbrt(core3);
+  const double D = x / (R * R + R * Rs + Rs * Rs);
   return D < 0. ? 0. : (D > R ? R : D);
 }
 
@@ -75,12 +77,12 @@ inline PhaseState add_heat(PhaseState s, double E, double C, double rhoL, double
     if (s.Vm < V) {
       if (s.theta < theta_m) {                       /* solid warming */
         const double to_melt = C * (theta_m - s.theta);
-        if (E <= to_melt) { s.theta += E / C; return s; }
+        if (E <= to_melt) { s.theta = std::min(s.theta + E / C, theta_m); return s; }
         E -= to_melt;
         s.theta = theta_m;
       }
       const double room = rhoL * (V - s.Vm);         /* melting at theta_m */
-      if (E <= room) { s.Vm += E / rhoL; return s; }
+      if (E <= room) { s.Vm = std::min(s.Vm + E / rhoL, V); return s; }
       E -= room;
       s.Vm = V;
     }
@@ -88,13 +90,13 @@ inline PhaseState add_heat(PhaseState s, double E, double C, double rhoL, double
   } else if (E < 0.) {
     if (s.theta > theta_m) {                         /* superheat goes first */
       const double above = C * (s.theta - theta_m);
-      if (-E <= above) { s.theta += E / C; return s; }
+      if (-E <= above) { s.theta = std::max(s.theta + E / C, theta_m); return s; }
       E += above;
       s.theta = theta_m;
     }
     if (s.Vm > 0.) {                                 /* solidification at theta_m */
       const double latent = rhoL * s.Vm;
-      if (-E <= latent) { s.Vm += E / rhoL; return s; }
+      if (-E <= latent) { s.Vm = std::max(s.Vm + E / rhoL, 0.); return s; }
       E += latent;
       s.Vm = 0.;
     }

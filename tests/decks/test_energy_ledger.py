@@ -1,0 +1,125 @@
+"""Total energy ledger of a sheared, thermally insulated shear cell that
+melts and re-freezes (model sections 4-6; fix melt/layer on every grain, no
+boundary sink):
+
+    W_driver = dKE + dU_elastic + d(sensible + latent)
+
+Stage 1 shears under the normal load until grains melt at their contacts;
+stage 2 holds the top wall still (no work) while conduction freezes the melt
+and bonds form.  KE (gouge, translation + rotation) and the driver work come
+from every-step thermo, U_elastic from the dumped contacts (Eq. 3 integrated
+plus the tangential springs, with each grain's melt thickness), sensible and
+latent heat from the fix's outputs.
+
+Two checks:
+- exact: the heat content grows by exactly the heat the contacts generated
+  (conduction moves heat, the phase split conserves it): 1e-10.
+- the whole ledger closes to first order in dt.  Its known O(dt) errors are
+  the dissipation closure's (test_dissipation_closure.py) and, larger here,
+  the melt's: the melt thickness changes once per step, after the forces, so
+  the solid overlaps jump.  Measured: 7.4 % at dt = 5e-4, 3.7 % at 2.5e-4
+  (first order), extrapolated to dt = 0: 0.02 %.  Required: 10 % at
+  dt = 5e-4, a ratio of the two mismatches in [1.6, 2.5], and the Richardson
+  extrapolation within 0.5 %.
+- it melts and re-freezes: the melt fraction peaks during stage 1-2 and is
+  lower at the end, and bonds form.
+"""
+import numpy as np
+import pytest
+
+from lmprun import REPO, run_deck, workdir
+from meltable_post.packing import shear_cell
+from test_dissipation_closure import E_STAR, G_EFF, read_local
+
+DECKS = REPO / "examples" / "stock_shear"
+DECK = REPO / "tests" / "decks" / "in.ledger"
+TIME1, TIME2 = 1.5, 4.5
+PARAMS = dict(cp=0.03, k=0.3, theta_m=1.0, latent=0.3, eta=0.05)
+
+
+def read_atom_dumps(path):
+    out, lines, k = {}, open(path).read().splitlines(), 0
+    while k < len(lines):
+        step, n = int(lines[k + 1]), int(lines[k + 3])
+        rows = np.array([[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]])
+        out[step] = {int(r[0]): (r[1], r[2]) for r in rows}
+        k += 9 + n
+    return out
+
+
+def elastic_energy(c, atoms):
+    if len(c) == 0:
+        return 0.0
+    rs_i = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c[:, 0]])
+    rs_j = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c[:, 1]])
+    rs = np.where(rs_i + rs_j > 0, rs_i * rs_j / np.maximum(rs_i + rs_j, 1e-300), 0.0)
+    ds, db = c[:, 7], c[:, 5]
+    u = np.zeros(len(c))
+    for m in range(len(c)):
+        s, b, r = ds[m], db[m], rs[m]
+        if b > 0 and s <= b:
+            u[m] = 0.75 * E_STAR * np.sqrt(r * b) * (s - b) ** 2
+        elif s > 0:
+            bb = max(b, 0.0)
+            u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - bb**2.5) - bb**1.5 * (s - bb))
+    a_s = np.sqrt(rs * np.clip(ds, 0, None))
+    u_t = 0.5 * 8 * G_EFF * a_s * (c[:, 2:5] ** 2).sum(axis=1)
+    return float(u.sum() + u_t.sum())
+
+
+def ledger(dt, nranks=1):
+    wd = workdir(f"ledger.{dt:g}.{nranks}")
+    geo = shear_cell(str(wd / "shear.data"), seed=3)
+    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
+    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data", prepared="prepared.data"),
+             log="log.prepare")
+    n1, n2 = int(round(TIME1 / dt)), int(round(TIME2 / dt))
+    blocks, _, _ = run_deck(DECK, nranks, wd, dict(common, data="prepared.data", nshear=n1, nrest=n2,
+                                                   contacts="contacts", dt=dt, **PARAMS),
+                            log="log.ledger")
+    s1, s2 = blocks[-2], blocks[-1]
+    p = s1["p_in"]
+    work = dt * (0.5 * p[1] + p[2:-1].sum() + 0.5 * p[-1])      # step 0 is the setup pass
+    ke0 = s1["ke_gouge"][1] + s1["erot"][1]
+    ke1 = s2["ke_gouge"][-1] + s2["erot"][-1]
+    heat0 = s1["heat[5]"][1] + s1["heat[4]"][1] - s1["heat[6]"][1]   # content before any generation
+    heat1 = s2["heat[5]"][-1] + s2["heat[4]"][-1]
+    local = dict(read_local(wd / "contacts"))
+    atoms = read_atom_dumps(wd / "contacts.atoms")
+    first, last = min(local), max(local)
+    assert last == n1 + n2
+    u0, u1 = elastic_energy(local[first], atoms[first]), elastic_energy(local[last], atoms[last])
+    melt = np.concatenate([s1["heat[3]"], s2["heat[3]"]])
+    return {"work": work, "dke": ke1 - ke0, "du": u1 - u0, "dheat": heat1 - heat0,
+            "generated": s2["heat[6]"][-1], "heat_content": heat1, "melt": melt,
+            "bonds_formed": s2["heat[10]"][-1], "bonds": s2["heat[9]"][-1]}
+
+
+@pytest.fixture(scope="module")
+def results():
+    return {dt: ledger(dt) for dt in (5e-4, 2.5e-4)}
+
+
+def mismatch(r):
+    return (r["work"] - r["dke"] - r["du"] - r["dheat"]) / r["work"]
+
+
+def test_melts_and_refreezes(results):
+    r = results[5e-4]
+    peak = r["melt"].max()
+    assert peak > 1e-3                                   # grains melted
+    assert r["melt"][-1] < 0.8 * peak                    # and the melt froze back
+    assert r["bonds_formed"] > 10 and r["bonds"] > 0     # welding by solidification
+
+
+def test_heat_content_equals_heat_generated(results):
+    for r in results.values():
+        assert r["dheat"] == pytest.approx(r["generated"], rel=1e-10)
+
+
+def test_ledger_closes(results):
+    err = {dt: mismatch(r) for dt, r in results.items()}
+    assert abs(err[5e-4]) < 0.10, err
+    assert 1.6 <= err[5e-4] / err[2.5e-4] <= 2.5, err
+    extrapolated = 2 * err[2.5e-4] - err[5e-4]
+    assert abs(extrapolated) < 0.005, err
