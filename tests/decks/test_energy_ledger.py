@@ -17,7 +17,7 @@ Two checks:
 - the whole ledger closes to first order in dt.  Its known O(dt) errors are
   the dissipation closure's (test_dissipation_closure.py) and, larger here,
   the melt's: the melt thickness changes once per step, after the forces, so
-  the solid overlaps jump.  Measured: 7.4 % at dt = 5e-4, 3.7 % at 2.5e-4
+  the solid overlaps jump.  Measured: 7.0 % at dt = 5e-4, 3.5 % at 2.5e-4
   (first order), extrapolated to dt = 0: 0.02 %.  Required: 10 % at
   dt = 5e-4, a ratio of the two mismatches in [1.6, 2.5], and the Richardson
   extrapolation within 0.5 %.
@@ -67,7 +67,7 @@ def elastic_energy(c, atoms):
     return float(u.sum() + u_t.sum())
 
 
-def ledger(dt, nranks=1):
+def ledger(dt, nranks=1, keep=None):
     wd = workdir(f"ledger.{dt:g}.{nranks}")
     geo = shear_cell(str(wd / "shear.data"), seed=3)
     common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
@@ -78,6 +78,8 @@ def ledger(dt, nranks=1):
                                                    contacts="contacts", dt=dt, **PARAMS),
                             log="log.ledger")
     s1, s2 = blocks[-2], blocks[-1]
+    if keep is not None:
+        keep["stage1"] = s1
     p = s1["p_in"]
     work = dt * (0.5 * p[1] + p[2:-1].sum() + 0.5 * p[-1])      # step 0 is the setup pass
     ke0 = s1["ke_gouge"][1] + s1["erot"][1]
@@ -123,3 +125,16 @@ def test_ledger_closes(results):
     assert 1.6 <= err[5e-4] / err[2.5e-4] <= 2.5, err
     extrapolated = 2 * err[2.5e-4] - err[5e-4]
     assert abs(extrapolated) < 0.005, err
+
+
+def test_same_on_two_ranks(results):
+    """Stage 1 (melt onset included) on 2 ranks: the same heat, melt and
+    kinetic energy series to 1e-9 before chaos can amplify round-off."""
+    one, two = {}, {}
+    r1, r2 = ledger(5e-4, 1, keep=one), ledger(5e-4, 2, keep=two)
+    a, b = one["stage1"], two["stage1"]
+    assert (a["heat[3]"] > 0).any()                      # melting happens in stage 1
+    for col in ("heat[3]", "heat[4]", "heat[6]", "ke_gouge", "p_in"):
+        scale = np.abs(a[col]).max()
+        assert np.abs(a[col] - b[col]).max() <= 1e-9 * scale, col
+    assert mismatch(r2) == pytest.approx(mismatch(r1), abs=1e-3)

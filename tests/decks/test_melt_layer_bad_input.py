@@ -1,0 +1,81 @@
+"""Bad input to fix melt/layer stops with an ERROR naming the command, the
+keyword or property, and what is allowed."""
+import pytest
+
+from lmprun import run_deck, workdir
+
+BASE = """
+units lj
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+region box block -2 2 -2 2 -2 2 units box
+create_box 1 box
+create_atoms 1 single -0.45 0 0 units box
+create_atoms 1 single 0.45 0 0 units box
+set group all density 1.0 diameter 1.0
+fix m1 all property/global youngsModulus peratomtype 1.0e4
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+fix m5 all property/global meltViscosity peratomtype 1.0
+{k}
+{cp}
+{tm}
+{latent}
+pair_style gran model {model} tangential history
+pair_coeff * *
+fix heat all melt/layer {fixargs}
+timestep 1e-4
+fix integrate all nve/sphere
+run 10
+"""
+
+GOOD = dict(k="fix t1 all property/global thermalConductivity peratomtype 1.0",
+            cp="fix t2 all property/global thermalCapacity peratomtype 1.0",
+            tm="fix t3 all property/global meltingTemperature peratomtype 2.0",
+            latent="", model="meltable", fixargs="theta0 1.0")
+
+CASES = {
+    "melting_below_theta0": (dict(tm="fix t3 all property/global meltingTemperature peratomtype 0.5"),
+                             ["fix melt/layer", "meltingTemperature", "allowed: > theta0 = 1"]),
+    "melting_at_theta0": (dict(tm="fix t3 all property/global meltingTemperature peratomtype 1.0"),
+                          ["meltingTemperature", "> theta0"]),
+    "negative_capacity": (dict(cp="fix t2 all property/global thermalCapacity peratomtype -1.0"),
+                          ["fix melt/layer", "thermalCapacity", "allowed: > 0"]),
+    "negative_conductivity": (dict(k="fix t1 all property/global thermalConductivity peratomtype -0.1"),
+                              ["thermalConductivity", "allowed: >= 0"]),
+    "negative_latent": (dict(latent="fix t4 all property/global latentHeat peratomtype -3.0"),
+                        ["latentHeat", "allowed: > 0"]),
+    "missing_capacity": (dict(cp=""), ["thermalCapacity"]),
+    "missing_melting_temperature": (dict(tm=""), ["meltingTemperature"]),
+    "missing_theta0": (dict(fixargs=""), ["fix melt/layer", "theta0", "required"]),
+    "bad_theta0": (dict(fixargs="theta0 warm"), ["theta0 'warm'"]),
+    "unknown_keyword": (dict(fixargs="theta0 1.0 colour red"), ["fix melt/layer", "unknown keyword 'colour'",
+                                                                 "allowed: theta0"]),
+    "stock_pair_style": (dict(model="hertz"), ["fix melt/layer", "needs pair_style gran model meltable"]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_error(name):
+    changes, expected = CASES[name]
+    wd = workdir(f"melt_layer_bad_input/{name}")
+    deck = wd / "in.deck"
+    deck.write_text(BASE.format(**dict(GOOD, **changes)))
+    _, text, proc = run_deck(deck, 1, wd, timeout=120, check=False)
+    assert proc.returncode != 0, f"{name}: deck ran to the end"
+    errors = [l for l in text.splitlines() if "ERROR" in l]
+    assert errors, f"{name}: no ERROR line (crash?):\n{text[-2000:]}\n{proc.stderr[-2000:]}"
+    for word in expected:
+        assert word in errors[0], f"{name}: '{word}' not in {errors[0]!r}"
+
+
+def test_good_deck_runs():
+    wd = workdir("melt_layer_bad_input/good")
+    deck = wd / "in.deck"
+    deck.write_text(BASE.format(**GOOD))
+    blocks, _, proc = run_deck(deck, 1, wd, timeout=120)
+    assert proc.returncode == 0 and blocks[-1]["Step"][-1] == 10

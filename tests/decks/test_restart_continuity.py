@@ -1,0 +1,55 @@
+"""Restart continuity (nothing is lost): a sheared shear cell with melt,
+heat and bonds runs n1 steps, writes a restart, runs n2 more (run A); run B
+reads that restart and runs the same n2 steps.  Positions, velocities, spins,
+temperature, melt thickness and molten volume must agree bit for bit, and so
+must the fix's cumulative outputs (heat generated, bonds formed) -- the
+restart carries the contact history (tangential springs, bond overlaps),
+the per-atom heat state and the fix's counters.  On 1 rank bit for bit.  On
+2 ranks read_restart orders the atoms differently, so forces are summed in
+another order and round-off (1e-16) grows to about 1e-13 over the n2 steps;
+the test allows 1e-9 of each column's scale, far below what any lost piece
+of state (a spring, a bond, a temperature) would cause."""
+import numpy as np
+import pytest
+
+from lmprun import REPO, run_deck, workdir
+from meltable_post.packing import shear_cell
+
+DECKS = REPO / "examples" / "stock_shear"
+HERE = REPO / "tests" / "decks"
+N1, N2 = 3000, 1000
+
+
+@pytest.fixture(scope="module")
+def prepared():
+    wd = workdir("restart.prepare")
+    geo = shear_cell(str(wd / "shear.data"), seed=3)
+    run_deck(DECKS / "in.prepare", 1, wd, {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"],
+                                           "data": "shear.data", "prepared": "prepared.data"})
+    return wd / "prepared.data"
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+def test_restart_continues_exactly(prepared, nranks):
+    wd = workdir(f"restart.{nranks}")
+    ba, _, _ = run_deck(HERE / "in.restart_write", nranks, wd,
+                        {"deckdir": HERE, "data": prepared, "n1": N1, "n2": N2, "restart": "r.restart",
+                         "state": "stateA"}, log="log.A")
+    bb, _, _ = run_deck(HERE / "in.restart_read", nranks, wd,
+                        {"deckdir": HERE, "n2": N2, "restart": "r.restart", "state": "stateB"}, log="log.B")
+    a = np.loadtxt(wd / "stateA", skiprows=9)
+    b = np.loadtxt(wd / "stateB", skiprows=9)
+    at_restart = ba[-2]
+    assert at_restart["heat[9]"][-1] > 0 and at_restart["heat[3]"][-1] > 0   # bonds and melt exist
+    if nranks == 1:
+        np.testing.assert_array_equal(a, b)
+        for col in ("heat[1]", "heat[3]", "heat[6]", "heat[9]", "heat[10]"):
+            np.testing.assert_array_equal(ba[-1][col], bb[-1][col])
+    else:
+        np.testing.assert_array_equal(a[:, 0], b[:, 0])
+        scale = np.abs(a).max(axis=0) + 1e-300
+        assert (np.abs(a - b).max(axis=0) <= 1e-9 * scale).all(), np.abs(a - b).max(axis=0) / scale
+        for col in ("heat[1]", "heat[3]", "heat[6]"):
+            np.testing.assert_allclose(ba[-1][col], bb[-1][col], rtol=1e-9)
+        for col in ("heat[9]", "heat[10]"):     # counts: at most a bond that formed a step apart
+            assert np.abs(ba[-1][col] - bb[-1][col]).max() <= 1
