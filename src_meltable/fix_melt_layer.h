@@ -40,6 +40,10 @@ class FixMeltLayer : public Fix {
   int pack_comm(int, int *, double *, int, int *) override;
   void unpack_comm(int, int, double *) override;
 
+  /* for the boundary-loss hook of other fixes */
+  double theta0() const { return theta0_; }
+  double conductivity(int type) const { return conductivity_[type]; }
+
   /* global vector, 1-based in f_ID[n] */
   enum Output {
     OUT_MEAN_TEMP = 0, OUT_MAX_TEMP, OUT_MELT_FRACTION, OUT_LATENT, OUT_SENSIBLE,

@@ -1,0 +1,323 @@
+/* meltable: fix wall/shear/spring (see fix_wall_shear_spring.h,
+ * docs/fix_wall_shear_spring.md). */
+#include "fix_wall_shear_spring.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_melt_layer.h"
+#include "fix_property_atom.h"
+#include "force.h"
+#include "group.h"
+#include "meltable_heat_kernel.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "pair_gran.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char *const kStyle = "fix wall/shear/spring";
+
+static void fail(Error *error, const std::string &what)
+{
+  const std::string msg = std::string(kStyle) + ": " + what;
+  error->all(FLERR, msg.c_str());
+}
+
+FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
+  : Fix(lmp, narg, arg), sigma_(-1.), kd_(0.), vd_(0.), etad_(0.), mass_(0.), mass_given_(false),
+    bottom_bit_(0), gouge_bit_(0), heat_loss_(false), ks_(0.), ks_given_(false),
+    xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
+    area_(0.), drive_force_(0.), u_prev_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
+{
+  v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
+  bool have_kd = false, have_vd = false, have_sigma = false;
+  auto number = [&](int iarg) {
+    if (iarg + 1 >= narg) fail(error, std::string("keyword '") + arg[iarg] + "' needs a value");
+    char *end = NULL;
+    const double v = strtod(arg[iarg + 1], &end);
+    if (end == arg[iarg + 1] || *end != '\0' || !std::isfinite(v))
+      fail(error, std::string(arg[iarg]) + " '" + arg[iarg + 1] + "' is not a number");
+    return v;
+  };
+  auto group_bit = [&](int iarg) {
+    if (iarg + 1 >= narg) fail(error, std::string("keyword '") + arg[iarg] + "' needs a group ID");
+    const int g = group->find(arg[iarg + 1]);
+    if (g < 0) fail(error, std::string(arg[iarg]) + " group '" + arg[iarg + 1] + "' does not exist");
+    return group->bitmask[g];
+  };
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (key == "sigma") { sigma_ = number(iarg); have_sigma = true; }
+    else if (key == "kd") { kd_ = number(iarg); have_kd = true; }
+    else if (key == "vd") { vd_ = number(iarg); have_vd = true; }
+    else if (key == "etad") etad_ = number(iarg);
+    else if (key == "mass") { mass_ = number(iarg); mass_given_ = true; }
+    else if (key == "ks") { ks_ = number(iarg); ks_given_ = true; }
+    else if (key == "bottom") bottom_bit_ = group_bit(iarg);
+    else if (key == "gouge") gouge_bit_ = group_bit(iarg);
+    else if (key == "heat_loss") {
+      if (iarg + 1 >= narg) fail(error, "keyword 'heat_loss' needs a value");
+      const std::string v = arg[iarg + 1];
+      if (v == "yes") heat_loss_ = true;
+      else if (v == "no") heat_loss_ = false;
+      else fail(error, "heat_loss '" + v + "' (allowed: yes, no)");
+    } else
+      fail(error, "unknown keyword '" + key + "' (allowed: sigma, kd, vd, etad, mass, bottom, gouge, "
+                  "heat_loss, ks)");
+  }
+  if (!have_sigma || !have_kd || !have_vd || !bottom_bit_ || !gouge_bit_)
+    fail(error, "needs sigma, kd, vd, bottom and gouge "
+                "(fix ID top wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP)");
+  if (!(kd_ > 0.)) fail(error, "kd " + std::to_string(kd_) + " (allowed: > 0)");
+  if (sigma_ < 0.) fail(error, "sigma " + std::to_string(sigma_) + " (allowed: >= 0)");
+  if (etad_ < 0.) fail(error, "etad " + std::to_string(etad_) + " (allowed: >= 0)");
+  if (mass_given_ && !(mass_ > 0.)) fail(error, "mass " + std::to_string(mass_) + " (allowed: > 0)");
+  if (ks_given_ && ks_ < 0.) fail(error, "ks " + std::to_string(ks_) + " (allowed: >= 0)");
+  if (domain->yperiodic || !domain->xperiodic || !domain->zperiodic)
+    fail(error, "the shear cell must be periodic in x (shear) and z and bounded in y, the normal "
+                "(allowed: boundary p f p, or p m p / p s p)");
+
+  vector_flag = 1;
+  size_vector = OUT_COUNT;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  time_integrate = 1;
+}
+
+int FixWallShearSpring::setmask()
+{
+  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE;
+}
+
+double FixWallShearSpring::group_count(int bit) const
+{
+  double n = 0., all = 0.;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & bit) n += 1.;
+  MPI_Allreduce(&n, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+double FixWallShearSpring::mean_y(int bit) const
+{
+  double s[2] = {0., 0.}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & bit) { s[0] += atom->x[i][1]; s[1] += 1.; }
+  MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[1] > 0. ? all[0] / all[1] : 0.;
+}
+
+void FixWallShearSpring::init()
+{
+  if (group_count(groupbit) == 0.) fail(error, std::string("wall group '") + group->names[igroup] + "' is empty");
+  if (group_count(bottom_bit_) == 0.) fail(error, "bottom group is empty");
+  if (group_count(gouge_bit_) == 0.) fail(error, "gouge group is empty");
+  int bad = 0, bad_all = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int m = atom->mask[i];
+    if ((m & groupbit) && ((m & gouge_bit_) || (m & bottom_bit_))) bad = 1;
+  }
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
+  if (bad_all) fail(error, "the wall group overlaps the gouge or bottom group (allowed: disjoint groups)");
+  if (!mass_given_) {
+    double m = 0.;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) m += atom->rmass[i];
+    MPI_Allreduce(&m, &mass_, 1, MPI_DOUBLE, MPI_SUM, world);
+  }
+  melt_ = NULL;
+  if (heat_loss_) {
+    melt_ = static_cast<FixMeltLayer *>(modify->find_fix_style("melt/layer", 0));
+    if (!melt_) fail(error, "heat_loss yes needs fix melt/layer");
+  }
+}
+
+/* sum of the forces on the wall's grains (pair forces and any other) */
+void FixWallShearSpring::grain_force(double *fg)
+{
+  double s[2] = {0., 0.};
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) { s[0] += atom->f[i][0]; s[1] += atom->f[i][1]; }
+  MPI_Allreduce(s, fg, 2, MPI_DOUBLE, MPI_SUM, world);
+}
+
+void FixWallShearSpring::setup(int)
+{
+  area_ = domain->xprd * domain->zprd;
+  y_bottom_ = mean_y(bottom_bit_);
+  /* the wall's velocity: that of its grains (mean; they all share it) */
+  double s[3] = {0., 0., 0.}, all[3];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) { s[0] += atom->v[i][0]; s[1] += atom->v[i][1]; s[2] += 1.; }
+  MPI_Allreduce(s, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  v_[0] = all[0] / all[2];
+  v_[1] = all[1] / all[2];
+  grain_force(fg_);
+  const double fs = area_ * kd_ * (xd_ - xw_);
+  const double fd = -etad_ * area_ * (v_[0] - vd_);
+  drive_force_ = fs + fd;
+  f_prev_[0] = fg_[0] + fs + fd;
+  f_prev_[1] = fg_[1] - sigma_ * area_;
+  u_prev_ = v_[0] - vd_;
+  gap_ = mean_y(groupbit) - y_bottom_;
+  have_state_ = true;
+}
+
+void FixWallShearSpring::initial_integrate(int)
+{
+  const double dt = update->dt, dtf = 0.5 * dt;
+  v_[0] += dtf * f_prev_[0] / mass_;
+  v_[1] += dtf * f_prev_[1] / mass_;
+  const double dx = dt * v_[0], dy = dt * v_[1];
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      x[i][0] += dx;
+      x[i][1] += dy;
+      v[i][0] = v_[0];
+      v[i][1] = v_[1];
+      v[i][2] = 0.;
+      omega[i][0] = omega[i][1] = omega[i][2] = 0.;
+    }
+  xw_ += dx;
+  yw_ += dy;
+  gap_ += dy;
+  xd_ += vd_ * dt;
+}
+
+void FixWallShearSpring::post_force(int)
+{
+  if (heat_loss_) wall_heat_loss();
+}
+
+void FixWallShearSpring::final_integrate()
+{
+  const double dt = update->dt, dtf = 0.5 * dt;
+  grain_force(fg_);
+  const double fs = area_ * kd_ * (xd_ - xw_);
+  const double fn = -sigma_ * area_;
+  /* x: dashpot eta_D A (v - v_D) taken implicitly in the second half kick */
+  const double c = dtf * etad_ * area_ / mass_;
+  v_[0] = (v_[0] + dtf / mass_ * (fg_[0] + fs + etad_ * area_ * vd_)) / (1. + c);
+  v_[1] += dtf / mass_ * (fg_[1] + fn);
+  const double fd = -etad_ * area_ * (v_[0] - vd_);
+  drive_force_ = fs + fd;
+  f_prev_[0] = fg_[0] + fs + fd;
+  f_prev_[1] = fg_[1] + fn;
+  driver_work_ += drive_force_ * vd_ * dt;
+  /* dashpot dissipation, trapezoid over the step (second order) */
+  const double u = v_[0] - vd_;
+  dashpot_heat_ += etad_ * area_ * 0.5 * (u_prev_ * u_prev_ + u * u) * dt;
+  u_prev_ = u;
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      v[i][0] = v_[0];
+      v[i][1] = v_[1];
+      v[i][2] = 0.;
+    }
+}
+
+/* Wall heat loss (model section 4): each wall face removes
+ * q_b A = k_s (theta_face - theta_0)/h A, taken equally from the gouge grains
+ * touching that wall, each contributing k_s,i (theta_i - theta_0)/h A/n_face
+ * (so theta_face is their mean), never below theta_0; h = the gap. */
+void FixWallShearSpring::wall_heat_loss()
+{
+  PairGran *pg = static_cast<PairGran *>(force->pair_match("gran", 1));
+  FixPropertyAtom *ftemp = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kStyle));
+  FixPropertyAtom *fsink = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property("heatSink", "property/atom", "scalar", 0, 0, kStyle));
+  if (!pg || !pg->list) return;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  std::vector<int> face(nlocal, 0);   /* 1: touches the top wall, 2: the bottom wall */
+  NeighList *list = pg->list;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rs = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
+      for (int side = 0; side < 2; side++) {
+        const int g = side ? j : i, w = side ? i : j;
+        if (g >= nlocal || !(mask[g] & gouge_bit_)) continue;
+        if (mask[w] & groupbit) face[g] |= 1;
+        else if (mask[w] & bottom_bit_) face[g] |= 2;
+      }
+    }
+  }
+  double n[2] = {0., 0.}, nall[2];
+  for (int i = 0; i < nlocal; i++) {
+    if (face[i] & 1) n[0] += 1.;
+    if (face[i] & 2) n[1] += 1.;
+  }
+  MPI_Allreduce(n, nall, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double theta0 = melt_->theta0();
+  const double *T = ftemp->vector_atom;
+  double *sink = fsink->vector_atom;
+  double lost = 0., lost_all = 0.;
+  for (int i = 0; i < nlocal; i++) {
+    if (!face[i]) continue;
+    const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
+    const double q = meltable::heat::wall_heat_flux(k, T[i], theta0, gap_);
+    double p = 0.;
+    if (face[i] & 1) p += q * area_ / nall[0];
+    if (face[i] & 2) p += q * area_ / nall[1];
+    sink[i] += p;
+    lost += p;
+  }
+  MPI_Allreduce(&lost, &lost_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
+}
+
+double FixWallShearSpring::compute_vector(int k)
+{
+  switch (k) {
+    case OUT_DRIVER_X: return xd_;
+    case OUT_WALL_X: return xw_;
+    case OUT_WALL_VX: return v_[0];
+    case OUT_DRIVE_FORCE: return drive_force_;
+    case OUT_TAU: return -fg_[0] / area_;
+    case OUT_TAU_OVER_SIGMA: return sigma_ > 0. ? -fg_[0] / area_ / sigma_ : 0.;
+    case OUT_SIGMA_YY: return fg_[1] / area_;
+    case OUT_GAP: return gap_;
+    case OUT_DRIVER_WORK: return driver_work_;
+    case OUT_WALL_VY: return v_[1];
+    case OUT_WALL_Y: return yw_;
+    case OUT_LOAD_WORK: return -sigma_ * area_ * yw_;
+    case OUT_HEAT_LOST: return heat_lost_;
+    case OUT_DASHPOT_HEAT: return dashpot_heat_;
+    default: return 0.;
+  }
+}
+
+void FixWallShearSpring::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double s[8] = {xw_, yw_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, heat_lost_};
+  int size = sizeof(s);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(s, sizeof(double), 8, fp);
+}
+
+void FixWallShearSpring::restart(char *buf)
+{
+  const double *s = reinterpret_cast<const double *>(buf);
+  xw_ = s[0]; yw_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
+  driver_work_ = s[5]; dashpot_heat_ = s[6]; heat_lost_ = s[7];
+}

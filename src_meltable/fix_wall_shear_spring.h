@@ -1,0 +1,73 @@
+/* meltable: fix wall/shear/spring -- the spring-driven top wall of the fault
+ * shear cell (model section 7) and the wall heat loss (section 4).
+ * docs/fix_wall_shear_spring.md.
+ *
+ *   fix ID topwall wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP
+ *       [etad eta] [mass M] [heat_loss yes|no] [ks k]
+ *
+ * The group (glued grains) moves as one rigid body, free in x (shear) and y
+ * (normal), never rotating; z is held.  Forces on it: the grains' contact
+ * forces, the normal load -sigma A along -y, and the drive
+ *   A [ K_D (x_D - x_w) - eta_D (v_x - v_D) ],  x_D = v_D t,
+ * integrated by velocity Verlet (dashpot implicit in the second half kick).
+ * A = box area normal to y. */
+#ifdef FIX_CLASS
+FixStyle(wall/shear/spring,FixWallShearSpring)
+#else
+
+#ifndef LMP_FIX_WALL_SHEAR_SPRING_H
+#define LMP_FIX_WALL_SHEAR_SPRING_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixWallShearSpring : public Fix {
+ public:
+  FixWallShearSpring(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void post_force(int) override;
+  void final_integrate() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  enum Output {
+    OUT_DRIVER_X = 0, OUT_WALL_X, OUT_WALL_VX, OUT_DRIVE_FORCE, OUT_TAU, OUT_TAU_OVER_SIGMA,
+    OUT_SIGMA_YY, OUT_GAP, OUT_DRIVER_WORK, OUT_WALL_VY, OUT_WALL_Y, OUT_LOAD_WORK,
+    OUT_HEAT_LOST, OUT_DASHPOT_HEAT, OUT_COUNT
+  };
+
+ private:
+  void grain_force(double *fg);
+  double mean_y(int groupbit_of) const;
+  double group_count(int groupbit_of) const;
+  void wall_heat_loss();
+
+  /* parameters */
+  double sigma_, kd_, vd_, etad_, mass_;
+  bool mass_given_;
+  int bottom_bit_, gouge_bit_;
+  bool heat_loss_;
+  double ks_;
+  bool ks_given_;
+
+  /* state (restart) */
+  double xw_, yw_, xd_;       /* wall and driver displacements since the fix was defined */
+  double v_[2];               /* wall velocity (x, y) */
+  double f_prev_[2];          /* total force at the end of the last step */
+  double driver_work_, dashpot_heat_, heat_lost_;
+  bool have_state_;
+
+  /* this step */
+  double area_, fg_[2], drive_force_, u_prev_, gap_, y_bottom_;
+  class FixMeltLayer *melt_;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
