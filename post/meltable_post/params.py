@@ -1,0 +1,82 @@
+"""Shear-cell parameters from dimensionless targets (model section 8).
+
+Reduced units: grain diameter d = 1, grain density rho = 1, normal stress
+sigma = 1.  A user asks for a point of the phase diagram,
+
+    G = sigma v_D h / (k_s dtheta_m)      (Gruntfest-like number)
+    M = sigma / (rho c_p dtheta_m)        (meltability)
+    h / Delta,  Delta = tau_p / K_D       (slip for a full stress drop)
+
+and gets the deck variables: c_p = 1/(M dtheta_m), k_s = v_D h/(G dtheta_m),
+K_D = tau_p / Delta with tau_p = mu_eff sigma, and a time step from the Hertz
+contact time of the stiffest grains.
+
+    python -m meltable_post.params --G 1 --M 0.5 --h-over-delta 0.1 --h 8 > params.in
+"""
+from __future__ import annotations
+
+import argparse
+import math
+
+
+def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, vd: float = 0.1,
+                      dtheta_m: float = 1.0, theta0: float = 0.0, E: float = 1.0e4, nu: float = 0.3,
+                      e: float = 0.5, mu: float = 0.5, eta: float = 0.05, mu_eff: float = 0.4,
+                      latent_factor: float = 1.0, etad: float | None = None,
+                      dt_fraction: float = 0.02) -> dict:
+    """Deck variables for one phase-diagram point (see module doc).
+
+    latent_factor: L_m = latent_factor * c_p dtheta_m (model default 1).
+    etad: dashpot (stress per velocity); default a tenth of critical damping
+    of the wall on its spring would need the wall mass, so the default is
+    0.1 * sqrt(K_D) (documented, small).
+    dt_fraction: time step as a fraction of the Hertz collision time of two
+    unit grains at impact speed 1.
+    """
+    if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
+        raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
+    sigma = 1.0
+    cp = 1.0 / (M * dtheta_m)
+    ks = vd * h / (G * dtheta_m)
+    delta = h / h_over_delta
+    kd = mu_eff * sigma / delta
+    # Hertz collision time t_c = 2.87 (m_eff^2 / (R* E*^2 v))^(1/5) for d = 1, rho = 1, v = 1
+    e_star = 4.0 / 3.0 * E / (2 * (1 - nu * nu))
+    m_eff = 0.5 * math.pi / 6
+    t_hertz = 2.87 * (m_eff**2 / (0.25 * e_star**2 * 1.0)) ** 0.2
+    return {
+        "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
+        "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
+        "latent": latent_factor * cp * dtheta_m,
+        "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
+        "dt": dt_fraction * t_hertz,
+        # for information
+        "t_gamma": h / vd, "Delta": delta, "G": G, "M": M, "h_over_delta": h_over_delta,
+    }
+
+
+def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
+    keys = ["E", "nu", "e", "mu", "eta", "cp", "ks", "theta0", "theta_m", "latent", "sigma", "kd",
+            "vd", "etad", "dt"]
+    lines = [f"# shear cell: G = {p['G']:g}, M = {p['M']:g}, h/Delta = {p['h_over_delta']:g}, "
+             f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}"]
+    lines += [f"variable {k:13s} equal {p[k]!r}" for k in keys]
+    lines += [f"variable nsteps        equal {nsteps}", f"variable thermo_every  equal {thermo_every}",
+              f"variable dump_every    equal {dump_every}"]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="shear-cell deck variables from G, M, h/Delta")
+    ap.add_argument("--G", type=float, required=True)
+    ap.add_argument("--M", type=float, required=True)
+    ap.add_argument("--h-over-delta", type=float, required=True)
+    ap.add_argument("--h", type=float, default=8.0)
+    ap.add_argument("--vd", type=float, default=0.1)
+    ap.add_argument("--nsteps", type=int, default=100000)
+    a = ap.parse_args(argv)
+    print(deck_variables(shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd), a.nsteps), end="")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,89 @@
+"""Wall heat loss of fix wall/shear/spring (model section 4): each wall face
+removes q_b A = k_s (theta_face - theta_0)/h A, taken from the gouge grains
+touching that wall, each contributing k_s (theta_i - theta_0)/h A/n_face.
+
+A static oracle: the prepared gouge at rest (velocities and spins removed
+from the data file) at a uniform temperature theta_1, no integration, the
+wall made immovable (huge mass, no driver), so no heat is generated; no conduction
+between grains (thermalConductivity 0; the wall uses its own ks).  Then
+only the n_face grains touching a wall cool, each by explicit Euler
+    theta_i(n) - theta_0 = (theta_1 - theta_0) (1 - lambda_i dt)^n,
+    lambda_i = k_s A / (h C_i) * sum over its faces of 1/n_face,
+with C_i = m_i c_p and h the wall gap; every other grain keeps theta_1.
+The face grains are found here with numpy from the positions (minimum
+image in x and z).  The summed loss must equal sum C_i (theta_1 - theta_i),
+and both the wall fix's cumulative loss and fix melt/layer's removed heat
+must equal it.  Relative tolerance 1e-10.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from shear_cell import DECK, prepare, run_cell, write_params
+from test_dissipation_closure import read_atoms
+
+THETA1, KS, NSTEPS = 0.8, 0.5, 2000
+
+
+@pytest.fixture(scope="module", params=[1, 2])
+def result(request):
+    wd, geo = prepare(f"wall_heat_loss.{request.param}")
+    p = write_params(wd / "params.in", {"ks": 0.0, "theta_m": 1.0, "dt": 5e-4, "kd": 1.0, "vd": 1e-12},
+                     NSTEPS, 100, NSTEPS, G=1.0, M=0.5, h_over_delta=0.1)
+    deck = (DECK.read_text()
+            .replace("fix integrate gouge nve/sphere\n", "")
+            .replace("heat_loss yes", f"heat_loss yes ks {KS} mass 1e30")
+            .replace("run             ${nsteps}", f"run 0\n"
+                                                  f"set group gouge property/atom Temp {THETA1}\n"
+                                                  "run             ${nsteps}"))
+    (wd / "in.static").write_text(deck)
+    text = (wd / "prepared.data").read_text()
+    (wd / "prepared.data").write_text(text[:text.index("Velocities")] if "Velocities" in text else text)
+    blocks, _, _ = run_cell(wd, request.param, deck=wd / "in.static")
+    return wd, geo, p, blocks[-1]
+
+
+def last_snapshot(path):
+    lines = open(path).read().splitlines()
+    starts = [k for k, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
+    k = starts[-1]
+    n = int(lines[k + 3])
+    a = np.array([[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]])
+    return a[np.argsort(a[:, 0])]
+
+
+def test_loss_matches_closed_form(result):
+    wd, geo, p, th = result
+    atoms = read_atoms(wd / "prepared.data")
+    ids = np.array(sorted(atoms))
+    arr = np.array([atoms[i] for i in ids])       # id type diameter density x y z
+    typ, rad, pos = arr[:, 1], 0.5 * arr[:, 2], arr[:, 4:7]
+    mass = arr[:, 3] * 4 / 3 * math.pi * rad**3
+    lx, lz = geo["lx"], geo["lz"]
+    gouge = np.nonzero(typ == 1)[0]
+    faces = {}
+    for wall_type in (3, 2):
+        w = np.nonzero(typ == wall_type)[0]
+        d = pos[gouge][:, None, :] - pos[w][None, :, :]
+        d[..., 0] -= lx * np.round(d[..., 0] / lx)
+        d[..., 2] -= lz * np.round(d[..., 2] / lz)
+        touch = (np.sqrt((d**2).sum(-1)) < rad[gouge][:, None] + rad[w][None, :]).any(axis=1)
+        faces[wall_type] = set(gouge[touch])
+    assert len(faces[2]) > 10 and len(faces[3]) > 10
+    h = pos[typ == 3, 1].mean() - pos[typ == 2, 1].mean()
+    area = geo["area"]
+    dt = p["dt"]
+    snap = last_snapshot(wd / "cell.grains")      # id type x y z vx vy vz radius Temp D
+    temp = dict(zip(snap[:, 0].astype(int), snap[:, 9]))
+    lost = 0.0
+    for g in gouge:
+        tid = int(ids[g])
+        c = mass[g] * p["cp"]
+        rate = sum(KS * area / (h * c * len(faces[wt])) for wt in (2, 3) if g in faces[wt])
+        expected = THETA1 * (1 - rate * dt) ** NSTEPS        # theta_0 = 0
+        assert temp[tid] == pytest.approx(expected, rel=1e-10), tid
+        lost += c * (THETA1 - expected)
+    assert th["heat[6]"][-1] < 1e-20                 # nothing generated
+    assert th["wall[13]"][-1] == pytest.approx(lost, rel=1e-10)
+    assert th["heat[5]"][-1] == pytest.approx(sum(mass[gouge]) * p["cp"] * THETA1 - lost, rel=1e-10)
