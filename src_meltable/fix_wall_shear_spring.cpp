@@ -36,7 +36,7 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), sigma_(-1.), kd_(0.), vd_(0.), etad_(0.), mass_(0.), mass_given_(false),
     bottom_bit_(0), gouge_bit_(0), heat_loss_(false), ks_(0.), ks_given_(false),
     xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
-    area_(0.), drive_force_(0.), u_prev_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
+    area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
   bool have_kd = false, have_vd = false, have_sigma = false;
@@ -135,6 +135,13 @@ void FixWallShearSpring::init()
       if (atom->mask[i] & groupbit) m += atom->rmass[i];
     MPI_Allreduce(&m, &mass_, 1, MPI_DOUBLE, MPI_SUM, world);
   }
+  {
+    double s[2] = {0., 0.}, all[2];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) { s[0] += 2. * atom->radius[i]; s[1] += 1.; }
+    MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
+    min_gap_ = all[0] / all[1];
+  }
   melt_ = NULL;
   if (heat_loss_) {
     melt_ = static_cast<FixMeltLayer *>(modify->find_fix_style("melt/layer", 0));
@@ -214,6 +221,13 @@ void FixWallShearSpring::final_integrate()
   drive_force_ = fs + fd;
   f_prev_[0] = fg_[0] + fs + fd;
   f_prev_[1] = fg_[1] + fn;
+  if (gap_ < min_gap_) {
+    char buf[320];
+    snprintf(buf, sizeof(buf), "%s: the gap h = %g between the walls fell below a wall-grain diameter "
+             "(%g): the gouge no longer carries the normal load (fully molten grains have no solid core)",
+             kStyle, gap_, min_gap_);
+    error->all(FLERR, buf);
+  }
   driver_work_ += drive_force_ * vd_ * dt;
   /* dashpot dissipation, trapezoid over the step (second order) */
   const double u = v_[0] - vd_;

@@ -63,7 +63,7 @@ class FixWallShearSpring : public Fix {
   bool have_state_;
 
   /* this step */
-  double area_, fg_[2], drive_force_, u_prev_, gap_, y_bottom_;
+  double area_, fg_[2], drive_force_, u_prev_, min_gap_, gap_, y_bottom_;
   class FixMeltLayer *melt_;
 };
 

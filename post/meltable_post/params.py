@@ -73,9 +73,14 @@ def main(argv=None):
     ap.add_argument("--h-over-delta", type=float, required=True)
     ap.add_argument("--h", type=float, default=8.0)
     ap.add_argument("--vd", type=float, default=0.1)
+    ap.add_argument("--latent-factor", type=float, default=1.0,
+                    help="L_m = factor * c_p dtheta_m (model default 1)")
     ap.add_argument("--nsteps", type=int, default=100000)
+    ap.add_argument("--thermo-every", type=int, default=1000)
+    ap.add_argument("--dump-every", type=int, default=100000)
     a = ap.parse_args(argv)
-    print(deck_variables(shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd), a.nsteps), end="")
+    p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor)
+    print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
 
 
 if __name__ == "__main__":

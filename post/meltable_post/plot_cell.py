@@ -1,0 +1,66 @@
+"""Plot a shear-cell run: tau/sigma and (theta_mean - theta_0)/dtheta_m
+against t/t_gamma, with the melt fraction, from the thermo of
+examples/shear_cell/in.shear_cell; slip events marked.
+
+    python -m meltable_post.plot_cell log.cell params.in out.png
+"""
+from __future__ import annotations
+
+import argparse
+import re
+
+import numpy as np
+
+from .events import find_events
+from .logfile import read_thermo
+
+
+def read_params(path):
+    out = {}
+    for line in open(path):
+        m = re.match(r"\s*variable\s+(\w+)\s+equal\s+(\S+)", line)
+        if m:
+            out[m.group(1)] = float(m.group(2))
+    return out
+
+
+def series(log):
+    blocks = [b for b in read_thermo(log) if "wall[6]" in b]
+    return {k: np.concatenate([b[k] for b in blocks]) for k in blocks[0]}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="plot a shear-cell run")
+    ap.add_argument("log")
+    ap.add_argument("params")
+    ap.add_argument("png")
+    a = ap.parse_args(argv)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    p = read_params(a.params)
+    s = series(a.log)
+    events, noise = find_events(s["Time"], s["wall[1]"], s["wall[2]"], s["wall[3]"], s["wall[5]"],
+                                p["kd"], p["vd"])
+    t = s["t_norm"]
+    fig, ax = plt.subplots(3, 1, sharex=True, figsize=(8, 7))
+    ax[0].plot(t, s["wall[6]"], lw=0.5, color="0.6", label="grains on wall")
+    ax[0].plot(t, p["kd"] * (s["wall[1]"] - s["wall[2]"]) / p["sigma"], lw=1.2, label="spring")
+    for ev in events:
+        ax[0].axvspan(t[ev.start], t[ev.end], color="tab:red", alpha=0.25)
+    ax[0].set_ylabel(r"$\tau/\sigma_{yy}$")
+    ax[0].legend(loc="lower right", fontsize=8)
+    ax[1].plot(t, s["theta_ha"], lw=1)
+    ax[1].axhline(1.0, ls="--", color="k", lw=0.6)
+    ax[1].set_ylabel(r"$(\theta-\theta_0)/\Delta\theta_m$")
+    ax[2].plot(t, s["heat[3]"], lw=1, label="melt fraction")
+    ax[2].set_ylabel("melt volume fraction")
+    ax[2].set_xlabel(r"$t/t_\gamma$")
+    fig.suptitle(f"{len(events)} slip events (stress drop > 3 x granular noise {noise:.3g})", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(a.png, dpi=110)
+    print(f"{len(events)} slip events; granular noise {noise:.4g}; plot {a.png}")
+
+
+if __name__ == "__main__":
+    main()
