@@ -27,7 +27,7 @@ namespace mh = meltable::heat;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), pair_(NULL), delta_b_offset_(-1),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.),
     bonds_formed_(0.), bonds_melted_(0.), n_bonds_(0.), n_melt_contacts_(0.),
@@ -37,18 +37,32 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   bool have_theta0 = false;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if (key != "theta0") {
-      const std::string msg = std::string(kStyle) + ": unknown keyword '" + key + "' (allowed: theta0)";
+    if (key != "theta0" && key != "max_melt_depth") {
+      const std::string msg = std::string(kStyle) + ": unknown keyword '" + key +
+                              "' (allowed: theta0, max_melt_depth)";
       error->all(FLERR, msg.c_str());
     }
-    if (iarg + 1 >= narg) error->all(FLERR, "fix melt/layer: keyword 'theta0' needs a value");
+    if (iarg + 1 >= narg) {
+      const std::string msg = std::string(kStyle) + ": keyword '" + key + "' needs a value";
+      error->all(FLERR, msg.c_str());
+    }
     char *end = NULL;
-    theta0_ = strtod(arg[iarg + 1], &end);
-    if (end == arg[iarg + 1] || *end != '\0' || !std::isfinite(theta0_)) {
-      const std::string msg = std::string(kStyle) + ": theta0 '" + arg[iarg + 1] + "' is not a number";
+    const double value = strtod(arg[iarg + 1], &end);
+    if (end == arg[iarg + 1] || *end != '\0' || !std::isfinite(value)) {
+      const std::string msg = std::string(kStyle) + ": " + key + " '" + arg[iarg + 1] + "' is not a number";
       error->all(FLERR, msg.c_str());
     }
-    have_theta0 = true;
+    if (key == "theta0") {
+      theta0_ = value;
+      have_theta0 = true;
+    } else {
+      if (!(value > 0. && value <= 1.)) {
+        const std::string msg = std::string(kStyle) + ": max_melt_depth '" + arg[iarg + 1] +
+                                "' (allowed: 0 < f <= 1, a fraction of the radius)";
+        error->all(FLERR, msg.c_str());
+      }
+      max_melt_depth_ = value;
+    }
   }
   if (!have_theta0)
     error->all(FLERR, "fix melt/layer: keyword 'theta0' is required (fix ID group melt/layer theta0 <value>)");
@@ -175,14 +189,15 @@ void FixMeltLayer::sync_melt_volume_with_thickness()
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double R = radius[i];
-    if (D[i] < 0. || D[i] > R) {
+    if (D[i] < 0. || D[i] > max_melt_depth_ * R) {
       char buf[256];
-      snprintf(buf, sizeof(buf), "%s: meltThickness %g of atom %d outside [0, radius %g]", kStyle, D[i],
-               atom->tag[i], R);
+      snprintf(buf, sizeof(buf), "%s: meltThickness %g of atom %d outside [0, max_melt_depth * radius = %g]",
+               kStyle, D[i], atom->tag[i], max_melt_depth_ * R);
       error->one(FLERR, buf);
     }
     if (mh::melt_thickness(R, Vm[i]) != D[i]) Vm[i] = D[i] > 0. ? mh::melt_volume(R, D[i]) : 0.;
-    if (Vm[i] > 0. && Vm[i] < mh::sphere_volume(R) && T[i] < theta_m_[type[i]]) T[i] = theta_m_[type[i]];
+    const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : mh::sphere_volume(R);
+    if (Vm[i] > 0. && Vm[i] < Vmax && T[i] < theta_m_[type[i]]) T[i] = theta_m_[type[i]];
   }
 }
 
@@ -283,15 +298,17 @@ void FixMeltLayer::end_of_step()
     const double V = mh::sphere_volume(R);
     const double C = rmass[i] * capacity_[t];
     const double rhoL = rmass[i] / V * latent_[t];
+    /* the meltable volume: the whole grain, or its outer shell of depth f R */
+    const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : V;
     /* net heat power: conduction + generation + external source (section 5) */
     const double E = (conduction_[i] + power[i] + source[i]) * dt;
-    mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, E, C, rhoL, V, theta_m_[t]);
+    mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, E, C, rhoL, Vmax, theta_m_[t]);
     /* boundary sinks (heatSink, filled each step by other fixes): never
      * below theta0, i.e. at most the heat content above solid at theta0 */
     if (sink[i] > 0.) {
       const double above = mh::heat_content(s, C, rhoL) - C * theta0_;
       const double Es = std::min(sink[i] * dt, std::max(above, 0.));
-      s = mh::add_heat(s, -Es, C, rhoL, V, theta_m_[t]);
+      s = mh::add_heat(s, -Es, C, rhoL, Vmax, theta_m_[t]);
       heat_removed_ += Es;
     }
     sink[i] = 0.;

@@ -2,7 +2,7 @@
  * by solidification (model sections 4-6).  Physics in meltable_heat_kernel.h;
  * docs/fix_melt_layer.md.
  *
- *   fix ID group melt/layer theta0 <value>
+ *   fix ID group melt/layer theta0 <value> [max_melt_depth f]
  *
  * Each step (end_of_step): conduction over the contacts of pair_style gran
  * model meltable, plus the contacts' dissipated power (per-atom
@@ -58,6 +58,7 @@ class FixMeltLayer : public Fix {
   void local_sums();
 
   double theta0_;
+  double max_melt_depth_;   /* meltable shell depth, fraction of the radius (1: whole grain) */
   /* per-type (1-based) */
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 

@@ -19,7 +19,7 @@ import pytest
 
 from lmprun import workdir
 from meltable_post.packing import Grain
-from thermal import run_thermal
+from thermal import DECK as REPO_DECK, run_thermal
 
 R, RHO, CP, THETA0, THETA_M, P, DT = 0.5, 1.0, 2.0, 0.3, 1.3, 0.9, 1.0e-3
 N1, N2 = 3600, 4400
@@ -104,3 +104,38 @@ def test_ledger(result):
         total = b["heat[5]"] + b["heat[4]"]
         np.testing.assert_allclose(total, C * THETA0 + b["heat[8]"] - b["heat[7]"], rtol=1e-12,
                                    atol=1e-12 * P * (N1 + N2) * DT)
+
+
+def test_max_melt_depth_limits_the_melt_to_a_shell():
+    """max_melt_depth f: only the shell of depth f R melts; then the grain
+    superheats with D = f R (closed form with V replaced by the shell)."""
+    f = 0.5
+    v_shell = 4 / 3 * math.pi * (R**3 - ((1 - f) * R) ** 3)
+    t2 = T1 + RHO_L * v_shell / P
+    n = int(1.3 * t2 / DT)
+    wd = workdir("phase_change.shell")
+    deck = (REPO_DECK.read_text().replace("fix heat all melt/layer theta0 ${theta0}",
+                                          "fix heat all melt/layer theta0 ${theta0} max_melt_depth 0.5"))
+    (wd / "in.deck").write_text(deck)
+    from lmprun import run_deck
+    from meltable_post.packing import write_data
+    from thermal import read_dumps
+    write_data(str(wd / "grains.data"), [Grain(1, 2 * R, RHO, 0.0, 0.0, 0.0)],
+               ((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5)), ntypes=1)
+    (wd / "init.in").write_text(f"set atom 1 property/atom heatSource {P!r}\n")
+    (wd / "props.in").write_text("")
+    (wd / "stage2.in").write_text("")
+    run_deck(wd / "in.deck", 1, wd, dict(data="grains.data", init="init.in", props="props.in", state="state",
+                                         stage2="stage2.in", k=0.1, cp=CP, theta_m=THETA_M, theta0=THETA0,
+                                         dt=DT, nsteps=n, every=EVERY))
+    for step, a in read_dumps(wd / "state"):
+        t = step * DT
+        if t <= T1:
+            exp_theta, exp_vm = THETA0 + P * t / C, 0.0
+        elif t <= t2:
+            exp_theta, exp_vm = THETA_M, P * (t - T1) / RHO_L
+        else:
+            exp_theta, exp_vm = THETA_M + P * (t - t2) / C, v_shell
+        assert a[0, 10] == pytest.approx(exp_theta, rel=1e-10, abs=1e-10), step
+        assert a[0, 12] == pytest.approx(exp_vm, rel=1e-10, abs=1e-12), step
+    assert a[0, 11] == pytest.approx(f * R, rel=1e-12)          # D = f R at the end
