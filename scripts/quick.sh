@@ -6,4 +6,4 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 bash scripts/setup.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-exec bash examples/stock_shear/run.sh "${MELTABLE_NP:-2}"
+exec bash examples/quick/run.sh "${MELTABLE_NP:-2}"

@@ -1,5 +1,6 @@
 """Plot a shear-cell run: tau/sigma and (theta_mean - theta_0)/dtheta_m
-against t/t_gamma, with the melt fraction, from the thermo of
+against t/t_gamma (t_gamma = h0/v_D, h0 the initial gap), with the melt
+fraction, from the thermo of
 examples/shear_cell/in.shear_cell; slip events marked.
 
     python -m meltable_post.plot_cell log.cell params.in out.png
@@ -42,7 +43,8 @@ def main(argv=None):
     s = series(a.log)
     events, noise = find_events(s["Time"], s["wall[1]"], s["wall[2]"], s["wall[3]"], s["wall[5]"],
                                 p["kd"], p["vd"])
-    t = s["t_norm"]
+    # t_gamma = h0 / v_D with h0 the gap at the start (the gap shrinks as melt compacts the gouge)
+    t = s["Time"] * p["vd"] / s["wall[8]"][0]
     fig, ax = plt.subplots(3, 1, sharex=True, figsize=(8, 7))
     ax[0].plot(t, s["wall[6]"], lw=0.5, color="0.6", label="grains on wall")
     ax[0].plot(t, p["kd"] * (s["wall[1]"] - s["wall[2]"]) / p["sigma"], lw=1.2, label="spring")
