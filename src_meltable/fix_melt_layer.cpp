@@ -29,7 +29,7 @@ static const char *const kStyle = "fix melt/layer";
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
-    fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.),
+    fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
     bonds_formed_(0.), bonds_melted_(0.), n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false)
 {
@@ -292,7 +292,12 @@ void FixMeltLayer::end_of_step()
   const double *power = fix_power_->vector_atom;
   for (int i = 0; i < nlocal; i++) {
     dD[i] = 0.;
-    if (!(atom->mask[i] & groupbit)) continue;
+    if (!(atom->mask[i] & groupbit)) {
+      /* heat the contacts put into grains outside the group (e.g. wall
+       * grains): not stored, reported as output 13 */
+      heat_outside_ += power[i] * dt;
+      continue;
+    }
     const int t = type[i];
     const double R = radius[i];
     const double V = mh::sphere_volume(R);
@@ -360,6 +365,7 @@ void FixMeltLayer::local_sums()
   local_[OUT_BONDS_FORMED] = bonds_formed_;
   local_[OUT_BONDS_MELTED] = bonds_melted_;
   local_[OUT_MELT_CONTACTS] = n_melt_contacts_;
+  local_[OUT_HEAT_OUTSIDE] = heat_outside_;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
@@ -391,13 +397,13 @@ double FixMeltLayer::compute_vector(int k)
  * after reading) */
 void FixMeltLayer::write_restart(FILE *fp)
 {
-  double mine[5] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_};
-  double all[5];
-  MPI_Allreduce(mine, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  double mine[6] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_, heat_outside_};
+  double all[6];
+  MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = 5 * sizeof(double);
+    int size = 6 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), 5, fp);
+    fwrite(all, sizeof(double), 6, fp);
   }
 }
 
@@ -410,6 +416,7 @@ void FixMeltLayer::restart(char *buf)
   heat_added_ = keep ? v[2] : 0.;
   bonds_formed_ = keep ? v[3] : 0.;
   bonds_melted_ = keep ? v[4] : 0.;
+  heat_outside_ = keep ? v[5] : 0.;
 }
 
 /* ghosts: temperature, melt thickness and its change this step */

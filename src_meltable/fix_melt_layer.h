@@ -48,7 +48,7 @@ class FixMeltLayer : public Fix {
   enum Output {
     OUT_MEAN_TEMP = 0, OUT_MAX_TEMP, OUT_MELT_FRACTION, OUT_LATENT, OUT_SENSIBLE,
     OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
-    OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_COUNT
+    OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_COUNT
   };
 
  private:
@@ -69,7 +69,7 @@ class FixMeltLayer : public Fix {
   std::vector<double> conduction_;   /* per local atom, this step */
 
   /* cumulative, this rank's share (summed over ranks for output/restart) */
-  double heat_generated_, heat_removed_, heat_added_;
+  double heat_generated_, heat_removed_, heat_added_, heat_outside_;
   double bonds_formed_, bonds_melted_;
   /* this step, this rank */
   double n_bonds_, n_melt_contacts_;

@@ -1,7 +1,9 @@
 """Stick-slip events in a shear-cell time series (model section 8).
 
 A slip event is a maximal interval in which the wall moves faster than
-`v_factor * v_D`.  Its stress drop is the fall of the drive stress
+`v_factor * v_D`; two such intervals are one event when the drive stress
+does not rebuild between them by more than the noise threshold (the wall
+only hesitated).  Its stress drop is the fall of the drive stress
 K_D (x_D - x_w) (smooth: it integrates the wall motion) from the start to
 the end of the interval.  An event counts when its drop exceeds
 `noise_factor` times the granular noise: the rms of the grains' shear
@@ -41,9 +43,9 @@ def find_events(t, xd, xw, vx, tau, kd, vd, v_factor=3.0, noise_factor=3.0):
     drive = drive_stress(xd, xw, kd)
     noise = granular_noise(tau, drive)
     fast = vx > v_factor * vd
-    events = []
-    k = 0
-    n = len(t)
+    threshold = noise_factor * noise
+    intervals = []                       # [first fast row, last fast row]
+    k, n = 0, len(t)
     while k < n:
         if not fast[k]:
             k += 1
@@ -51,10 +53,15 @@ def find_events(t, xd, xw, vx, tau, kd, vd, v_factor=3.0, noise_factor=3.0):
         s = k
         while k < n and fast[k]:
             k += 1
-        e = k - 1
+        if intervals and drive[s] - drive[intervals[-1][1]] < threshold:
+            intervals[-1][1] = k - 1     # no reloading in between: the same event
+        else:
+            intervals.append([s, k - 1])
+    events = []
+    for s, e in intervals:
         a, b = max(s - 1, 0), min(e + 1, n - 1)       # bracket the event by the slow rows
         drop = drive[a] - drive[b]
-        if drop > noise_factor * noise:
+        if drop > threshold:
             events.append(SlipEvent(a, b, float(t[a]), float(t[b]), float(xw[b] - xw[a]), float(drop),
                                     float(vx[s:e + 1].max())))
     return events, noise

@@ -6,7 +6,7 @@ intervals where the wall moves faster than 3 v_D, counted when the drop of
 the drive stress K_D (x_D - x_w) across the interval exceeds 3 times the
 granular noise (rms of the grains' shear stress on the wall about the drive
 stress over the whole run).  Required: at least two such events in the
-first 600,000 steps, melt during the slips (the melt fraction exceeds 1 %)
+first 700,000 steps, melt during the slips (the melt fraction exceeds 1 %)
 and re-freezing with welding between them (the melt fraction returns to 0
 and bonds are present before the second slip).
 """
@@ -20,7 +20,7 @@ from lmprun import REPO, lmp_executable, mpi_env, workdir
 from meltable_post.events import find_events
 from meltable_post.plot_cell import read_params, series
 
-NSTEPS = 600000
+NSTEPS = 700000
 
 
 @pytest.fixture(scope="module", params=[1, 2])

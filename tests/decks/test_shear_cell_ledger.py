@@ -1,0 +1,90 @@
+"""Energy ledger of the spring-driven shear cell with heat and wall loss
+(model sections 4 and 7):
+
+    W_driver + W_load = d(KE_gouge + KE_wall) + dU_contacts + dU_spring
+                        + E_dashpot + d(sensible + latent) + Q_lost + Q_walls
+
+W_driver, W_load, E_dashpot, Q_lost are fix wall/shear/spring outputs, the
+heat content and Q_walls (the half of the wall contacts' heat that goes to
+the wall grains, outside the fix's group) fix melt/layer's; KE_wall = M_w (v_x^2 + v_y^2)/2 with M_w the
+summed mass of the wall grains, U_spring = A K_D (x_D - x_w)^2 / 2, and
+U_contacts from the dumped contacts (as in test_energy_ledger).  The balance
+is exact only as dt -> 0 (the errors of test_dissipation_closure).  Measured:
+-1.9 % of the driver work at dt = 5e-4, -0.96 % at 2.5e-4 (first order),
+-0.015 % extrapolated to dt = 0.  Required: below 3 % at dt = 5e-4, a ratio of
+the two mismatches in [1.6, 2.5], and the Richardson extrapolation within
+0.3 %.  The heat content must equal heat generated minus heat lost to
+1e-10.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from shear_cell import DECK, prepare, run_cell, write_params
+from test_dissipation_closure import read_atoms, read_local
+from test_energy_ledger import elastic_energy, read_atom_dumps
+
+TIME = 15.0
+
+
+def ledger(dt):
+    wd, geo = prepare(f"shear_cell_ledger.{dt:g}")
+    n = int(round(TIME / dt))
+    p = write_params(wd / "params.in", {"kd": 2.0, "etad": 1.0, "theta_m": 1e6, "dt": dt}, n, 1, n,
+                     G=1.0, M=0.5, h_over_delta=0.1)
+    deck = (DECK.read_text()
+            .replace("compute ke_gouge gouge ke",
+                     "compute ke_gouge gouge ke\ncompute erot gouge erotate/sphere\n"
+                     "compute contacts all pair/gran/local id force_normal force_tangential history\n"
+                     "dump contacts all local ${nsteps} cell.contacts c_contacts[1] c_contacts[2] "
+                     "c_contacts[10] c_contacts[11] c_contacts[12] c_contacts[13] c_contacts[14] "
+                     "c_contacts[15] c_contacts[16] c_contacts[17]\n"
+                     "dump_modify contacts format \"%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"\n"
+                     "dump melt all custom ${nsteps} cell.contacts.atoms id radius f_meltThickness\n"
+                     "dump_modify melt sort id format \"%d %.17g %.17g\"")
+            .replace("c_ke_gouge f_wall[9]", "c_ke_gouge c_erot f_wall[14] f_wall[12] f_wall[10] f_heat[13] f_wall[9]"))
+    (wd / "in.ledger").write_text(deck)
+    # the compute must exist before the first run: it is defined before `run` above
+    blocks, _, _ = run_cell(wd, 1, deck=wd / "in.ledger")
+    th = blocks[-1]
+    atoms = read_atoms(wd / "prepared.data")
+    m_wall = sum(r[3] * math.pi / 6 * r[2] ** 3 for r in atoms.values() if r[1] == 3)
+    area = geo["area"]
+
+    def mech(k):
+        ke = th["ke_gouge"][k] + th["erot"][k]
+        ke_wall = 0.5 * m_wall * (th["wall[3]"][k] ** 2 + th["wall[10]"][k] ** 2)
+        spring = 0.5 * area * p["kd"] * (th["wall[1]"][k] - th["wall[2]"][k]) ** 2
+        return ke + ke_wall + spring
+
+    local = dict(read_local(wd / "cell.contacts"))
+    melt = read_atom_dumps(wd / "cell.contacts.atoms")
+    du = elastic_energy(local[n], melt[n]) - elastic_energy(local[0], melt[0])
+    work = th["wall[9]"][-1] + th["wall[12]"][-1] - th["wall[12]"][0]
+    heat = th["heat[4]"] + th["heat[5]"]
+    out = {"work": work, "dmech": mech(-1) - mech(0), "du": du, "dash": th["wall[14]"][-1],
+           "dheat": heat[-1] - heat[0], "lost": th["wall[13]"][-1], "generated": th["heat[6]"][-1],
+           "walls": th["heat[13]"][-1]}
+    out["mismatch"] = (out["work"] - out["dmech"] - out["du"] - out["dash"] - out["dheat"] - out["lost"]
+                       - out["walls"]) \
+        / th["wall[9]"][-1]
+    return out
+
+
+@pytest.fixture(scope="module")
+def results():
+    return {dt: ledger(dt) for dt in (5e-4, 2.5e-4)}
+
+
+def test_heat_content_bookkeeping(results):
+    for r in results.values():
+        assert r["lost"] > 0 and r["generated"] > 0
+        assert r["dheat"] == pytest.approx(r["generated"] - r["lost"], rel=1e-10, abs=1e-12)
+
+
+def test_ledger_closes(results):
+    e1, e2 = results[5e-4]["mismatch"], results[2.5e-4]["mismatch"]
+    assert abs(e1) < 0.03, results
+    assert 1.6 <= e1 / e2 <= 2.5, (e1, e2)
+    assert abs(2 * e2 - e1) < 0.003, (e1, e2)
