@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The three regimes of the fault shear cell at the paper's size (about 5,000
+# grains: 24 x 12 wall grains, 21 gouge layers, h ~ 10 d), on N ranks:
+#
+#   bash examples/regimes/run.sh cyclic|fully_melting|non_melting [N]
+#
+# Points of the phase diagram (model section 8, h/Delta = 0.3):
+#   cyclic          G = 1,  M = 0.8   (all of C1-C3 hold)
+#   fully_melting   G = 10, M = 0.8   (C3 fails: M/G < h/Delta, the gouge cannot cool)
+#   non_melting     G = 1,  M = 0.1   (C1 fails: M < 2 h/Delta, a slip cannot melt)
+# Latent heat 2 c_p dtheta_m and max_melt_depth 0.5 as in the quick example.
+# Environment: REGIME_NSTEPS (default 3,000,000 steps: several cycles; hours
+# on a laptop, minutes on a cluster node), REGIME_PREP_STEPS (compression
+# steps, default 30000), MELTABLE_REGIME_OUT (output folder, default
+# examples/regimes/out/<regime>).  With srun: MELTABLE_MPIRUN="srun".
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+regime="${1:?usage: run.sh cyclic|fully_melting|non_melting [N]}"
+np="${2:-2}"
+case "$regime" in
+  cyclic)        G=1;  M=0.8 ;;
+  fully_melting) G=10; M=0.8 ;;
+  non_melting)   G=1;  M=0.1 ;;
+  *) echo "unknown regime '$regime' (allowed: cyclic, fully_melting, non_melting)" >&2; exit 2 ;;
+esac
+nsteps="${REGIME_NSTEPS:-3000000}"
+prep="${REGIME_PREP_STEPS:-30000}"
+lmp="${MELTABLE_LMP:-$repo/build/lmp_meltable}"
+mpirun_cmd="${MELTABLE_MPIRUN:-mpirun --oversubscribe -np $np}"
+out="${MELTABLE_REGIME_OUT:-$here/out/$regime}"; mkdir -p "$out"; cd "$out"
+export PYTHONPATH="$repo/post${PYTHONPATH:+:$PYTHONPATH}"
+export OMPI_ALLOW_RUN_AS_ROOT="${OMPI_ALLOW_RUN_AS_ROOT:-1}" OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}"
+read -r area ntop natoms < <(python3 -c "
+from meltable_post.packing import shear_cell
+g = shear_cell('shear.data', nx=24, nz=12, layers=21, seed=11)
+print(g['area'], g['n_wall'], g['n_atoms'])")
+echo "regime $regime: $natoms grains, G=$G M=$M, $nsteps steps on $np ranks"
+stock="$repo/examples/stock_shear"
+$mpirun_cmd "$lmp" -in "$stock/in.prepare" -log log.prepare -screen none -var deckdir "$stock" \
+  -var area "$area" -var ntop "$ntop" -var data shear.data -var prepared prepared.data \
+  -var ncompress "$prep" -var nrelax "$((prep / 2))"
+python3 -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.3 --h 10 --latent-factor 2 \
+  --max-melt-depth 0.5 --nsteps "$nsteps" --thermo-every 1000 --dump-every 100000 > params.in
+$mpirun_cmd "$lmp" -in "$repo/examples/shear_cell/in.shear_cell" -log log.cell -screen none \
+  -var data prepared.data -var params params.in -var out "$regime"
+python3 -m meltable_post.plot_cell log.cell params.in "$regime.png"

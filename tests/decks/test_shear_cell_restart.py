@@ -1,0 +1,46 @@
+"""Restart continuity of the fault shear cell (fix wall/shear/spring +
+fix melt/layer + pair gran model meltable): the wall and driver state
+(displacements, velocity, driver work, dashpot heat, heat lost) and the
+heat state survive a restart.  Run A: n1 steps, write_restart, n2 steps.
+Run B: read_restart, the same deck body, n2 steps.  Final per-atom state
+and the wall's outputs must agree bit for bit on 1 rank."""
+import numpy as np
+import pytest
+
+from lmprun import run_deck
+from shear_cell import DECK, prepare, write_params
+
+N1, N2 = 3000, 2000
+
+
+def split_deck():
+    text = DECK.read_text()
+    head, body = text.split("read_data       ${data}\n")
+    body = body.rstrip("\n")
+    body, last = body.rsplit("\n", 1)
+    assert last.startswith("run")
+    return head, body + "\n"
+
+
+def test_restart_continues_exactly():
+    wd, geo = prepare("shear_cell_restart")
+    write_params(wd / "params.in", {"dt": 5e-4}, N2, 100, 100000, G=1.0, M=0.8, h_over_delta=0.3)
+    head, body = split_deck()
+    final = ("write_dump all custom {state} id x y z vx vy vz f_Temp f_meltThickness modify sort id "
+             "format \"%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"\n")
+    (wd / "in.A").write_text(head + "read_data ${data}\n" + body + f"run {N1}\nwrite_restart cell.restart\n"
+                             + "run ${nsteps}\n" + final.format(state="stateA"))
+    (wd / "in.B").write_text("variable out index shear_cell\ninclude ${params}\natom_modify map array\n"
+                             "processors * 1 *\n"
+                             "read_restart cell.restart\nnewton off\ncommunicate single vel yes\n"
+                             + body + "run ${nsteps}\n" + final.format(state="stateB"))
+    ba, _, _ = run_deck(wd / "in.A", 1, wd, {"data": "prepared.data", "params": "params.in", "out": "A"},
+                        log="log.A")
+    bb, _, _ = run_deck(wd / "in.B", 1, wd, {"params": "params.in", "out": "B"}, log="log.B")
+    a = np.loadtxt(wd / "stateA", skiprows=9)
+    b = np.loadtxt(wd / "stateB", skiprows=9)
+    np.testing.assert_array_equal(a, b)
+    ta, tb = ba[-1], bb[-1]
+    assert ta["wall[2]"][-1] != 0.0                    # the wall moved before the restart
+    for col in ("wall[1]", "wall[2]", "wall[3]", "wall[9]", "wall[13]", "heat[6]", "theta_ha"):
+        np.testing.assert_array_equal(ta[col], tb[col], err_msg=col)
