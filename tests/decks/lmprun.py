@@ -63,3 +63,21 @@ def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None =
                           + "\n".join(errs[-5:]) + "\n" + proc.stdout[-2000:] + proc.stderr[-2000:])
     proc.screen = screen_text
     return (read_thermo(str(logpath)) if logpath.exists() else []), text + screen_text, proc
+
+
+def expect_error(name: str, deck_text: str, expected: list, variables: dict | None = None,
+                 nranks: int = 1, setup=None):
+    """Run a deck that must fail: a non-zero exit and a LIGGGHTS ERROR line
+    containing every word of `expected` (the first ERROR line).  `setup(wd)`
+    may write input files first."""
+    wd = workdir(name)
+    if setup:
+        setup(wd)
+    deck = wd / "in.deck"
+    deck.write_text(deck_text)
+    _, text, proc = run_deck(deck, nranks, wd, variables, timeout=120, check=False)
+    assert proc.returncode != 0, f"{name}: deck ran to the end"
+    errors = [l for l in text.splitlines() if "ERROR" in l]
+    assert errors, f"{name}: no ERROR line (crash?):\n{text[-2000:]}\n{proc.stderr[-2000:]}"
+    for word in expected:
+        assert word in errors[0], f"{name}: '{word}' not in {errors[0]!r}"

@@ -2,7 +2,7 @@
 keyword or property, and what is allowed."""
 import pytest
 
-from lmprun import run_deck, workdir
+from lmprun import expect_error, run_deck, workdir
 
 BASE = """
 units lj
@@ -65,15 +65,7 @@ CASES = {
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_error(name):
     changes, expected = CASES[name]
-    wd = workdir(f"melt_layer_bad_input/{name}")
-    deck = wd / "in.deck"
-    deck.write_text(BASE.format(**dict(GOOD, **changes)))
-    _, text, proc = run_deck(deck, 1, wd, timeout=120, check=False)
-    assert proc.returncode != 0, f"{name}: deck ran to the end"
-    errors = [l for l in text.splitlines() if "ERROR" in l]
-    assert errors, f"{name}: no ERROR line (crash?):\n{text[-2000:]}\n{proc.stderr[-2000:]}"
-    for word in expected:
-        assert word in errors[0], f"{name}: '{word}' not in {errors[0]!r}"
+    expect_error(f"melt_layer_bad_input/{name}", BASE.format(**dict(GOOD, **changes)), expected)
 
 
 def test_good_deck_runs():

@@ -2,7 +2,7 @@
 the keyword and what is allowed."""
 import pytest
 
-from lmprun import REPO, run_deck, workdir
+from lmprun import REPO, expect_error, run_deck, workdir
 from test_wall_spring import walls_only
 
 DECK_TMPL = (REPO / "tests" / "decks" / "in.wall_spring").read_text()
@@ -31,23 +31,17 @@ def deck_with(line, boundary="p f p"):
     return (DECK_TMPL.replace(GOOD, line).replace("boundary        p f p", f"boundary        {boundary}"))
 
 
-def run_case(name, text):
-    wd = workdir(f"wall_bad_input/{name}")
+VARS = dict(data="walls.data", kd=0.04, etad=0.0, mass=2.0, vd=0.0, sigma=0.0, v0=0.0, dt=5e-4,
+            nsteps=10, every=10, extra="extra.in")
+
+
+def write_inputs(wd):
     walls_only(wd / "walls.data")
     (wd / "extra.in").write_text("")
-    (wd / "in.deck").write_text(text)
-    return run_deck(wd / "in.deck", 1, wd, dict(data="walls.data", kd=0.04, etad=0.0, mass=2.0, vd=0.0,
-                                                sigma=0.0, v0=0.0, dt=5e-4, nsteps=10, every=10,
-                                                extra="extra.in"), timeout=120, check=False)
 
 
 def check(name, text, expected):
-    _, out, proc = run_case(name, text)
-    assert proc.returncode != 0, f"{name}: deck ran to the end"
-    errors = [l for l in out.splitlines() if "ERROR" in l]
-    assert errors, f"{name}: no ERROR line:\n{out[-2000:]}"
-    for word in expected:
-        assert word in errors[0], f"{name}: '{word}' not in {errors[0]!r}"
+    expect_error(f"wall_bad_input/{name}", text, expected, VARS, setup=write_inputs)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
@@ -62,5 +56,8 @@ def test_normal_must_be_the_bounded_direction():
 
 
 def test_good_deck_runs():
-    _, out, proc = run_case("good", deck_with(GOOD))
+    wd = workdir("wall_bad_input/good")
+    write_inputs(wd)
+    (wd / "in.deck").write_text(deck_with(GOOD))
+    _, out, proc = run_deck(wd / "in.deck", 1, wd, VARS, timeout=120)
     assert proc.returncode == 0, out[-2000:]
