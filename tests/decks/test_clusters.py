@@ -1,0 +1,42 @@
+"""compute cluster/bond: the connected components of the bond graph
+(contacts with delta_b > 0) across MPI ranks, against networkx computing the
+components from the dumped bond list (compute pair/gran/local history) --
+an independent oracle.  The deck is the melting-freezing shear cell of the
+restart test, after the melt froze into many bonds.  On 1 and 2 ranks:
+every grain's cluster id equals the smallest atom ID of its component, and
+the global outputs (number of clusters, largest size, grains in clusters,
+octave histogram) equal those of the networkx components."""
+import networkx as nx
+import numpy as np
+import pytest
+
+from lmprun import REPO, run_deck, workdir
+from test_restart_continuity import prepared  # noqa: F401  (fixture)
+
+HERE = REPO / "tests" / "decks"
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+def test_clusters_are_connected_components(prepared, nranks):
+    wd = workdir(f"clusters.{nranks}")
+    blocks, _, _ = run_deck(HERE / "in.clusters", nranks, wd, {"deckdir": HERE, "data": prepared, "n1": 4000})
+    th = blocks[-1]
+    bonds = np.atleast_2d(np.loadtxt(wd / "bonds.local", skiprows=9))
+    grains = np.loadtxt(wd / "grains.dump", skiprows=9)
+    gouge = {int(r[0]) for r in grains if r[1] == 1}
+    g = nx.Graph()
+    g.add_nodes_from(gouge)
+    g.add_edges_from((int(a), int(b)) for a, b, db in bonds
+                     if db > 0 and int(a) in gouge and int(b) in gouge)
+    comps = [c for c in nx.connected_components(g)]
+    expected = {t: min(c) for c in comps for t in c}
+    got = {int(r[0]): int(r[2]) for r in grains if r[1] == 1}
+    assert got == expected
+    sizes = [len(c) for c in comps if len(c) >= 2]
+    assert len(sizes) > 3 and max(sizes) > 3                 # a deck with real clusters
+    assert th["cl[1]"][-1] == len(sizes)
+    assert th["cl[2]"][-1] == max(sizes)
+    assert th["cl[3]"][-1] == sum(sizes)
+    assert th["cl[4]"][-1] == sum(1 for s in sizes if s < 4)        # sizes 2-3
+    assert th["cl[5]"][-1] == sum(1 for s in sizes if 4 <= s < 8)   # sizes 4-7
+    assert th["cl[6]"][-1] == sum(1 for s in sizes if 8 <= s < 16)  # sizes 8-15
