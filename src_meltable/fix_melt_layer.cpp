@@ -189,14 +189,16 @@ void FixMeltLayer::sync_melt_volume_with_thickness()
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double R = radius[i];
-    if (D[i] < 0. || D[i] > max_melt_depth_ * R) {
+    if (D[i] < 0. || D[i] > max_melt_depth_ * R * (1. + 1e-12)) {
       char buf[256];
       snprintf(buf, sizeof(buf), "%s: meltThickness %g of atom %d outside [0, max_melt_depth * radius = %g]",
                kStyle, D[i], atom->tag[i], max_melt_depth_ * R);
       error->one(FLERR, buf);
     }
-    if (mh::melt_thickness(R, Vm[i]) != D[i]) Vm[i] = D[i] > 0. ? mh::melt_volume(R, D[i]) : 0.;
     const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : mh::sphere_volume(R);
+    if (D[i] > max_melt_depth_ * R) D[i] = max_melt_depth_ * R;
+    const double D_of_Vm = (max_melt_depth_ < 1. && Vm[i] >= Vmax) ? max_melt_depth_ * R : mh::melt_thickness(R, Vm[i]);
+    if (D_of_Vm != D[i]) Vm[i] = D[i] > 0. ? std::min(mh::melt_volume(R, D[i]), Vmax) : 0.;
     if (Vm[i] > 0. && Vm[i] < Vmax && T[i] < theta_m_[type[i]]) T[i] = theta_m_[type[i]];
   }
 }
@@ -259,7 +261,7 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
       double &delta_b = hist_i[dnum * jj + delta_b_offset_];
       if (update_bonds) {
         const double old = delta_b;
-        delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - D[i] - D[j]);
+        delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - (D[i] + D[j]));
         if (counted && old == 0. && delta_b > 0.) bonds_formed_ += 1.;
         if (counted && old > 0. && delta_b == 0.) bonds_melted_ += 1.;
       }
@@ -317,7 +319,8 @@ void FixMeltLayer::end_of_step()
       heat_removed_ += Es;
     }
     sink[i] = 0.;
-    const double D_new = mh::melt_thickness(R, s.Vm);
+    /* a fully molten shell has D = f R exactly (the inverse may round above it) */
+    const double D_new = (max_melt_depth_ < 1. && s.Vm >= Vmax) ? max_melt_depth_ * R : mh::melt_thickness(R, s.Vm);
     dD[i] = D_new - D[i];
     D[i] = D_new;
     T[i] = s.theta;

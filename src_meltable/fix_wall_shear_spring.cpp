@@ -269,7 +269,7 @@ void FixWallShearSpring::wall_heat_loss()
       if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
       for (int side = 0; side < 2; side++) {
         const int g = side ? j : i, w = side ? i : j;
-        if (g >= nlocal || !(mask[g] & gouge_bit_)) continue;
+        if (g >= nlocal || !(mask[g] & gouge_bit_) || !(mask[g] & melt_->groupbit)) continue;
         if (mask[w] & groupbit) face[g] |= 1;
         else if (mask[w] & bottom_bit_) face[g] |= 2;
       }

@@ -58,6 +58,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   parent_->add_history_value("delta_s", "0");
   parent_->add_history_value("melt_involved", "0");
   parent_->add_history_value("dissipated_power", "0");
+  parent_->add_history_value("tangential_stiffness", "0");
 }
 
 GranularMeltable::~GranularMeltable() {}
@@ -241,7 +242,7 @@ int GranularMeltable::get_history_offset(const std::string hname)
 {
   static const char *const names[H_COUNT] = {"shearx", "sheary", "shearz", "delta_b",
                                              "contact_radius", "delta_s", "melt_involved",
-                                             "dissipated_power"};
+                                             "dissipated_power", "tangential_stiffness"};
   for (int k = 0; k < H_COUNT; k++)
     if (hname == names[k]) return history_offset_ + k;
   return -1;
@@ -260,12 +261,23 @@ double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) c
   /* mean of the two types' melt viscosity (docs: "mixing") */
   if (viscosity_law_ == VISCOSITY_CONSTANT)
     return 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
+  /* Arrhenius: the mean over the molten grains of the contact, each at its
+   * own temperature */
   const double *temp = fix_temp_->vector_atom;
-  const double eta_i = mc::arrhenius_viscosity(melt_viscosity_[itype], activation_temp_[itype],
-                                               temp[i], reference_temp_[itype]);
-  const double eta_j = mc::arrhenius_viscosity(melt_viscosity_[jtype], activation_temp_[jtype],
-                                               temp[j], reference_temp_[jtype]);
-  return 0.5 * (eta_i + eta_j);
+  const double *melt = fix_melt_->vector_atom;
+  double sum = 0., n = 0.;
+  const int who[2] = {i, j}, types[2] = {itype, jtype};
+  for (int k = 0; k < 2; k++) {
+    if (!(melt[who[k]] > 0.)) continue;
+    const double theta = temp[who[k]];
+    if (!(theta > 0.))
+      error->one(FLERR, "pair_style gran model meltable: viscosity arrhenius needs temperatures > 0 "
+                        "(absolute temperature) on molten grains");
+    sum += mc::arrhenius_viscosity(melt_viscosity_[types[k]], activation_temp_[types[k]], theta,
+                                   reference_temp_[types[k]]);
+    n += 1.;
+  }
+  return n > 0. ? sum / n : 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
 }
 
 void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int addflag)
@@ -299,6 +311,14 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
    * melt); fix melt/layer sends it after each of its own updates. */
   if (neighbor->ago == 0 || update->setupflag) {
+    const double *D = fix_melt_->vector_atom;
+    for (int i = 0; i < nlocal; i++)
+      if (!(D[i] >= 0. && D[i] <= radius[i])) {
+        char buf[256];
+        snprintf(buf, sizeof(buf), "pair_style gran model meltable: meltThickness %g of atom %d outside "
+                 "[0, radius %g]", D[i], atom->tag[i], radius[i]);
+        error->one(FLERR, buf);
+      }
     fix_melt_->do_forward_comm();
     if (fix_temp_) fix_temp_->do_forward_comm();
   }
@@ -380,7 +400,9 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
 
       /* geometry with melt layers (model section 2) */
       const double D_i = melt[i], D_j = melt[j];
-      const double delta_s = deltan - D_i - D_j;
+      /* D_i + D_j first: the same number whichever grain is "i" (a pair
+       * across ranks is evaluated on both with i and j swapped) */
+      const double delta_s = deltan - (D_i + D_j);
       const double reff = radi * radj / (radi + radj);
       const double reff_s = mc::effective_radius(radi - D_i, radj - D_j);
       const bool melt_involved = (D_i + D_j) > 0.;
@@ -399,15 +421,11 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       double Fn = Fn_damping + Fn_contact;
       double power = mc::dashpot_power(gamman, vn * vn);
 
-      /* spring energy at the end of the previous step, 1/2 k_t,prev |xi|^2,
-       * with k_t,prev from the delta_s this contact had then (diagnostic slot) */
+      /* spring energy at the end of the previous step, 1/2 k_t,prev |xi|^2 */
       double spring_energy_prev = 0., xi_sq_prev = 0.;
       if (update_history) {
-        const double ds_prev = hist[history_offset_ + H_DELTA_S];
         xi_sq_prev = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-        if (ds_prev > 0. && xi_sq_prev > 0.)
-          spring_energy_prev = 0.5 * mc::hertz_tangential_stiffness(geff_[itype][jtype],
-                                                                     std::sqrt(reff_s * ds_prev)) * xi_sq_prev;
+        spring_energy_prev = 0.5 * hist[history_offset_ + H_KT] * xi_sq_prev;
       }
 
       double Ft1 = 0., Ft2 = 0., Ft3 = 0.;
@@ -428,7 +446,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
          * this changes without work, 1/2 (k_t - k_t,prev) |xi_prev|^2, is
          * booked as heat (negative when the contact loads) so that heat =
          * mechanical energy removed (docs: energy bookkeeping) */
-        if (update_history) power += mc::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
+        if (update_history) {
+          power += mc::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
+          hist[history_offset_ + H_KT] = kt;
+        }
         Ft1 = -(kt * shear[0]);
         Ft2 = -(kt * shear[1]);
         Ft3 = -(kt * shear[2]);
@@ -459,6 +480,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         /* melt-involved (or no solid overlap): no friction, spring cleared;
          * its elastic energy becomes heat */
         shear[0] = shear[1] = shear[2] = 0.;
+        hist[history_offset_ + H_KT] = 0.;
         power += spring_energy_prev / dt;
       }
 
@@ -488,7 +510,9 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       hist[history_offset_ + H_CONTACT_RADIUS] = std::sqrt(reff * deltan);
       hist[history_offset_ + H_DELTA_S] = delta_s;
       hist[history_offset_ + H_MELT] = melt_involved ? 1. : 0.;
-      hist[history_offset_ + H_POWER] = power;
+      /* the power turned into heat: only from a real step (not from the
+       * re-evaluation of compute pair/gran/local or the setup pass) */
+      if (update_history) hist[history_offset_ + H_POWER] = power;
 
       if (pg->computeflag()) {
         const double relax_i = pg->relax(i);

@@ -12,7 +12,8 @@
  *   4   contact_radius         a = sqrt(R* delta)          (diagnostic)
  *   5   delta_s                solid overlap               (diagnostic)
  *   6   melt_involved          1 if D_i + D_j > 0          (diagnostic)
- *   7   dissipated_power       power this contact turned into heat (diagnostic)
+ *   7   dissipated_power       power this contact turned into heat at the last step
+ *   8   tangential_stiffness   k_t of the last step (for the spring-energy bookkeeping)
  *
  * Per-atom: reads meltThickness (fix property/atom), writes dissipatedPower
  * (fix property/atom: half of every contact's dissipated power to each grain).
@@ -38,7 +39,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
  public:
   enum HistorySlot {
     H_SHEAR = 0, H_DELTA_B = 3, H_CONTACT_RADIUS = 4, H_DELTA_S = 5,
-    H_MELT = 6, H_POWER = 7, H_COUNT = 8
+    H_MELT = 6, H_POWER = 7, H_KT = 8, H_COUNT = 9
   };
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
 

@@ -143,7 +143,8 @@ def test_per_contact_output(run):
 
 def test_arrhenius_viscosity():
     """viscosity arrhenius: eta(theta) = eta_ref exp[T_a (1/theta - 1/theta_ref)]
-    per grain, the contact taking the mean of the two grains' values."""
+    per molten grain, the contact taking the mean over its molten grains
+    (pair 5: grain 1 only; pair 7: both)."""
     t_a, theta_ref = 5.0, 2.0
     temps = [(1.0 + 0.1 * k, 3.0 - 0.2 * k) for k in range(len(PAIRS))]
     wd = workdir("two_grains.arrhenius")
@@ -157,7 +158,8 @@ def test_arrhenius_viscosity():
     st = np.loadtxt(wd / "state", skiprows=9)
     for k in (5, 7):                                   # the melt pairs that slide
         R1, R2, D1, D2, delta, vt = PAIRS[k]
-        eta = np.mean([ETA * math.exp(t_a * (1 / t - 1 / theta_ref)) for t in temps[k]])
+        molten = [t for t, D in zip(temps[k], (D1, D2)) if D > 0]   # the melt's own temperatures
+        eta = np.mean([ETA * math.exp(t_a * (1 / t - 1 / theta_ref)) for t in molten])
         zeta = 6 * math.pi * eta * R1 * R2 / (R1 + R2)
         assert st[2 * k][8] == pytest.approx(zeta * vt, rel=1e-12)
         assert st[2 * k][8] != pytest.approx(6 * math.pi * ETA * R1 * R2 / (R1 + R2) * vt, rel=1e-3)
