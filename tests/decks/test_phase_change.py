@@ -124,11 +124,14 @@ def test_max_melt_depth_limits_the_melt_to_a_shell():
                ((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5)), ntypes=1)
     (wd / "init.in").write_text(f"set atom 1 property/atom heatSource {P!r}\n")
     (wd / "props.in").write_text("")
-    (wd / "stage2.in").write_text("")
+    # a second run: its setup re-reads D of the fully molten shell (D = f R exactly)
+    (wd / "stage2.in").write_text("set atom 1 property/atom heatSource 0.0\nrun 10\n")
     run_deck(wd / "in.deck", 1, wd, dict(data="grains.data", init="init.in", props="props.in", state="state",
                                          stage2="stage2.in", k=0.1, cp=CP, theta_m=THETA_M, theta0=THETA0,
                                          dt=DT, nsteps=n, every=EVERY))
     for step, a in read_dumps(wd / "state"):
+        if step > n:
+            continue
         t = step * DT
         if t <= T1:
             exp_theta, exp_vm = THETA0 + P * t / C, 0.0
