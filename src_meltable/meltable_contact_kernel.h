@@ -103,19 +103,24 @@ inline Geometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
  * force without solid overlap or bond.  Written as E* a_s delta_s - E* a_b
  * delta_b so that with delta_b = 0 it is bit-for-bit LIGGGHTS's Hertz
  * kn * delta with kn = 4/3 Y_eff sqrt(R* delta). */
-inline double normal_elastic_force(double e_star, double reff_s, double delta_s, double delta_b)
+/* Eq. 3 from the contact radii a_s = sqrt(R*_s delta_s) (0 if delta_s <= 0)
+ * and a_b = sqrt(R*_s delta_b) (0 if delta_b <= 0), for callers that need
+ * the radii anyway (the pair loop: damping, tangential stiffness). */
+inline double normal_elastic_force_radii(double e_star, double a_s, double a_b, double delta_s, double delta_b)
 {
   if (delta_b > 0.) {
-    const double a_b = std::sqrt(reff_s * delta_b);
-    if (delta_s > delta_b) {
-      const double a_s = std::sqrt(reff_s * delta_s);
-      return e_star * a_s * delta_s - e_star * a_b * delta_b;
-    }
+    if (delta_s > delta_b) return e_star * a_s * delta_s - e_star * a_b * delta_b;
     return 1.5 * e_star * a_b * (delta_s - delta_b);
   }
   if (delta_s <= 0.) return 0.;
-  const double a_s = std::sqrt(reff_s * delta_s);
   return e_star * a_s * delta_s;
+}
+
+inline double normal_elastic_force(double e_star, double reff_s, double delta_s, double delta_b)
+{
+  const double a_s = delta_s > 0. ? std::sqrt(reff_s * delta_s) : 0.;
+  const double a_b = delta_b > 0. ? std::sqrt(reff_s * delta_b) : 0.;
+  return normal_elastic_force_radii(e_star, a_s, a_b, delta_s, delta_b);
 }
 
 /* dF_n / d delta_s of Eq. 3: 3/2 E* a_s above the bond, 3/2 E* a_b below. */

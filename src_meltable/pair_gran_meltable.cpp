@@ -412,9 +412,9 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       /* normal force: Eq. 3 + solid damping */
       const double yeff = yeff_[itype][jtype];
       const double e_star = mc::effective_modulus_from_yeff(yeff);
-      const double Fn_contact = mc::normal_elastic_force(e_star, reff_s, delta_s, delta_b);
       const double a_s = delta_s > 0. ? std::sqrt(reff_s * delta_s) : 0.;
       const double a_b = bonded ? std::sqrt(reff_s * delta_b) : 0.;
+      const double Fn_contact = mc::normal_elastic_force_radii(e_star, a_s, a_b, delta_s, delta_b);
       const double a_solid = (bonded && delta_s <= delta_b) ? a_b : a_s;
       const double gamman = solid ? mc::hertz_normal_damping(yeff, betaeff_[itype][jtype], a_solid, meff) : 0.;
       const double Fn_damping = -gamman * vn;
