@@ -16,7 +16,9 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "meltable_bond_kernel.h"
 #include "pair_gran.h"
+#include "pair_gran_meltable.h"
 #include "pair_gran_proxy.h"
 #include "update.h"
 
@@ -30,21 +32,26 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
-    bonds_formed_(0.), bonds_melted_(0.), n_bonds_(0.), n_melt_contacts_(0.),
+    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), events_fp_(NULL),
+    n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false)
 {
   count_and_volume_[0] = count_and_volume_[1] = 0.;
   bool have_theta0 = false;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if (key != "theta0" && key != "max_melt_depth") {
+    if (key != "theta0" && key != "max_melt_depth" && key != "bond_events") {
       const std::string msg = std::string(kStyle) + ": unknown keyword '" + key +
-                              "' (allowed: theta0, max_melt_depth)";
+                              "' (allowed: theta0, max_melt_depth, bond_events)";
       error->all(FLERR, msg.c_str());
     }
     if (iarg + 1 >= narg) {
       const std::string msg = std::string(kStyle) + ": keyword '" + key + "' needs a value";
       error->all(FLERR, msg.c_str());
+    }
+    if (key == "bond_events") {
+      events_path_ = arg[iarg + 1];
+      continue;
     }
     char *end = NULL;
     const double value = strtod(arg[iarg + 1], &end);
@@ -78,7 +85,10 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   for (int k = 0; k < OUT_COUNT; k++) local_[k] = global_[k] = 0.;
 }
 
-FixMeltLayer::~FixMeltLayer() {}
+FixMeltLayer::~FixMeltLayer()
+{
+  if (events_fp_) fclose(events_fp_);
+}
 
 int FixMeltLayer::setmask()
 {
@@ -174,6 +184,17 @@ void FixMeltLayer::init()
     }
   }
   connect_properties();
+
+  if (!events_path_.empty() && !events_fp_ && comm->me == 0) {
+    events_fp_ = fopen(events_path_.c_str(), "w");
+    if (!events_fp_) {
+      const std::string msg = std::string(kStyle) + ": bond_events: cannot open file '" + events_path_ + "'";
+      error->one(FLERR, msg.c_str());
+    }
+    fprintf(events_fp_, "# bond events of fix %s melt/layer: formed (freezing), melted, tension, shear (broken)\n"
+                        "# step time tag1 tag2 x y z mode\n", id);
+    fflush(events_fp_);
+  }
 }
 
 /* The deck may have set meltThickness (set ... property/atom): the molten
@@ -247,7 +268,10 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;
+      double &delta_b = hist_i[dnum * jj + delta_b_offset_];
+      const bool touching = rsq < radsum * radsum;
+      /* a bond holds its grains also beyond touching (tension) */
+      if (!touching && (conduct || !(delta_b > 0.))) continue;
       const double delta = radsum - std::sqrt(rsq);
       if (conduct) {
         /* Q_ij = 2 a k_s (theta_j - theta_i), a = sqrt(R* delta) (section 4) */
@@ -258,16 +282,21 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
         continue;
       }
       const bool counted = j < nlocal || tag[i] < tag[j];
-      double &delta_b = hist_i[dnum * jj + delta_b_offset_];
       if (update_bonds) {
         const double old = delta_b;
         delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - (D[i] + D[j]));
-        if (counted && old == 0. && delta_b > 0.) bonds_formed_ += 1.;
-        if (counted && old > 0. && delta_b == 0.) bonds_melted_ += 1.;
+        if (counted && old == 0. && delta_b > 0.) {
+          bonds_formed_ += 1.;
+          record_event(i, j, EVENT_FORMED);
+        }
+        if (counted && old > 0. && delta_b == 0.) {
+          bonds_melted_ += 1.;
+          record_event(i, j, EVENT_MELTED);
+        }
       }
       if (counted) {
         if (delta_b > 0.) n_bonds_ += 1.;
-        if (D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
+        if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
       }
     }
   }
@@ -330,8 +359,89 @@ void FixMeltLayer::end_of_step()
     else heat_removed_ -= source[i] * dt;
   }
   comm->forward_comm_fix(this);
+  events_.clear();
   contact_pass(false, true);
+  bond_events_of_step();
   local_sums();
+}
+
+/* A bond event of this rank (pair counted here), at the contact point seen
+ * from the grain with the smaller tag. */
+void FixMeltLayer::record_event(int i, int j, int mode)
+{
+  if (!events_fp_ && events_path_.empty()) return;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *tag = atom->tag;
+  const int lo = tag[i] < tag[j] ? i : j, hi = lo == i ? j : i;
+  const double d[3] = {x[hi][0] - x[lo][0], x[hi][1] - x[lo][1], x[hi][2] - x[lo][2]};
+  const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double arm = r > 0. ? (radius[lo] - 0.5 * (radius[lo] + radius[hi] - r)) / r : 0.;
+  const double ev[6] = {double(tag[lo]), double(tag[hi]), double(mode),
+                        x[lo][0] + arm * d[0], x[lo][1] + arm * d[1], x[lo][2] + arm * d[2]};
+  events_.insert(events_.end(), ev, ev + 6);
+}
+
+/* This step's bond events: the breaks of the pair style (the same list on
+ * every rank) are counted on rank 0; with bond_events, rank 0 writes the
+ * breaks and the formations / meltings gathered from all ranks. */
+void FixMeltLayer::bond_events_of_step()
+{
+  using LIGGGHTS::PairStyles::GranularMeltable;
+  GranularMeltable *pair = GranularMeltable::instance(lmp);
+  const bool have_breaks = pair && pair->bond_breaks_step() == update->ntimestep;
+  if (have_breaks && comm->me == 0)
+    for (const GranularMeltable::BondEvent &e : pair->bond_breaks()) {
+      if (e.mode == meltable::bond::BROKEN_TENSION) bonds_broken_tension_ += 1.;
+      else bonds_broken_shear_ += 1.;
+    }
+  if (events_path_.empty()) return;
+
+  int mine = static_cast<int>(events_.size()), total = 0;
+  MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
+  std::vector<double> all;
+  if (total > 0) {
+    const int nprocs = comm->nprocs;
+    std::vector<int> counts(nprocs), displs(nprocs);
+    MPI_Gather(&mine, 1, MPI_INT, &counts[0], 1, MPI_INT, 0, world);
+    int sum = 0;
+    for (int p = 0; p < nprocs; p++) {
+      displs[p] = sum;
+      sum += counts[p];
+    }
+    all.resize(comm->me == 0 ? sum + 1 : 1);
+    events_.push_back(0.);
+    MPI_Gatherv(&events_[0], mine, MPI_DOUBLE, &all[0], &counts[0], &displs[0], MPI_DOUBLE, 0, world);
+    events_.pop_back();
+    all.resize(comm->me == 0 ? sum : 0);
+  }
+  if (comm->me != 0 || !events_fp_) return;
+  if (have_breaks)
+    for (const GranularMeltable::BondEvent &e : pair->bond_breaks()) {
+      const double ev[6] = {double(e.tag_lo), double(e.tag_hi),
+                            double(e.mode == meltable::bond::BROKEN_TENSION ? EVENT_TENSION : EVENT_SHEAR),
+                            e.x[0], e.x[1], e.x[2]};
+      all.insert(all.end(), ev, ev + 6);
+    }
+  if (all.empty()) return;
+  /* one line per event, sorted by (tag1, tag2, mode) so the file does not
+   * depend on the number of ranks */
+  const size_t n = all.size() / 6;
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; k++) order[k] = k;
+  std::sort(order.begin(), order.end(), [&all](size_t p, size_t q) {
+    for (int c = 0; c < 3; c++)
+      if (all[6 * p + c] != all[6 * q + c]) return all[6 * p + c] < all[6 * q + c];
+    return false;
+  });
+  static const char *const names[4] = {"formed", "melted", "tension", "shear"};
+  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  for (size_t k : order) {
+    const double *e = &all[6 * k];
+    fprintf(events_fp_, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %s\n", update->ntimestep, time,
+            static_cast<int>(e[0]), static_cast<int>(e[1]), e[3], e[4], e[5], names[static_cast<int>(e[2])]);
+  }
+  fflush(events_fp_);
 }
 
 void FixMeltLayer::local_sums()
@@ -369,6 +479,8 @@ void FixMeltLayer::local_sums()
   local_[OUT_BONDS_MELTED] = bonds_melted_;
   local_[OUT_MELT_CONTACTS] = n_melt_contacts_;
   local_[OUT_HEAT_OUTSIDE] = heat_outside_;
+  local_[OUT_BONDS_BROKEN_TENSION] = bonds_broken_tension_;
+  local_[OUT_BONDS_BROKEN_SHEAR] = bonds_broken_shear_;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
@@ -398,21 +510,29 @@ double FixMeltLayer::compute_vector(int k)
 
 /* restart: the cumulative counters (summed over ranks; rank 0 keeps them
  * after reading) */
+static const int kRestartValues = 8;
+
 void FixMeltLayer::write_restart(FILE *fp)
 {
-  double mine[6] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_, heat_outside_};
-  double all[6];
-  MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
+  double mine[kRestartValues] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
+                                 heat_outside_, bonds_broken_tension_, bonds_broken_shear_};
+  double all[kRestartValues + 1];
+  MPI_Allreduce(mine, all + 1, kRestartValues, MPI_DOUBLE, MPI_SUM, world);
+  all[0] = kRestartValues;  /* the count, checked on reading */
   if (comm->me == 0) {
-    int size = 6 * sizeof(double);
+    int size = (kRestartValues + 1) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), 6, fp);
+    fwrite(all, sizeof(double), kRestartValues + 1, fp);
   }
 }
 
 void FixMeltLayer::restart(char *buf)
 {
   const double *v = reinterpret_cast<const double *>(buf);
+  if (v[0] != kRestartValues)
+    error->all(FLERR, "fix melt/layer: the restart file holds another version of this fix's state "
+                      "(written by another meltable version)");
+  v += 1;
   const bool keep = comm->me == 0;
   heat_generated_ = keep ? v[0] : 0.;
   heat_removed_ = keep ? v[1] : 0.;
@@ -420,6 +540,8 @@ void FixMeltLayer::restart(char *buf)
   bonds_formed_ = keep ? v[3] : 0.;
   bonds_melted_ = keep ? v[4] : 0.;
   heat_outside_ = keep ? v[5] : 0.;
+  bonds_broken_tension_ = keep ? v[6] : 0.;
+  bonds_broken_shear_ = keep ? v[7] : 0.;
 }
 
 /* ghosts: temperature, melt thickness and its change this step */

@@ -2,7 +2,7 @@
  * by solidification (model sections 4-6).  Physics in meltable_heat_kernel.h;
  * docs/fix_melt_layer.md.
  *
- *   fix ID group melt/layer theta0 <value> [max_melt_depth f]
+ *   fix ID group melt/layer theta0 <value> [max_melt_depth f] [bond_events file]
  *
  * Each step (end_of_step): conduction over the contacts of pair_style gran
  * model meltable, plus the contacts' dissipated power (per-atom
@@ -11,7 +11,9 @@
  * fixes fill each step; consumed and zeroed here, never cooling below
  * theta0), integrated with the exact phase split; then the
  * melt thickness goes to ghosts and every contact's bond overlap follows
- * Eq. 5. */
+ * Eq. 5.  Bond events (formed, melted, broken in tension or shear; the
+ * breaks come from the pair style) are counted and may be written to a
+ * file. */
 #ifdef FIX_CLASS
 FixStyle(melt/layer,FixMeltLayer)
 #else
@@ -19,6 +21,8 @@ FixStyle(melt/layer,FixMeltLayer)
 #ifndef LMP_FIX_MELT_LAYER_H
 #define LMP_FIX_MELT_LAYER_H
 
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "fix.h"
@@ -48,14 +52,18 @@ class FixMeltLayer : public Fix {
   enum Output {
     OUT_MEAN_TEMP = 0, OUT_MAX_TEMP, OUT_MELT_FRACTION, OUT_LATENT, OUT_SENSIBLE,
     OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
-    OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_COUNT
+    OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_BONDS_BROKEN_TENSION,
+    OUT_BONDS_BROKEN_SHEAR, OUT_COUNT
   };
+  enum EventMode { EVENT_FORMED = 0, EVENT_MELTED = 1, EVENT_TENSION = 2, EVENT_SHEAR = 3 };
 
  private:
   void connect_properties();
   void sync_melt_volume_with_thickness();
   void contact_pass(bool conduct, bool update_bonds);
   void local_sums();
+  void record_event(int i, int j, int mode);
+  void bond_events_of_step();
 
   double theta0_;
   double max_melt_depth_;   /* meltable shell depth, fraction of the radius (1: whole grain) */
@@ -71,6 +79,11 @@ class FixMeltLayer : public Fix {
   /* cumulative, this rank's share (summed over ranks for output/restart) */
   double heat_generated_, heat_removed_, heat_added_, heat_outside_;
   double bonds_formed_, bonds_melted_;
+  double bonds_broken_tension_, bonds_broken_shear_;   /* counted on rank 0 only */
+  /* bond events of this step found on this rank (tag_lo, tag_hi, mode, x, y, z) */
+  std::vector<double> events_;
+  std::string events_path_;
+  FILE *events_fp_;
   /* this step, this rank */
   double n_bonds_, n_melt_contacts_;
   double local_[OUT_COUNT];

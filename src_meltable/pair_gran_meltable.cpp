@@ -3,8 +3,11 @@
  * docs/pair_gran_meltable.md. */
 #include "pair_gran_meltable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <map>
 #include <string>
 
 #include "atom.h"
@@ -16,6 +19,7 @@
 #include "fix_property_global.h"
 #include "force.h"
 #include "global_properties.h"
+#include "meltable_bond_kernel.h"
 #include "meltable_contact_kernel.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -27,6 +31,7 @@
 
 using namespace LAMMPS_NS;
 namespace mc = meltable::contact;
+namespace mb = meltable::bond;
 
 namespace LIGGGHTS {
 namespace PairStyles {
@@ -34,6 +39,19 @@ namespace PairStyles {
 static const char *const kCaller = "pair_style gran model meltable";
 static const char *const kMeltThickness = "meltThickness";
 static const char *const kDissipatedPower = "dissipatedPower";
+
+/* one instance per LAMMPS object (fix melt/layer finds it here) */
+static std::map<const LAMMPS *, GranularMeltable *> &instances()
+{
+  static std::map<const LAMMPS *, GranularMeltable *> map;
+  return map;
+}
+
+GranularMeltable *GranularMeltable::instance(LAMMPS *lmp)
+{
+  std::map<const LAMMPS *, GranularMeltable *>::iterator it = instances().find(lmp);
+  return it == instances().end() ? NULL : it->second;
+}
 
 int64_t GranularMeltable::model_hashcode()
 {
@@ -44,7 +62,8 @@ int64_t GranularMeltable::model_hashcode()
 
 GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
-    tangential_damping_(true), viscosity_law_(VISCOSITY_CONSTANT),
+    tangential_damping_(true), bond_damping_(true), viscosity_law_(VISCOSITY_CONSTANT),
+    bond_strength_given_(false), breaks_step_(-1), warned_stretch_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_temp_(NULL)
@@ -59,17 +78,32 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   parent_->add_history_value("melt_involved", "0");
   parent_->add_history_value("dissipated_power", "0");
   parent_->add_history_value("tangential_stiffness", "0");
+  parent_->add_history_value("bond_shearx", "1");
+  parent_->add_history_value("bond_sheary", "1");
+  parent_->add_history_value("bond_shearz", "1");
+  parent_->add_history_value("bond_rollx", "1");
+  parent_->add_history_value("bond_rolly", "1");
+  parent_->add_history_value("bond_rollz", "1");
+  parent_->add_history_value("bond_twist", "0");
+  parent_->add_history_value("bond_failure_index", "0");
+  parent_->add_history_value("bond_energy", "0");
+  instances()[lmp] = this;
 }
 
-GranularMeltable::~GranularMeltable() {}
+GranularMeltable::~GranularMeltable()
+{
+  std::map<const LAMMPS *, GranularMeltable *>::iterator it = instances().find(lmp);
+  if (it != instances().end() && it->second == this) instances().erase(it);
+}
 
 void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
 {
   for (int iarg = 0; iarg < nargs; iarg += 2) {
     const std::string key = args[iarg];
-    if (key != "tangential_damping" && key != "viscosity") {
+    if (key != "tangential_damping" && key != "viscosity" && key != "bond_damping") {
       const std::string msg = std::string(kCaller) + ": unknown keyword '" + key +
-                              "' (allowed: tangential_damping on|off, viscosity constant|arrhenius)";
+                              "' (allowed: tangential_damping on|off, bond_damping on|off, "
+                              "viscosity constant|arrhenius)";
       error->all(FLERR, msg.c_str());
     }
     if (iarg + 1 >= nargs) {
@@ -77,12 +111,12 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
       error->all(FLERR, msg.c_str());
     }
     const std::string val = args[iarg + 1];
-    if (key == "tangential_damping") {
-      if (val == "on") tangential_damping_ = true;
-      else if (val == "off") tangential_damping_ = false;
+    if (key == "tangential_damping" || key == "bond_damping") {
+      bool &flag = key == "tangential_damping" ? tangential_damping_ : bond_damping_;
+      if (val == "on") flag = true;
+      else if (val == "off") flag = false;
       else {
-        const std::string msg = std::string(kCaller) + ": tangential_damping '" + val +
-                                "' (allowed: on, off)";
+        const std::string msg = std::string(kCaller) + ": " + key + " '" + val + "' (allowed: on, off)";
         error->all(FLERR, msg.c_str());
       }
     } else {
@@ -112,7 +146,8 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
 
 void GranularMeltable::require_positive_per_type(const char *name, const double *values, bool allow_zero)
 {
-  const int ntypes = atom->ntypes;
+  /* the types in use (LIGGGHTS fills per-type tables up to this) */
+  const int ntypes = force->registry.max_type();
   for (int t = 1; t <= ntypes; t++) {
     const double v = values[t];
     if (!(std::isfinite(v) && (v > 0. || (allow_zero && v == 0.)))) {
@@ -143,7 +178,8 @@ void GranularMeltable::init_granular()
   registry.connect("betaeff", betaeff_, kCaller);
   registry.connect("coeffFrict", coeff_frict_, kCaller);
 
-  const int ntypes = atom->ntypes;
+  /* the types in use (LIGGGHTS fills per-type tables up to this) */
+  const int ntypes = force->registry.max_type();
   require_positive_per_type("youngsModulus", registry.getVectorProperty("youngsModulus", kCaller)->data, false);
   {
     const double *nu = registry.getVectorProperty("poissonsRatio", kCaller)->data;
@@ -205,6 +241,8 @@ void GranularMeltable::init_granular()
                         "scalar yes yes no <theta0>)");
   }
 
+  read_bond_parameters();
+
   fix_melt_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false));
   fix_power_ = static_cast<FixPropertyAtom *>(
@@ -214,35 +252,75 @@ void GranularMeltable::init_granular()
                       "was removed (unfix?); they are created by the pair style");
 }
 
+/* Bond parameters (model section 3; docs/pair_gran_meltable.md "Bonds"):
+ *   bondStrength peratomtypepair      sigma_U > 0 (optional: without it bonds never break)
+ *   bondShearStiffnessRatio scalar    lambda = k_s / k_n > 0 (optional: Mindlin's 4 G_eff / Y_eff) */
+void GranularMeltable::read_bond_parameters()
+{
+  /* the types in use (LIGGGHTS fills per-type tables up to this) */
+  const int ntypes = force->registry.max_type();
+  bond_strength_.assign(ntypes + 1, std::vector<double>(ntypes + 1, std::numeric_limits<double>::infinity()));
+  bond_shear_ratio_.assign(ntypes + 1, std::vector<double>(ntypes + 1, 0.));
+  FixPropertyGlobal *fs = static_cast<FixPropertyGlobal *>(
+      modify->find_fix_property("bondStrength", "property/global", "peratomtypepair", ntypes, ntypes, kCaller, false));
+  bond_strength_given_ = fs != NULL;
+  double ratio = 0.;
+  if (Fix *f = modify->find_fix_property("bondShearStiffnessRatio", "property/global", "scalar", 0, 0, kCaller, false)) {
+    ratio = static_cast<FixPropertyGlobal *>(f)->compute_scalar();
+    if (!(ratio > 0. && std::isfinite(ratio))) {
+      char buf[256];
+      snprintf(buf, sizeof(buf), "%s: bondShearStiffnessRatio is %g (allowed: > 0, finite)", kCaller, ratio);
+      error->all(FLERR, buf);
+    }
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      if (fs) {
+        const double su = fs->compute_array(i - 1, j - 1);
+        if (!(su > 0. && std::isfinite(su))) {
+          char buf[256];
+          snprintf(buf, sizeof(buf), "%s: bondStrength of types %d %d is %g (allowed: > 0, finite)", kCaller, i, j, su);
+          error->all(FLERR, buf);
+        }
+        bond_strength_[i][j] = su;
+      }
+      bond_shear_ratio_[i][j] = ratio > 0. ? ratio : mb::mindlin_shear_ratio(geff_[i][j], yeff_[i][j]);
+    }
+}
+
 void GranularMeltable::write_restart_settings(FILE *fp)
 {
   int64_t hash = hash_;
   fwrite(&hash, sizeof(int64_t), 1, fp);
-  int flags[2] = {tangential_damping_ ? 1 : 0, viscosity_law_};
-  fwrite(flags, sizeof(int), 2, fp);
+  int flags[3] = {tangential_damping_ ? 1 : 0, viscosity_law_, bond_damping_ ? 1 : 0};
+  fwrite(flags, sizeof(int), 3, fp);
 }
 
 void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
 {
-  int flags[2] = {1, VISCOSITY_CONSTANT};
+  int flags[3] = {1, VISCOSITY_CONSTANT, 1};
   if (comm->me == 0) {
     int64_t selected = -1;
     size_t n = fread(&selected, sizeof(int64_t), 1, fp);
     if (n != 1 || selected != hash_ || (hashcode != -1 && hashcode != hash_))
       error->one(FLERR, "pair_style gran model meltable: restart file holds another pair style");
-    n = fread(flags, sizeof(int), 2, fp);
-    if (n != 2) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
+    n = fread(flags, sizeof(int), 3, fp);
+    if (n != 3) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
   }
-  MPI_Bcast(flags, 2, MPI_INT, 0, world);
+  MPI_Bcast(flags, 3, MPI_INT, 0, world);
   tangential_damping_ = flags[0] != 0;
   viscosity_law_ = flags[1];
+  bond_damping_ = flags[2] != 0;
 }
 
 int GranularMeltable::get_history_offset(const std::string hname)
 {
   static const char *const names[H_COUNT] = {"shearx", "sheary", "shearz", "delta_b",
                                              "contact_radius", "delta_s", "melt_involved",
-                                             "dissipated_power", "tangential_stiffness"};
+                                             "dissipated_power", "tangential_stiffness",
+                                             "bond_shearx", "bond_sheary", "bond_shearz",
+                                             "bond_rollx", "bond_rolly", "bond_rollz",
+                                             "bond_twist", "bond_failure_index", "bond_energy"};
   for (int k = 0; k < H_COUNT; k++)
     if (hname == names[k]) return history_offset_ + k;
   return -1;
@@ -307,6 +385,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   const int dnum = pg->dnum();
   const int freeze_group_bit = pg->freeze_group_bit();
   const bool update_history = pg->computeflag() && pg->shearupdate();
+  const double cdf_sq = (neighbor->contactDistanceFactor + 1e-16) * (neighbor->contactDistanceFactor + 1e-16);
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
    * melt); fix melt/layer sends it after each of its own updates. */
@@ -324,8 +403,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   }
   const double *melt = fix_melt_->vector_atom;
   double *power_atom = fix_power_->vector_atom;
-  if (update_history)
+  if (update_history) {
     for (int i = 0; i < nlocal; i++) power_atom[i] = 0.;
+    my_breaks_.clear();
+  }
 
   /* what compute pair/gran/local needs of the SurfacesIntersectData */
   ContactModels::SurfacesIntersectData sidata;
@@ -352,15 +433,20 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radj = radius[j];
       const double radsum = radi + radj;
-      /* no contact: as stock LIGGGHTS, the history of an opened contact is
-       * kept until the next neighbour rebuild drops it */
-      if (rsq >= radsum * radsum) continue;
-
-      const int jtype = type[j];
+      const bool touching = rsq < radsum * radsum;
+      /* not touching: as stock LIGGGHTS, the history of an opened contact
+       * is kept until the next neighbour rebuild drops it.  A bonded pair
+       * (it touched once, so its contact flag is set) is evaluated out to
+       * separation, and a pair whose bond melted away while apart releases
+       * its bond springs. */
+      if (!touching && !(contact_flags && contact_flags[jj])) continue;
       double *const hist = all_hist ? &all_hist[dnum * jj] : NULL;
       if (!hist) error->one(FLERR, "pair_style gran model meltable: contact history missing");
-      double *const shear = &hist[history_offset_ + H_SHEAR];
       double &delta_b = hist[history_offset_ + H_DELTA_B];
+      if (!touching && !(delta_b > 0.) && hist[history_offset_ + H_BOND_ENERGY] == 0.) continue;
+
+      const int jtype = type[j];
+      double *const shear = &hist[history_offset_ + H_SHEAR];
       if (contact_flags)
         contact_flags[jj] |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
 
@@ -406,20 +492,119 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       const double reff = radi * radj / (radi + radj);
       const double reff_s = mc::effective_radius(radi - D_i, radj - D_j);
       const bool melt_involved = (D_i + D_j) > 0.;
-      const bool bonded = delta_b > 0.;
-      const bool solid = delta_s > 0. || bonded;
-
-      /* normal force: Eq. 3 + solid damping */
       const double yeff = yeff_[itype][jtype];
       const double e_star = mc::effective_modulus_from_yeff(yeff);
       const double a_s = delta_s > 0. ? std::sqrt(reff_s * delta_s) : 0.;
-      const double a_b = bonded ? std::sqrt(reff_s * delta_b) : 0.;
+      double power = 0.;
+
+      /* ---- bond springs and breakage (model section 3; meltable_bond_kernel.h) */
+      double *const bshear = &hist[history_offset_ + H_BOND_SHEAR];
+      double *const broll = &hist[history_offset_ + H_BOND_ROLL];
+      double &btwist = hist[history_offset_ + H_BOND_TWIST];
+      bool bonded = delta_b > 0.;
+      double a_b = bonded ? std::sqrt(reff_s * delta_b) : 0.;
+      /* relative rotation rate: bending part (perpendicular to n), twist rate (along n) */
+      const double dw1 = omega[i][0] - omega[j][0];
+      const double dw2 = omega[i][1] - omega[j][1];
+      const double dw3 = omega[i][2] - omega[j][2];
+      const double wn = dw1 * enx + dw2 * eny + dw3 * enz;
+      const double wb1 = dw1 - wn * enx, wb2 = dw2 - wn * eny, wb3 = dw3 - wn * enz;
+      mb::Stiffness kb = {0., 0., 0., 0.};
+      if (bonded) {
+        kb = mb::stiffness(e_star, a_b, bond_shear_ratio_[itype][jtype]);
+        if (update_history) {
+          /* the spring stiffnesses follow a_b (which freezing and melting
+           * change): the energy this changes without work is heat, as for
+           * the Mindlin spring */
+          const double sq_prev = bshear[0] * bshear[0] + bshear[1] * bshear[1] + bshear[2] * bshear[2];
+          const double rq_prev = broll[0] * broll[0] + broll[1] * broll[1] + broll[2] * broll[2];
+          power += (hist[history_offset_ + H_BOND_ENERGY] -
+                    mb::spring_energy(kb, sq_prev, rq_prev, btwist * btwist)) / dt;
+          /* increments, kept perpendicular to n as the stock shear spring */
+          bshear[0] += vtr1 * dt;
+          bshear[1] += vtr2 * dt;
+          bshear[2] += vtr3 * dt;
+          const double sn = bshear[0] * enx + bshear[1] * eny + bshear[2] * enz;
+          bshear[0] -= sn * enx;
+          bshear[1] -= sn * eny;
+          bshear[2] -= sn * enz;
+          broll[0] += wb1 * dt;
+          broll[1] += wb2 * dt;
+          broll[2] += wb3 * dt;
+          const double rn = broll[0] * enx + broll[1] * eny + broll[2] * enz;
+          broll[0] -= rn * enx;
+          broll[1] -= rn * eny;
+          broll[2] -= rn * enz;
+          btwist += wn * dt;
+        }
+        const double sq = bshear[0] * bshear[0] + bshear[1] * bshear[1] + bshear[2] * bshear[2];
+        const double rq = broll[0] * broll[0] + broll[1] * broll[1] + broll[2] * broll[2];
+        if (update_history) {
+          /* Mohr-Coulomb on the elastic loads (Eq. 3 normal force, spring
+           * shear force and moments): all magnitudes, the same on both
+           * copies of a pair */
+          const double fn_el = mc::normal_elastic_force_radii(e_star, a_s, a_b, delta_s, delta_b);
+          const mb::Stress st = mb::stresses(fn_el, kb.shear * std::sqrt(sq), kb.bending * std::sqrt(rq),
+                                             kb.twisting * std::fabs(btwist), a_b);
+          const double sigma_u = bond_strength_[itype][jtype];
+          const double mu = coeff_frict_[itype][jtype];
+          int mode = mb::break_mode(st, sigma_u, mu);
+          /* a bond stretched so far that the next neighbour rebuild could
+           * drop the pair breaks in tension (warned once) */
+          if (mode == mb::INTACT && -deltan > 0.5 * neighbor->skin) {
+            mode = mb::BROKEN_TENSION;
+            if (!warned_stretch_ && comm->me == 0)
+              error->warning(FLERR, "pair_style gran model meltable: a bond stretched beyond half the "
+                                    "neighbor skin was broken (set bondStrength, or raise the skin)");
+            warned_stretch_ = true;
+          }
+          if (mode != mb::INTACT) {
+            /* the springs' energy and the bonded part of Eq. 3's energy become heat */
+            power += (mb::spring_energy(kb, sq, rq, btwist * btwist) +
+                      mb::normal_energy_released(e_star, reff_s, delta_s, delta_b)) / dt;
+            BondEvent ev;
+            const bool i_low = atom->tag[i] < atom->tag[j];
+            ev.tag_lo = i_low ? atom->tag[i] : atom->tag[j];
+            ev.tag_hi = i_low ? atom->tag[j] : atom->tag[i];
+            ev.mode = mode;
+            /* contact point, seen from the grain with the smaller tag */
+            for (int d = 0; d < 3; d++) {
+              const double en = d == 0 ? enx : (d == 1 ? eny : enz);
+              ev.x[d] = i_low ? x[i][d] - cri * en : x[j][d] + crj * en;
+            }
+            my_breaks_.push_back(ev);
+            delta_b = 0.;
+            bshear[0] = bshear[1] = bshear[2] = 0.;
+            broll[0] = broll[1] = broll[2] = 0.;
+            btwist = 0.;
+            hist[history_offset_ + H_BOND_FAILURE] = 0.;
+            hist[history_offset_ + H_BOND_ENERGY] = 0.;
+            bonded = false;
+            a_b = 0.;
+          } else {
+            hist[history_offset_ + H_BOND_FAILURE] = mb::failure_index(st, sigma_u, mu);
+            hist[history_offset_ + H_BOND_ENERGY] = mb::spring_energy(kb, sq, rq, btwist * btwist);
+          }
+        }
+      } else if (update_history && hist[history_offset_ + H_BOND_ENERGY] != 0.) {
+        /* the bond melted away (fix melt/layer set delta_b = 0): its springs
+         * are cleared and their energy becomes heat */
+        power += hist[history_offset_ + H_BOND_ENERGY] / dt;
+        bshear[0] = bshear[1] = bshear[2] = 0.;
+        broll[0] = broll[1] = broll[2] = 0.;
+        btwist = 0.;
+        hist[history_offset_ + H_BOND_FAILURE] = 0.;
+        hist[history_offset_ + H_BOND_ENERGY] = 0.;
+      }
+      const bool solid = delta_s > 0. || bonded;
+
+      /* normal force: Eq. 3 + solid damping */
       const double Fn_contact = mc::normal_elastic_force_radii(e_star, a_s, a_b, delta_s, delta_b);
       const double a_solid = (bonded && delta_s <= delta_b) ? a_b : a_s;
       const double gamman = solid ? mc::hertz_normal_damping(yeff, betaeff_[itype][jtype], a_solid, meff) : 0.;
       const double Fn_damping = -gamman * vn;
       double Fn = Fn_damping + Fn_contact;
-      double power = mc::dashpot_power(gamman, vn * vn);
+      power += mc::dashpot_power(gamman, vn * vn);
 
       /* spring energy at the end of the previous step, 1/2 k_t,prev |xi|^2 */
       double spring_energy_prev = 0., xi_sq_prev = 0.;
@@ -484,7 +669,33 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         power += spring_energy_prev / dt;
       }
 
-      if (melt_involved) {
+      /* bond: shear force and bending / twisting moments (parallel to the
+       * contact forces above), with their dashpots */
+      double Mb1 = 0., Mb2 = 0., Mb3 = 0.;
+      if (bonded) {
+        const double beta = betaeff_[itype][jtype];
+        const double gamma_s = bond_damping_ ? mb::damping(kb.shear, beta, meff) : 0.;
+        Ft1 -= kb.shear * bshear[0] + gamma_s * vtr1;
+        Ft2 -= kb.shear * bshear[1] + gamma_s * vtr2;
+        Ft3 -= kb.shear * bshear[2] + gamma_s * vtr3;
+        power += mc::dashpot_power(gamma_s, vtr1 * vtr1 + vtr2 * vtr2 + vtr3 * vtr3);
+        double gamma_r = 0., gamma_w = 0.;
+        if (bond_damping_) {
+          double ieff = mb::effective_moment_of_inertia(mi, radi, mj, radj);
+          if (mask[i] & freeze_group_bit) ieff = 0.4 * mj * radj * radj;
+          if (mask[j] & freeze_group_bit) ieff = 0.4 * mi * radi * radi;
+          gamma_r = mb::damping(kb.bending, beta, ieff);
+          gamma_w = mb::damping(kb.twisting, beta, ieff);
+        }
+        const double mw = -(kb.twisting * btwist + gamma_w * wn);
+        Mb1 = -(kb.bending * broll[0] + gamma_r * wb1) + mw * enx;
+        Mb2 = -(kb.bending * broll[1] + gamma_r * wb2) + mw * eny;
+        Mb3 = -(kb.bending * broll[2] + gamma_r * wb3) + mw * enz;
+        power += mc::dashpot_power(gamma_r, wb1 * wb1 + wb2 * wb2 + wb3 * wb3) +
+                 mc::dashpot_power(gamma_w, wn * wn);
+      }
+
+      if (melt_involved && deltan > 0.) {
         /* melt viscous force on the full relative contact velocity */
         const double zeta = mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype), reff,
                                                          viscous_factor_);
@@ -502,12 +713,12 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       const double tor1 = eny * Ft3 - enz * Ft2;
       const double tor2 = enz * Ft1 - enx * Ft3;
       const double tor3 = enx * Ft2 - eny * Ft1;
-      i_forces.delta_torque[0] = -cri * tor1;
-      i_forces.delta_torque[1] = -cri * tor2;
-      i_forces.delta_torque[2] = -cri * tor3;
+      i_forces.delta_torque[0] = -cri * tor1 + Mb1;
+      i_forces.delta_torque[1] = -cri * tor2 + Mb2;
+      i_forces.delta_torque[2] = -cri * tor3 + Mb3;
 
       /* diagnostics for compute pair/gran/local */
-      hist[history_offset_ + H_CONTACT_RADIUS] = std::sqrt(reff * deltan);
+      hist[history_offset_ + H_CONTACT_RADIUS] = deltan > 0. ? std::sqrt(reff * deltan) : 0.;
       hist[history_offset_ + H_DELTA_S] = delta_s;
       hist[history_offset_ + H_MELT] = melt_involved ? 1. : 0.;
       /* the power turned into heat: only from a real step (not from the
@@ -527,9 +738,9 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
           f[j][0] += relax_j * (-i_forces.delta_F[0]);
           f[j][1] += relax_j * (-i_forces.delta_F[1]);
           f[j][2] += relax_j * (-i_forces.delta_F[2]);
-          torque[j][0] += relax_j * (-crj * tor1);
-          torque[j][1] += relax_j * (-crj * tor2);
-          torque[j][2] += relax_j * (-crj * tor3);
+          torque[j][0] += relax_j * (-crj * tor1 - Mb1);
+          torque[j][1] += relax_j * (-crj * tor2 - Mb2);
+          torque[j][2] += relax_j * (-crj * tor3 - Mb3);
         }
       }
       if (update_history) {
@@ -538,7 +749,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         if (j < nlocal) power_atom[j] += 0.5 * power;
       }
 
-      if (pg->cpl() && addflag) {
+      /* compute pair/gran/local sized its arrays for pairs within
+       * contact_distance_factor: a bond stretched beyond touching shows
+       * there only with neigh_modify contact_distance_factor > 1 */
+      if (pg->cpl() && addflag && (touching || rsq <= radsum * radsum * cdf_sq)) {
         sidata.i = i;
         sidata.j = j;
         sidata.contact_history = hist;
@@ -550,6 +764,110 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
+  if (update_history) synchronise_bond_breaks(pg, power_atom);
+}
+
+/* After the pair loop of a real step: every rank learns every bond broken
+ * this step (they are few), and breaks the copies of those pairs it holds
+ * that are still bonded.  The two copies of a pair across ranks (or across
+ * a periodic image) see the same loads up to the last bits of the ghost
+ * positions, so a bond right at its strength could otherwise break one
+ * step later on one side.  The list, sorted by (tag_lo, tag_hi) with one
+ * entry per pair, is kept for fix melt/layer's counts and event file. */
+void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
+{
+  breaks_step_ = update->ntimestep;
+  breaks_.clear();
+  int mine = static_cast<int>(my_breaks_.size()), total = 0;
+  MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
+  if (total == 0) return;
+
+  /* gather: 6 doubles per event (tags and mode are exact in a double) */
+  const int nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs);
+  int mine_d = 6 * mine;
+  MPI_Allgather(&mine_d, 1, MPI_INT, &counts[0], 1, MPI_INT, world);
+  int sum = 0;
+  for (int p = 0; p < nprocs; p++) {
+    displs[p] = sum;
+    sum += counts[p];
+  }
+  std::vector<double> send(mine_d + 1), recv(sum + 1);
+  for (int k = 0; k < mine; k++) {
+    const BondEvent &e = my_breaks_[k];
+    double *b = &send[6 * k];
+    b[0] = e.tag_lo; b[1] = e.tag_hi; b[2] = e.mode; b[3] = e.x[0]; b[4] = e.x[1]; b[5] = e.x[2];
+  }
+  MPI_Allgatherv(&send[0], mine_d, MPI_DOUBLE, &recv[0], &counts[0], &displs[0], MPI_DOUBLE, world);
+  for (int k = 0; k < total; k++) {
+    const double *b = &recv[6 * k];
+    BondEvent e;
+    e.tag_lo = static_cast<int>(b[0]);
+    e.tag_hi = static_cast<int>(b[1]);
+    e.mode = static_cast<int>(b[2]);
+    e.x[0] = b[3]; e.x[1] = b[4]; e.x[2] = b[5];
+    breaks_.push_back(e);
+  }
+  /* one entry per pair, the same whichever rank found it first */
+  std::sort(breaks_.begin(), breaks_.end(), [](const BondEvent &p, const BondEvent &q) {
+    if (p.tag_lo != q.tag_lo) return p.tag_lo < q.tag_lo;
+    if (p.tag_hi != q.tag_hi) return p.tag_hi < q.tag_hi;
+    if (p.mode != q.mode) return p.mode < q.mode;
+    for (int d = 0; d < 3; d++)
+      if (p.x[d] != q.x[d]) return p.x[d] < q.x[d];
+    return false;
+  });
+  breaks_.erase(std::unique(breaks_.begin(), breaks_.end(), [](const BondEvent &p, const BondEvent &q) {
+                  return p.tag_lo == q.tag_lo && p.tag_hi == q.tag_hi;
+                }), breaks_.end());
+
+  /* break the copies still bonded (their loads this step were computed with
+   * the bond; from the next step on every copy agrees) */
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *tag = atom->tag;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const double *melt = fix_melt_->vector_atom;
+  const int dnum = pg->dnum();
+  double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  if (!first_hist) return;
+  NeighList *list = pg->list;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      double *hist = &first_hist[i][dnum * jj];
+      double &delta_b = hist[history_offset_ + H_DELTA_B];
+      if (!(delta_b > 0.)) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      BondEvent key;
+      key.tag_lo = std::min(tag[i], tag[j]);
+      key.tag_hi = std::max(tag[i], tag[j]);
+      const bool listed = std::binary_search(breaks_.begin(), breaks_.end(), key,
+          [](const BondEvent &p, const BondEvent &q) {
+            return p.tag_lo != q.tag_lo ? p.tag_lo < q.tag_lo : p.tag_hi < q.tag_hi;
+          });
+      if (!listed) continue;
+      /* as a break in the loop: the springs' and Eq. 3's bonded energy become heat */
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double deltan = radius[i] + radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double delta_s = deltan - (melt[i] + melt[j]);
+      const double reff_s = mc::effective_radius(radius[i] - melt[i], radius[j] - melt[j]);
+      const double e_star = mc::effective_modulus_from_yeff(yeff_[type[i]][type[j]]);
+      const double heat = hist[history_offset_ + H_BOND_ENERGY] +
+                          mb::normal_energy_released(e_star, reff_s, delta_s, delta_b);
+      hist[history_offset_ + H_POWER] += heat / dt;
+      power_atom[i] += 0.5 * heat / dt;
+      if (j < nlocal) power_atom[j] += 0.5 * heat / dt;
+      delta_b = 0.;
+      for (int d = 0; d < 3; d++) hist[history_offset_ + H_BOND_SHEAR + d] = hist[history_offset_ + H_BOND_ROLL + d] = 0.;
+      hist[history_offset_ + H_BOND_TWIST] = 0.;
+      hist[history_offset_ + H_BOND_FAILURE] = 0.;
+      hist[history_offset_ + H_BOND_ENERGY] = 0.;
+    }
+  }
 }
 
 }  // namespace PairStyles

@@ -14,6 +14,17 @@
  *   6   melt_involved          1 if D_i + D_j > 0          (diagnostic)
  *   7   dissipated_power       power this contact turned into heat at the last step
  *   8   tangential_stiffness   k_t of the last step (for the spring-energy bookkeeping)
+ *   9-11  bond_shearx/y/z      bond shear displacement xi_b
+ *   12-14 bond_rollx/y/z       bond bending rotation theta_r (perpendicular to n)
+ *   15  bond_twist             bond twist angle theta_w (about n)
+ *   16  bond_failure_index     Mohr-Coulomb failure index of the last step, in [0, 1)
+ *   17  bond_energy            elastic energy of the bond springs at the last step
+ *
+ * Bonds (meltable_bond_kernel.h): shear, bending and twisting springs over
+ * the bond disc, Mohr-Coulomb breakage with bondStrength (per type pair).
+ * Every break is collected from all ranks after the pair loop, applied to
+ * every copy of the pair (pairs keyed by their two atom tags, smaller
+ * first), and kept as this step's event list for fix melt/layer.
  *
  * Per-atom: reads meltThickness (fix property/atom), writes dissipatedPower
  * (fix property/atom: half of every contact's dissipated power to each grain).
@@ -23,6 +34,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "granular_pair_style.h"
 #include "pointers.h"
@@ -39,7 +51,14 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
  public:
   enum HistorySlot {
     H_SHEAR = 0, H_DELTA_B = 3, H_CONTACT_RADIUS = 4, H_DELTA_S = 5,
-    H_MELT = 6, H_POWER = 7, H_KT = 8, H_COUNT = 9
+    H_MELT = 6, H_POWER = 7, H_KT = 8, H_BOND_SHEAR = 9, H_BOND_ROLL = 12,
+    H_BOND_TWIST = 15, H_BOND_FAILURE = 16, H_BOND_ENERGY = 17, H_COUNT = 18
+  };
+  /* one bond event: pair keyed by tags (tag_lo < tag_hi), contact point,
+   * mode (meltable::bond::Mode for breaks) */
+  struct BondEvent {
+    int tag_lo, tag_hi, mode;
+    double x[3];
   };
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
 
@@ -60,9 +79,19 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* hash of `model meltable tangential history` in LIGGGHTS's encoding */
   static int64_t model_hashcode();
 
+  /* the instance serving this LAMMPS (NULL if none): fix melt/layer reads
+   * the bond breaks of the last step through it */
+  static GranularMeltable *instance(LAMMPS_NS::LAMMPS *lmp);
+  /* breaks of time step bond_breaks_step(), the same list on every rank,
+   * sorted by (tag_lo, tag_hi), one entry per pair */
+  const std::vector<BondEvent> &bond_breaks() const { return breaks_; }
+  LAMMPS_NS::bigint bond_breaks_step() const { return breaks_step_; }
+
  private:
   void require_positive_per_type(const char *name, const double *values, bool allow_zero);
   double contact_viscosity(int i, int j, int itype, int jtype) const;
+  void read_bond_parameters();
+  void synchronise_bond_breaks(LAMMPS_NS::PairGran *pg, double *power_atom);
 
   LAMMPS_NS::PairGran *parent_;
   int64_t hash_;
@@ -70,7 +99,17 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
 
   /* settings */
   bool tangential_damping_;
+  bool bond_damping_;
   int viscosity_law_;
+
+  /* bonds: strength sigma_U and shear-to-normal stiffness ratio per type
+   * pair (1-based, [i][j]); +inf strength = never breaks */
+  std::vector<std::vector<double> > bond_strength_, bond_shear_ratio_;
+  bool bond_strength_given_;
+  std::vector<BondEvent> my_breaks_;   /* this rank, this step */
+  std::vector<BondEvent> breaks_;      /* all ranks, step breaks_step_ */
+  LAMMPS_NS::bigint breaks_step_;
+  bool warned_stretch_;
 
   /* per-type data (LIGGGHTS registry; 1-based type index) */
   double **yeff_, **geff_, **betaeff_, **coeff_frict_;
