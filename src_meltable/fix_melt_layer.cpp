@@ -32,7 +32,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
-    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), events_fp_(NULL),
+    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), events_fp_(NULL),
     n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false)
 {
@@ -185,12 +185,19 @@ void FixMeltLayer::init()
   }
   connect_properties();
 
-  if (!events_path_.empty() && !events_fp_ && comm->me == 0) {
-    events_fp_ = fopen(events_path_.c_str(), "w");
-    if (!events_fp_) {
-      const std::string msg = std::string(kStyle) + ": bond_events: cannot open file '" + events_path_ + "'";
-      error->one(FLERR, msg.c_str());
+  if (!events_path_.empty() && !events_fp_) {
+    int ok = 1;
+    if (comm->me == 0) {
+      events_fp_ = fopen(events_path_.c_str(), "w");
+      ok = events_fp_ != NULL;
     }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+    if (!ok) {
+      const std::string msg = std::string(kStyle) + ": bond_events: cannot open file '" + events_path_ + "'";
+      error->all(FLERR, msg.c_str());
+    }
+  }
+  if (events_fp_ && ftell(events_fp_) == 0) {
     fprintf(events_fp_, "# bond events of fix %s melt/layer: formed (freezing), melted, tension, shear (broken)\n"
                         "# step time tag1 tag2 x y z mode\n", id);
     fflush(events_fp_);
@@ -257,14 +264,21 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
   if (conduct) conduction_.assign(nlocal, 0.);
   if (!conduct) n_bonds_ = n_melt_contacts_ = 0.;
 
+  using LIGGGHTS::PairStyles::GranularMeltable;
+  const GranularMeltable *meltable = update_bonds ? GranularMeltable::instance(lmp) : NULL;
+
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
+    const bool i_in = mask[i] & groupbit;
+    /* conduction, bonds and counts: pairs of group grains; the elastic
+     * energy a melt change frees: pairs with a group grain */
+    if (!i_in && !update_bonds) continue;
     const int *jlist = list->firstneigh[i];
     double *hist_i = first_hist[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit)) continue;
+      const bool both = i_in && (mask[j] & groupbit);
+      if (!both && !(update_bonds && (i_in || (mask[j] & groupbit)))) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
@@ -284,7 +298,23 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
       const bool counted = j < nlocal || tag[i] < tag[j];
       if (update_bonds) {
         const double old = delta_b;
-        delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - (D[i] + D[j]));
+        if (both) delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - (D[i] + D[j]));
+        if (meltable && (dD[i] != 0. || dD[j] != 0.)) {
+          /* the melt change moved the solid overlap (and Eq. 5 the bond):
+           * the elastic energy of Eq. 3 this frees without work is an item
+           * of the energy ledger (output 16; the model does not make it
+           * heat), half counted for each local grain */
+          const double e_star = meltable->effective_modulus(type[i], type[j]);
+          const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
+          const double u_old = meltable::contact::normal_elastic_energy(
+              e_star, meltable::contact::effective_radius(radius[i] - Di0, radius[j] - Dj0), delta - (Di0 + Dj0), old);
+          const double u_new = meltable::contact::normal_elastic_energy(
+              e_star, meltable::contact::effective_radius(radius[i] - D[i], radius[j] - D[j]), delta - (D[i] + D[j]),
+              delta_b);
+          const double half = 0.5 * (u_old - u_new);
+          melt_elastic_release_ += j < nlocal ? 2. * half : half;
+        }
+        if (!both) continue;
         if (counted && old == 0. && delta_b > 0.) {
           bonds_formed_ += 1.;
           record_event(i, j, EVENT_FORMED);
@@ -394,6 +424,7 @@ void FixMeltLayer::bond_events_of_step()
     for (const GranularMeltable::BondEvent &e : pair->bond_breaks()) {
       if (e.mode == meltable::bond::BROKEN_TENSION) bonds_broken_tension_ += 1.;
       else bonds_broken_shear_ += 1.;
+      break_elastic_release_ += e.normal_energy;
     }
   if (events_path_.empty()) return;
 
@@ -481,6 +512,8 @@ void FixMeltLayer::local_sums()
   local_[OUT_HEAT_OUTSIDE] = heat_outside_;
   local_[OUT_BONDS_BROKEN_TENSION] = bonds_broken_tension_;
   local_[OUT_BONDS_BROKEN_SHEAR] = bonds_broken_shear_;
+  local_[OUT_MELT_ELASTIC_RELEASE] = melt_elastic_release_;
+  local_[OUT_BREAK_ELASTIC_RELEASE] = break_elastic_release_;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
@@ -510,12 +543,13 @@ double FixMeltLayer::compute_vector(int k)
 
 /* restart: the cumulative counters (summed over ranks; rank 0 keeps them
  * after reading) */
-static const int kRestartValues = 8;
+static const int kRestartValues = 10;
 
 void FixMeltLayer::write_restart(FILE *fp)
 {
   double mine[kRestartValues] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
-                                 heat_outside_, bonds_broken_tension_, bonds_broken_shear_};
+                                 heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
+                                 break_elastic_release_};
   double all[kRestartValues + 1];
   MPI_Allreduce(mine, all + 1, kRestartValues, MPI_DOUBLE, MPI_SUM, world);
   all[0] = kRestartValues;  /* the count, checked on reading */
@@ -542,6 +576,8 @@ void FixMeltLayer::restart(char *buf)
   heat_outside_ = keep ? v[5] : 0.;
   bonds_broken_tension_ = keep ? v[6] : 0.;
   bonds_broken_shear_ = keep ? v[7] : 0.;
+  melt_elastic_release_ = keep ? v[8] : 0.;
+  break_elastic_release_ = keep ? v[9] : 0.;
 }
 
 /* ghosts: temperature, melt thickness and its change this step */

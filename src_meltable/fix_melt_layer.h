@@ -53,7 +53,8 @@ class FixMeltLayer : public Fix {
     OUT_MEAN_TEMP = 0, OUT_MAX_TEMP, OUT_MELT_FRACTION, OUT_LATENT, OUT_SENSIBLE,
     OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
     OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_BONDS_BROKEN_TENSION,
-    OUT_BONDS_BROKEN_SHEAR, OUT_COUNT
+    OUT_BONDS_BROKEN_SHEAR, OUT_MELT_ELASTIC_RELEASE,
+    OUT_BREAK_ELASTIC_RELEASE, OUT_COUNT
   };
   enum EventMode { EVENT_FORMED = 0, EVENT_MELTED = 1, EVENT_TENSION = 2, EVENT_SHEAR = 3 };
 
@@ -80,6 +81,8 @@ class FixMeltLayer : public Fix {
   double heat_generated_, heat_removed_, heat_added_, heat_outside_;
   double bonds_formed_, bonds_melted_;
   double bonds_broken_tension_, bonds_broken_shear_;   /* counted on rank 0 only */
+  double melt_elastic_release_;
+  double break_elastic_release_;   /* Eq. 3 energy removed by bond breaks (cumulative, rank 0) */   /* Eq. 3 energy freed by melt changes (cumulative, this rank's share) */
   /* bond events of this step found on this rank (tag_lo, tag_hi, mode, x, y, z) */
   std::vector<double> events_;
   std::string events_path_;

@@ -62,7 +62,7 @@ int64_t GranularMeltable::model_hashcode()
 
 GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
-    tangential_damping_(true), bond_damping_(true), viscosity_law_(VISCOSITY_CONSTANT),
+    tangential_damping_(true), bond_damping_(true), bond_springs_(true), viscosity_law_(VISCOSITY_CONSTANT),
     bond_strength_given_(false), breaks_step_(-1), warned_stretch_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
@@ -100,9 +100,9 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
 {
   for (int iarg = 0; iarg < nargs; iarg += 2) {
     const std::string key = args[iarg];
-    if (key != "tangential_damping" && key != "viscosity" && key != "bond_damping") {
+    if (key != "tangential_damping" && key != "viscosity" && key != "bond_damping" && key != "bond_springs") {
       const std::string msg = std::string(kCaller) + ": unknown keyword '" + key +
-                              "' (allowed: tangential_damping on|off, bond_damping on|off, "
+                              "' (allowed: tangential_damping on|off, bond_damping on|off, bond_springs on|off, "
                               "viscosity constant|arrhenius)";
       error->all(FLERR, msg.c_str());
     }
@@ -111,8 +111,8 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
       error->all(FLERR, msg.c_str());
     }
     const std::string val = args[iarg + 1];
-    if (key == "tangential_damping" || key == "bond_damping") {
-      bool &flag = key == "tangential_damping" ? tangential_damping_ : bond_damping_;
+    if (key == "tangential_damping" || key == "bond_damping" || key == "bond_springs") {
+      bool &flag = key == "tangential_damping" ? tangential_damping_ : (key == "bond_damping" ? bond_damping_ : bond_springs_);
       if (val == "on") flag = true;
       else if (val == "off") flag = false;
       else {
@@ -252,6 +252,11 @@ void GranularMeltable::init_granular()
                       "was removed (unfix?); they are created by the pair style");
 }
 
+double GranularMeltable::effective_modulus(int itype, int jtype) const
+{
+  return mc::effective_modulus_from_yeff(yeff_[itype][jtype]);
+}
+
 /* Bond parameters (model section 3; docs/pair_gran_meltable.md "Bonds"):
  *   bondStrength peratomtypepair      sigma_U > 0 (optional: without it bonds never break)
  *   bondShearStiffnessRatio scalar    lambda = k_s / k_n > 0 (optional: Mindlin's 4 G_eff / Y_eff) */
@@ -292,25 +297,26 @@ void GranularMeltable::write_restart_settings(FILE *fp)
 {
   int64_t hash = hash_;
   fwrite(&hash, sizeof(int64_t), 1, fp);
-  int flags[3] = {tangential_damping_ ? 1 : 0, viscosity_law_, bond_damping_ ? 1 : 0};
-  fwrite(flags, sizeof(int), 3, fp);
+  int flags[4] = {tangential_damping_ ? 1 : 0, viscosity_law_, bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0};
+  fwrite(flags, sizeof(int), 4, fp);
 }
 
 void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
 {
-  int flags[3] = {1, VISCOSITY_CONSTANT, 1};
+  int flags[4] = {1, VISCOSITY_CONSTANT, 1, 1};
   if (comm->me == 0) {
     int64_t selected = -1;
     size_t n = fread(&selected, sizeof(int64_t), 1, fp);
     if (n != 1 || selected != hash_ || (hashcode != -1 && hashcode != hash_))
       error->one(FLERR, "pair_style gran model meltable: restart file holds another pair style");
-    n = fread(flags, sizeof(int), 3, fp);
-    if (n != 3) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
+    n = fread(flags, sizeof(int), 4, fp);
+    if (n != 4) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
   }
-  MPI_Bcast(flags, 3, MPI_INT, 0, world);
+  MPI_Bcast(flags, 4, MPI_INT, 0, world);
   tangential_damping_ = flags[0] != 0;
   viscosity_law_ = flags[1];
   bond_damping_ = flags[2] != 0;
+  bond_springs_ = flags[3] != 0;
 }
 
 int GranularMeltable::get_history_offset(const std::string hname)
@@ -511,7 +517,8 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       const double wb1 = dw1 - wn * enx, wb2 = dw2 - wn * eny, wb3 = dw3 - wn * enz;
       mb::Stiffness kb = {0., 0., 0., 0.};
       if (bonded) {
-        kb = mb::stiffness(e_star, a_b, bond_shear_ratio_[itype][jtype]);
+        /* bond_springs off: the bond is Eq. 3's bonded branch only */
+        if (bond_springs_) kb = mb::stiffness(e_star, a_b, bond_shear_ratio_[itype][jtype]);
         if (update_history) {
           /* the spring stiffnesses follow a_b (which freezing and melting
            * change): the energy this changes without work is heat, as for
@@ -559,10 +566,13 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
             warned_stretch_ = true;
           }
           if (mode != mb::INTACT) {
-            /* the springs' energy and the bonded part of Eq. 3's energy become heat */
-            power += (mb::spring_energy(kb, sq, rq, btwist * btwist) +
-                      mb::normal_energy_released(e_star, reff_s, delta_s, delta_b)) / dt;
+            /* the springs' energy becomes heat; the jump of Eq. 3's energy
+             * (the force jumps to the Hertz law of delta_s) is reported
+             * with the event, not made heat (it is negative under
+             * compression) */
+            power += mb::spring_energy(kb, sq, rq, btwist * btwist) / dt;
             BondEvent ev;
+            ev.normal_energy = mb::normal_energy_released(e_star, reff_s, delta_s, delta_b);
             const bool i_low = atom->tag[i] < atom->tag[j];
             ev.tag_lo = i_low ? atom->tag[i] : atom->tag[j];
             ev.tag_hi = i_low ? atom->tag[j] : atom->tag[i];
@@ -782,10 +792,10 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
   MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
   if (total == 0) return;
 
-  /* gather: 6 doubles per event (tags and mode are exact in a double) */
+  /* gather: 7 doubles per event (tags and mode are exact in a double) */
   const int nprocs = comm->nprocs;
   std::vector<int> counts(nprocs), displs(nprocs);
-  int mine_d = 6 * mine;
+  int mine_d = 7 * mine;
   MPI_Allgather(&mine_d, 1, MPI_INT, &counts[0], 1, MPI_INT, world);
   int sum = 0;
   for (int p = 0; p < nprocs; p++) {
@@ -795,17 +805,19 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
   std::vector<double> send(mine_d + 1), recv(sum + 1);
   for (int k = 0; k < mine; k++) {
     const BondEvent &e = my_breaks_[k];
-    double *b = &send[6 * k];
+    double *b = &send[7 * k];
     b[0] = e.tag_lo; b[1] = e.tag_hi; b[2] = e.mode; b[3] = e.x[0]; b[4] = e.x[1]; b[5] = e.x[2];
+    b[6] = e.normal_energy;
   }
   MPI_Allgatherv(&send[0], mine_d, MPI_DOUBLE, &recv[0], &counts[0], &displs[0], MPI_DOUBLE, world);
   for (int k = 0; k < total; k++) {
-    const double *b = &recv[6 * k];
+    const double *b = &recv[7 * k];
     BondEvent e;
     e.tag_lo = static_cast<int>(b[0]);
     e.tag_hi = static_cast<int>(b[1]);
     e.mode = static_cast<int>(b[2]);
     e.x[0] = b[3]; e.x[1] = b[4]; e.x[2] = b[5];
+    e.normal_energy = b[6];
     breaks_.push_back(e);
   }
   /* one entry per pair, the same whichever rank found it first */
@@ -850,14 +862,8 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
             return p.tag_lo != q.tag_lo ? p.tag_lo < q.tag_lo : p.tag_hi < q.tag_hi;
           });
       if (!listed) continue;
-      /* as a break in the loop: the springs' and Eq. 3's bonded energy become heat */
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double deltan = radius[i] + radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double delta_s = deltan - (melt[i] + melt[j]);
-      const double reff_s = mc::effective_radius(radius[i] - melt[i], radius[j] - melt[j]);
-      const double e_star = mc::effective_modulus_from_yeff(yeff_[type[i]][type[j]]);
-      const double heat = hist[history_offset_ + H_BOND_ENERGY] +
-                          mb::normal_energy_released(e_star, reff_s, delta_s, delta_b);
+      /* as a break in the loop: the springs' energy becomes heat */
+      const double heat = hist[history_offset_ + H_BOND_ENERGY];
       hist[history_offset_ + H_POWER] += heat / dt;
       power_atom[i] += 0.5 * heat / dt;
       if (j < nlocal) power_atom[j] += 0.5 * heat / dt;

@@ -59,6 +59,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   struct BondEvent {
     int tag_lo, tag_hi, mode;
     double x[3];
+    /* Eq. 3's elastic energy the break removed, U_n(delta_s, delta_b) -
+     * U_n(delta_s, 0) (negative for a compressed bond): a ledger item */
+    double normal_energy;
   };
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
 
@@ -86,6 +89,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * sorted by (tag_lo, tag_hi), one entry per pair */
   const std::vector<BondEvent> &bond_breaks() const { return breaks_; }
   LAMMPS_NS::bigint bond_breaks_step() const { return breaks_step_; }
+  /* E* = 4/3 Y_eff of a type pair (model Eq. 4), valid after init */
+  double effective_modulus(int itype, int jtype) const;
 
  private:
   void require_positive_per_type(const char *name, const double *values, bool allow_zero);
@@ -100,6 +105,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* settings */
   bool tangential_damping_;
   bool bond_damping_;
+  bool bond_springs_;             /* shear, bending, twisting springs of bonds */
   int viscosity_law_;
 
   /* bonds: strength sigma_U and shear-to-normal stiffness ratio per type

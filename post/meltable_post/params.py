@@ -23,7 +23,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       dtheta_m: float = 1.0, theta0: float = 0.0, E: float = 1.0e4, nu: float = 0.3,
                       e: float = 0.5, mu: float = 0.5, eta: float = 0.05, mu_eff: float = 0.4,
                       latent_factor: float = 1.0, etad: float | None = None,
-                      dt_fraction: float = 0.02, max_melt_depth: float = 1.0) -> dict:
+                      dt_fraction: float = 0.02, max_melt_depth: float = 1.0,
+                      bond_strength_fraction: float = 0.01) -> dict:
     """Deck variables for one phase-diagram point (see module doc).
 
     latent_factor: L_m = latent_factor * c_p dtheta_m (model default 1).
@@ -34,6 +35,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     unit grains at impact speed 1.
     max_melt_depth: meltable shell depth as a fraction of the radius (fix
     melt/layer keyword; 1 = the whole grain, as in the paper).
+    bond_strength_fraction: bond strength sigma_U as a fraction of E (the
+    paper finds the runs weakly sensitive to it between 0.2 % and 2 %).
     """
     if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
         raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
@@ -50,6 +53,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
         "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
         "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
+        "sigma_u": bond_strength_fraction * E,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
         "dt": dt_fraction * t_hertz,
         # for information
@@ -59,7 +63,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
 
 def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
     keys = ["E", "nu", "e", "mu", "eta", "cp", "ks", "theta0", "theta_m", "latent", "max_melt_depth",
-            "sigma", "kd", "vd", "etad", "dt"]
+            "sigma_u", "sigma", "kd", "vd", "etad", "dt"]
     lines = [f"# shear cell: G = {p['G']:g}, M = {p['M']:g}, h/Delta = {p['h_over_delta']:g}, "
              f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}"]
     lines += [f"variable {k:13s} equal {p[k]!r}" for k in keys]
@@ -79,12 +83,14 @@ def main(argv=None):
                     help="L_m = factor * c_p dtheta_m (model default 1)")
     ap.add_argument("--max-melt-depth", type=float, default=1.0,
                     help="meltable shell depth, fraction of the radius (1 = whole grain)")
+    ap.add_argument("--bond-strength", type=float, default=0.01,
+                    help="bond strength sigma_U as a fraction of E (paper: 0.002 to 0.02)")
     ap.add_argument("--nsteps", type=int, default=100000)
     ap.add_argument("--thermo-every", type=int, default=1000)
     ap.add_argument("--dump-every", type=int, default=100000)
     a = ap.parse_args(argv)
     p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor,
-                          max_melt_depth=a.max_melt_depth)
+                          max_melt_depth=a.max_melt_depth, bond_strength_fraction=a.bond_strength)
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
 
 

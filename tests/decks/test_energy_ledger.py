@@ -1,28 +1,33 @@
 """Total energy ledger of a sheared, thermally insulated shear cell that
-melts and re-freezes (model sections 4-6; fix melt/layer on every grain, no
-boundary sink):
+melts, re-freezes, bonds and breaks bonds (model sections 3-6; fix
+melt/layer on every grain, no boundary sink, bondStrength 1 % of E):
 
-    W_driver = dKE + dU_elastic + d(sensible + latent)
+    W_driver = dKE + dU_elastic + d(sensible + latent) + U_melt + U_break
 
 Stage 1 shears under the normal load until grains melt at their contacts;
 stage 2 holds the top wall still (no work) while conduction freezes the melt
 and bonds form.  KE (gouge, translation + rotation) and the driver work come
-from every-step thermo, U_elastic from the dumped contacts (Eq. 3 integrated
-plus the tangential springs, with each grain's melt thickness), sensible and
-latent heat from the fix's outputs.
+from every-step thermo, U_elastic from the dumped contacts (Eq. 3 integrated,
+the tangential springs and the bond springs, with each grain's melt
+thickness), sensible and latent heat from the fix's outputs, and U_melt
+(fix melt/layer output 16) is the elastic energy of Eq. 3 that melt changes
+free without work (the model does not make it heat; docs/fix_melt_layer.md),
+U_break (output 17) the jump of Eq. 3's energy at bond breaks (the force
+jumps to the Hertz law; negative for compressed bonds).
 
 Two checks:
 - exact: the heat content grows by exactly the heat the contacts generated
   (conduction moves heat, the phase split conserves it): 1e-10.
-- the whole ledger closes to first order in dt.  Its known O(dt) errors are
-  the dissipation closure's (test_dissipation_closure.py) and, larger here,
-  the melt's: the melt thickness changes once per step, after the forces, so
-  the solid overlaps jump.  Measured: 7.0 % at dt = 5e-4, 3.5 % at 2.5e-4
-  (first order), extrapolated to dt = 0: 0.02 %.  Required: 10 % at
-  dt = 5e-4, a ratio of the two mismatches in [1.6, 2.5], and the Richardson
-  extrapolation within 0.5 %.
+- the whole ledger closes to first order in dt (the known O(dt) errors are
+  the dissipation closure's, test_dissipation_closure.py, and the once-per-
+  step melt update).  Measured: -2.44 % at dt = 5e-4, -1.21 % at 2.5e-4
+  (ratio 2.02), extrapolated to dt = 0: 0.02 %, with about 450 bonds
+  broken.  Without U_melt the mismatch stays at a few per cent of the work
+  (proportional to the melt produced, whatever dt).  Required: 10 % at
+  dt = 5e-4, a ratio of the two mismatches in [1.6, 2.5], and the
+  Richardson extrapolation within 0.5 %.
 - it melts and re-freezes: the melt fraction peaks during stage 1-2 and is
-  lower at the end, and bonds form.
+  lower at the end, bonds form and bonds break.
 """
 import numpy as np
 import pytest
@@ -64,7 +69,17 @@ def elastic_energy(c, atoms):
             u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - bb**2.5) - bb**1.5 * (s - bb))
     a_s = np.sqrt(rs * np.clip(ds, 0, None))
     u_t = 0.5 * 8 * G_EFF * a_s * (c[:, 2:5] ** 2).sum(axis=1)
-    return float(u.sum() + u_t.sum())
+    # bond springs over the disc a_b (model section 3): shear K_s = lambda 3/2 E* a_b,
+    # bending K_b = 3/8 E* a_b^3, twisting K_w = lambda 3/4 E* a_b^3, lambda = 4 G_eff / Y_eff
+    if c.shape[1] < 17:                  # dump without the bond springs (no bonds)
+        assert not (db > 0).any()
+        return float(u.sum() + u_t.sum())
+    lam = 4 * G_EFF / (0.75 * E_STAR)
+    a_b = np.sqrt(rs * np.clip(db, 0, None))
+    u_b = 0.5 * (lam * 1.5 * E_STAR * a_b * (c[:, 10:13] ** 2).sum(axis=1)
+                 + 3 / 8 * E_STAR * a_b**3 * (c[:, 13:16] ** 2).sum(axis=1)
+                 + lam * 3 / 4 * E_STAR * a_b**3 * c[:, 16] ** 2)
+    return float(u.sum() + u_t.sum() + u_b.sum())
 
 
 def ledger(dt, nranks=1, keep=None):
@@ -94,7 +109,9 @@ def ledger(dt, nranks=1, keep=None):
     melt = np.concatenate([s1["heat[3]"], s2["heat[3]"]])
     return {"work": work, "dke": ke1 - ke0, "du": u1 - u0, "dheat": heat1 - heat0,
             "generated": s2["heat[6]"][-1], "heat_content": heat1, "melt": melt,
-            "bonds_formed": s2["heat[10]"][-1], "bonds": s2["heat[9]"][-1]}
+            "bonds_formed": s2["heat[10]"][-1], "bonds": s2["heat[9]"][-1],
+            "bonds_broken": s2["heat[14]"][-1] + s2["heat[15]"][-1], "melt_release": s2["heat[16]"][-1],
+            "break_release": s2["heat[17]"][-1]}
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +120,7 @@ def results():
 
 
 def mismatch(r):
-    return (r["work"] - r["dke"] - r["du"] - r["dheat"]) / r["work"]
+    return (r["work"] - r["dke"] - r["du"] - r["dheat"] - r["melt_release"] - r["break_release"]) / r["work"]
 
 
 def test_melts_and_refreezes(results):
@@ -112,6 +129,7 @@ def test_melts_and_refreezes(results):
     assert peak > 1e-3                                   # grains melted
     assert r["melt"][-1] < 0.8 * peak                    # and the melt froze back
     assert r["bonds_formed"] > 10 and r["bonds"] > 0     # welding by solidification
+    assert r["bonds_broken"] > 10                         # and breaking
 
 
 def test_heat_content_equals_heat_generated(results):

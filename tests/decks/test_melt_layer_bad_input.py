@@ -54,11 +54,14 @@ CASES = {
     "missing_theta0": (dict(fixargs=""), ["fix melt/layer", "theta0", "required"]),
     "bad_theta0": (dict(fixargs="theta0 warm"), ["theta0 'warm'"]),
     "unknown_keyword": (dict(fixargs="theta0 1.0 colour red"), ["fix melt/layer", "unknown keyword 'colour'",
-                                                                 "allowed: theta0, max_melt_depth"]),
+                                                                 "allowed: theta0, max_melt_depth, bond_events"]),
     "max_melt_depth_zero": (dict(fixargs="theta0 1.0 max_melt_depth 0"),
                             ["max_melt_depth '0'", "allowed: 0 < f <= 1"]),
     "max_melt_depth_above_one": (dict(fixargs="theta0 1.0 max_melt_depth 1.5"), ["max_melt_depth '1.5'"]),
     "stock_pair_style": (dict(model="hertz"), ["fix melt/layer", "needs pair_style gran model meltable"]),
+    "bond_events_no_file": (dict(fixargs="theta0 1.0 bond_events"), ["fix melt/layer", "'bond_events' needs a value"]),
+    "bond_events_unwritable": (dict(fixargs="theta0 1.0 bond_events /nonexistent/dir/events.txt"),
+                               ["fix melt/layer", "bond_events", "cannot open", "/nonexistent/dir/events.txt"]),
 }
 
 
