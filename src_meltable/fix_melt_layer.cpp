@@ -29,10 +29,11 @@ namespace mh = meltable::heat;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1), contact_radius_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
-    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), events_fp_(NULL),
+    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.),
+    events_fp_(NULL), events_opened_(false),
     n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false)
 {
@@ -144,7 +145,9 @@ void FixMeltLayer::init()
   if (!pair_ || !pair_->contact_match("normal", "meltable"))
     error->all(FLERR, "fix melt/layer: needs pair_style gran model meltable tangential history");
   delta_b_offset_ = static_cast<PairGranProxy *>(pair_)->get_history_offset("delta_b");
-  if (delta_b_offset_ < 0) error->all(FLERR, "fix melt/layer: pair style has no delta_b history");
+  contact_radius_offset_ = static_cast<PairGranProxy *>(pair_)->get_history_offset("contact_radius");
+  if (delta_b_offset_ < 0 || contact_radius_offset_ < 0)
+    error->all(FLERR, "fix melt/layer: pair style has no delta_b / contact_radius history");
 
   const int ntypes = atom->ntypes;
   auto per_type = [&](const char *name, std::vector<double> &out) {
@@ -185,7 +188,9 @@ void FixMeltLayer::init()
   }
   connect_properties();
 
-  if (!events_path_.empty() && !events_fp_) {
+  /* every rank takes part (the same test on all: events_opened_) */
+  if (!events_path_.empty() && !events_opened_) {
+    events_opened_ = true;
     int ok = 1;
     if (comm->me == 0) {
       events_fp_ = fopen(events_path_.c_str(), "w");
@@ -258,6 +263,7 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
   const double *dD = fix_dD_->vector_atom;
   NeighList *list = pair_->list;
   double **first_hist = pair_->listgranhistory ? pair_->listgranhistory->firstdouble : NULL;
+  int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
   const int dnum = pair_->dnum();
   if (!list || !first_hist) return;
 
@@ -282,24 +288,30 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
-      double &delta_b = hist_i[dnum * jj + delta_b_offset_];
       const bool touching = rsq < radsum * radsum;
-      /* a bond holds its grains also beyond touching (tension) */
-      if (!touching && (conduct || !(delta_b > 0.))) continue;
-      const double delta = radsum - std::sqrt(rsq);
+      double *const hist = &hist_i[dnum * jj];
       if (conduct) {
-        /* Q_ij = 2 a k_s (theta_j - theta_i), a = sqrt(R* delta) (section 4) */
-        const double a = std::sqrt(radius[i] * radius[j] / radsum * delta);
+        if (!touching) continue;
+        /* Q_ij = 2 a k_s (theta_j - theta_i), a = sqrt(R* delta) (section 4),
+         * the pair style's contact_radius of this step (same positions) */
+        const double a = hist[contact_radius_offset_];
         const double q = mh::contact_conductance(a, conductivity_[type[i]], conductivity_[type[j]]) * (T[j] - T[i]);
         conduction_[i] += q;
         if (j < nlocal) conduction_[j] -= q;
         continue;
       }
+      /* a bond holds its grains also beyond touching (tension); a pair
+       * that never touched (contact flag 0) has none */
+      if (!touching && !(first_flag && first_flag[i][jj])) continue;
+      double &delta_b = hist[delta_b_offset_];
+      if (!touching && !(delta_b > 0.)) continue;
       const bool counted = j < nlocal || tag[i] < tag[j];
-      if (update_bonds) {
+      /* Eq. 5 and the elastic energy change only where a melt layer changed */
+      if (update_bonds && (dD[i] != 0. || dD[j] != 0.)) {
+        const double delta = radsum - std::sqrt(rsq);
         const double old = delta_b;
         if (both) delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - (D[i] + D[j]));
-        if (meltable && (dD[i] != 0. || dD[j] != 0.)) {
+        if (meltable) {
           /* the melt change moved the solid overlap (and Eq. 5 the bond):
            * the elastic energy of Eq. 3 this frees without work is an item
            * of the energy ledger (output 16; the model does not make it
@@ -314,16 +326,16 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
           const double half = 0.5 * (u_old - u_new);
           melt_elastic_release_ += j < nlocal ? 2. * half : half;
         }
-        if (!both) continue;
-        if (counted && old == 0. && delta_b > 0.) {
+        if (both && counted && old == 0. && delta_b > 0.) {
           bonds_formed_ += 1.;
           record_event(i, j, EVENT_FORMED);
         }
-        if (counted && old > 0. && delta_b == 0.) {
+        if (both && counted && old > 0. && delta_b == 0.) {
           bonds_melted_ += 1.;
           record_event(i, j, EVENT_MELTED);
         }
       }
+      if (!both) continue;
       if (counted) {
         if (delta_b > 0.) n_bonds_ += 1.;
         if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;

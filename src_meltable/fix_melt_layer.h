@@ -72,7 +72,7 @@ class FixMeltLayer : public Fix {
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 
   class PairGran *pair_;
-  int delta_b_offset_;
+  int delta_b_offset_, contact_radius_offset_;
   class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_dD_;
 
   std::vector<double> conduction_;   /* per local atom, this step */
@@ -86,7 +86,8 @@ class FixMeltLayer : public Fix {
   /* bond events of this step found on this rank (tag_lo, tag_hi, mode, x, y, z) */
   std::vector<double> events_;
   std::string events_path_;
-  FILE *events_fp_;
+  FILE *events_fp_;     /* rank 0 only */
+  bool events_opened_;  /* the same on every rank */
   /* this step, this rank */
   double n_bonds_, n_melt_contacts_;
   double local_[OUT_COUNT];

@@ -39,6 +39,11 @@ namespace PairStyles {
 static const char *const kCaller = "pair_style gran model meltable";
 static const char *const kMeltThickness = "meltThickness";
 static const char *const kDissipatedPower = "dissipatedPower";
+/* a bit of the contact flag (unused by LIGGGHTS): the pair holds a bond or
+ * bond-spring energy; lets the loop skip separated pairs without reading
+ * their history.  Neighbour rebuilds reset flags, so rebuild steps read the
+ * history of every flagged pair. */
+static const int kBondFlag = 1 << 20;
 
 /* one instance per LAMMPS object (fix melt/layer finds it here) */
 static std::map<const LAMMPS *, GranularMeltable *> &instances()
@@ -391,6 +396,8 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   const int dnum = pg->dnum();
   const int freeze_group_bit = pg->freeze_group_bit();
   const bool update_history = pg->computeflag() && pg->shearupdate();
+  /* neighbour lists rebuilt since the last real step: the bond bits are gone */
+  const bool flags_reset = neighbor->ago == 0 || update->setupflag || !update_history;
   const double cdf_sq = (neighbor->contactDistanceFactor + 1e-16) * (neighbor->contactDistanceFactor + 1e-16);
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
@@ -445,16 +452,21 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
        * (it touched once, so its contact flag is set) is evaluated out to
        * separation, and a pair whose bond melted away while apart releases
        * its bond springs. */
-      if (!touching && !(contact_flags && contact_flags[jj])) continue;
+      int *const flag = contact_flags ? &contact_flags[jj] : NULL;
+      if (!touching && !(flag && (*flag & (flags_reset ? ~0 : kBondFlag)))) continue;
       double *const hist = all_hist ? &all_hist[dnum * jj] : NULL;
       if (!hist) error->one(FLERR, "pair_style gran model meltable: contact history missing");
       double &delta_b = hist[history_offset_ + H_DELTA_B];
-      if (!touching && !(delta_b > 0.) && hist[history_offset_ + H_BOND_ENERGY] == 0.) continue;
+      /* the bond bit after a rebuild, from the history */
+      if (flags_reset && flag && (delta_b > 0. || hist[history_offset_ + H_BOND_ENERGY] != 0.)) *flag |= kBondFlag;
+      if (!touching && !(delta_b > 0.) && hist[history_offset_ + H_BOND_ENERGY] == 0.) {
+        *flag &= ~kBondFlag;
+        continue;
+      }
 
       const int jtype = type[j];
       double *const shear = &hist[history_offset_ + H_SHEAR];
-      if (contact_flags)
-        contact_flags[jj] |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
+      if (flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
 
       const double r = std::sqrt(rsq);
       const double rinv = 1.0 / r;
@@ -596,7 +608,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
             hist[history_offset_ + H_BOND_ENERGY] = mb::spring_energy(kb, sq, rq, btwist * btwist);
           }
         }
-      } else if (update_history && hist[history_offset_ + H_BOND_ENERGY] != 0.) {
+      } else if (update_history && (!flag || (*flag & kBondFlag)) && hist[history_offset_ + H_BOND_ENERGY] != 0.) {
         /* the bond melted away (fix melt/layer set delta_b = 0): its springs
          * are cleared and their energy becomes heat */
         power += hist[history_offset_ + H_BOND_ENERGY] / dt;
@@ -605,6 +617,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         btwist = 0.;
         hist[history_offset_ + H_BOND_FAILURE] = 0.;
         hist[history_offset_ + H_BOND_ENERGY] = 0.;
+      }
+      if (flag && update_history) {
+        if (bonded) *flag |= kBondFlag;
+        else *flag &= ~kBondFlag;
       }
       const bool solid = delta_s > 0. || bonded;
 

@@ -24,7 +24,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       e: float = 0.5, mu: float = 0.5, eta: float = 0.05, mu_eff: float = 0.4,
                       latent_factor: float = 1.0, etad: float | None = None,
                       dt_fraction: float = 0.02, max_melt_depth: float = 1.0,
-                      bond_strength_fraction: float = 0.01) -> dict:
+                      bond_strength_fraction: float = 0.01, bond_springs: str = "off") -> dict:
     """Deck variables for one phase-diagram point (see module doc).
 
     latent_factor: L_m = latent_factor * c_p dtheta_m (model default 1).
@@ -37,7 +37,12 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     melt/layer keyword; 1 = the whole grain, as in the paper).
     bond_strength_fraction: bond strength sigma_U as a fraction of E (the
     paper finds the runs weakly sensitive to it between 0.2 % and 2 %).
+    bond_springs: "on" gives bonds their shear, bending and twisting springs
+    (pair keyword bond_springs); "off" (default) keeps Eq. 3's bonded branch
+    alone, broken in tension at sigma_U or by melting.
     """
+    if bond_springs not in ("on", "off"):
+        raise ValueError("bond_springs must be 'on' or 'off'")
     if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
         raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
     sigma = 1.0
@@ -53,7 +58,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
         "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
         "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
-        "sigma_u": bond_strength_fraction * E,
+        "sigma_u": bond_strength_fraction * E, "bond_springs": bond_springs,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
         "dt": dt_fraction * t_hertz,
         # for information
@@ -67,6 +72,7 @@ def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: i
     lines = [f"# shear cell: G = {p['G']:g}, M = {p['M']:g}, h/Delta = {p['h_over_delta']:g}, "
              f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}"]
     lines += [f"variable {k:13s} equal {p[k]!r}" for k in keys]
+    lines += [f"variable bond_springs  index {p.get('bond_springs', 'off')}"]
     lines += [f"variable nsteps        equal {nsteps}", f"variable thermo_every  equal {thermo_every}",
               f"variable dump_every    equal {dump_every}"]
     return "\n".join(lines) + "\n"
@@ -85,12 +91,15 @@ def main(argv=None):
                     help="meltable shell depth, fraction of the radius (1 = whole grain)")
     ap.add_argument("--bond-strength", type=float, default=0.01,
                     help="bond strength sigma_U as a fraction of E (paper: 0.002 to 0.02)")
+    ap.add_argument("--bond-springs", choices=("on", "off"), default="off",
+                    help="bond shear/bending/twisting springs (pair keyword bond_springs)")
     ap.add_argument("--nsteps", type=int, default=100000)
     ap.add_argument("--thermo-every", type=int, default=1000)
     ap.add_argument("--dump-every", type=int, default=100000)
     a = ap.parse_args(argv)
     p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor,
-                          max_melt_depth=a.max_melt_depth, bond_strength_fraction=a.bond_strength)
+                          max_melt_depth=a.max_melt_depth, bond_strength_fraction=a.bond_strength,
+                          bond_springs=a.bond_springs)
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
 
 

@@ -20,9 +20,10 @@ Two checks:
   (conduction moves heat, the phase split conserves it): 1e-10.
 - the whole ledger closes to first order in dt (the known O(dt) errors are
   the dissipation closure's, test_dissipation_closure.py, and the once-per-
-  step melt update).  Measured: -2.44 % at dt = 5e-4, -1.21 % at 2.5e-4
-  (ratio 2.02), extrapolated to dt = 0: 0.02 %, with about 450 bonds
-  broken.  Without U_melt the mismatch stays at a few per cent of the work
+  step melt update).  Measured: -2.42 % at dt = 5e-4, -1.17 % at 2.5e-4
+  (ratio 2.07), extrapolated to dt = 0: 0.09 %, with 720 and 440 bonds
+  broken (U_break about -0.19, U_melt 0.36 and 0.23, of a driver work of
+  3.76).  Without U_melt the mismatch stays at a few per cent of the work
   (proportional to the melt produced, whatever dt).  Required: 10 % at
   dt = 5e-4, a ratio of the two mismatches in [1.6, 2.5], and the
   Richardson extrapolation within 0.5 %.

@@ -8,10 +8,13 @@ the per-atom heat state and the fix's counters.  On 1 rank bit for bit.  On
 2 ranks read_restart orders the atoms differently, so forces are summed in
 another order and round-off (1e-16) grows to about 1e-13 over the n2 steps;
 the test allows 1e-9 of each column's scale, far below what any lost piece
-of state (a spring, a bond, a temperature) would cause.  With the bond
-springs (session 2) the 2-rank runs stay within that for 250 steps but have
-separated by 600 (measured; round-off amplified by some threshold event, not
-yet pinned down), so n2 = 250."""
+of state (a spring, a bond, a temperature) would cause.  Threshold events
+amplify round-off in jumps, not smoothly: a contact or a bond that forms
+between the two runs' last bits gets a dashpot ~ sqrt(a) of its tiny radius
+(stock Hertz damping, and since session 2 the bond dashpots too).  Measured
+on 2 ranks (thermo every 10 steps): the kinetic-energy difference sits at
+1e-15 until about 260 steps after the restart, jumps to 2e-13, then to 2e-9
+at about 480 steps, with the same counts of bonds and breaks; so n2 = 250."""
 import numpy as np
 import pytest
 
