@@ -326,6 +326,8 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
           const double half = 0.5 * (u_old - u_new);
           melt_elastic_release_ += j < nlocal ? 2. * half : half;
         }
+        /* a new bond: the pair style evaluates it also when apart */
+        if (both && old == 0. && delta_b > 0. && first_flag) first_flag[i][jj] |= GranularMeltable::kBondFlag;
         if (both && counted && old == 0. && delta_b > 0.) {
           bonds_formed_ += 1.;
           record_event(i, j, EVENT_FORMED);

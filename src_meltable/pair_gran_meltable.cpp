@@ -15,6 +15,7 @@
 #include "contact_interface.h"
 #include "contact_model_constants.h"
 #include "error.h"
+#include "fix_contact_history.h"
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "force.h"
@@ -39,11 +40,6 @@ namespace PairStyles {
 static const char *const kCaller = "pair_style gran model meltable";
 static const char *const kMeltThickness = "meltThickness";
 static const char *const kDissipatedPower = "dissipatedPower";
-/* a bit of the contact flag (unused by LIGGGHTS): the pair holds a bond or
- * bond-spring energy; lets the loop skip separated pairs without reading
- * their history.  Neighbour rebuilds reset flags, so rebuild steps read the
- * history of every flagged pair. */
-static const int kBondFlag = 1 << 20;
 
 /* one instance per LAMMPS object (fix melt/layer finds it here) */
 static std::map<const LAMMPS *, GranularMeltable *> &instances()
@@ -302,26 +298,30 @@ void GranularMeltable::write_restart_settings(FILE *fp)
 {
   int64_t hash = hash_;
   fwrite(&hash, sizeof(int64_t), 1, fp);
-  int flags[4] = {tangential_damping_ ? 1 : 0, viscosity_law_, bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0};
-  fwrite(flags, sizeof(int), 4, fp);
+  /* flags[0]: the layout version of these settings (2: session 2) */
+  int flags[5] = {2, tangential_damping_ ? 1 : 0, viscosity_law_, bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0};
+  fwrite(flags, sizeof(int), 5, fp);
 }
 
 void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
 {
-  int flags[4] = {1, VISCOSITY_CONSTANT, 1, 1};
+  int flags[5] = {2, 1, VISCOSITY_CONSTANT, 1, 1};
   if (comm->me == 0) {
     int64_t selected = -1;
     size_t n = fread(&selected, sizeof(int64_t), 1, fp);
     if (n != 1 || selected != hash_ || (hashcode != -1 && hashcode != hash_))
       error->one(FLERR, "pair_style gran model meltable: restart file holds another pair style");
-    n = fread(flags, sizeof(int), 4, fp);
-    if (n != 4) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
+    n = fread(flags, sizeof(int), 5, fp);
+    if (n == 5 && flags[0] != 2)
+      error->one(FLERR, "pair_style gran model meltable: restart file written by another meltable version "
+                        "(its contact history has another layout)");
+    if (n != 5) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
   }
-  MPI_Bcast(flags, 4, MPI_INT, 0, world);
-  tangential_damping_ = flags[0] != 0;
-  viscosity_law_ = flags[1];
-  bond_damping_ = flags[2] != 0;
-  bond_springs_ = flags[3] != 0;
+  MPI_Bcast(flags, 5, MPI_INT, 0, world);
+  tangential_damping_ = flags[1] != 0;
+  viscosity_law_ = flags[2];
+  bond_damping_ = flags[3] != 0;
+  bond_springs_ = flags[4] != 0;
 }
 
 int GranularMeltable::get_history_offset(const std::string hname)
@@ -414,6 +414,9 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     fix_melt_->do_forward_comm();
     if (fix_temp_) fix_temp_->do_forward_comm();
   }
+  /* a neighbour rebuild carries the history only of touching pairs: put
+   * back that of bonded pairs that are apart */
+  if (neighbor->ago == 0 || update->setupflag) restore_separated_bonds(pg);
   const double *melt = fix_melt_->vector_atom;
   double *power_atom = fix_power_->vector_atom;
   if (update_history) {
@@ -558,7 +561,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         }
         const double sq = bshear[0] * bshear[0] + bshear[1] * bshear[1] + bshear[2] * bshear[2];
         const double rq = broll[0] * broll[0] + broll[1] * broll[1] + broll[2] * broll[2];
-        if (update_history) {
+        if (update_history && a_b > 0.) {
           /* Mohr-Coulomb on the elastic loads (Eq. 3 normal force, spring
            * shear force and moments): all magnitudes, the same on both
            * copies of a pair */
@@ -791,6 +794,51 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
   if (update_history) synchronise_bond_breaks(pg, power_atom);
+}
+
+/* LIGGGHTS's neighbour build (neigh_gran.cpp) copies a pair's history from
+ * the contact-history fix only if the pair touches (rsq < (R_i + R_j)^2
+ * times contact_distance_factor); a bonded pair in tension beyond touching
+ * would lose its bond at every rebuild.  The fix still holds every flagged
+ * pair's history (stored at pre_exchange, or read from a restart file), so
+ * on rebuild steps the bonded ones are copied back, flagged. */
+void GranularMeltable::restore_separated_bonds(PairGran *pg)
+{
+  FixContactHistory *fh = pg->get_fix_history();
+  int **first_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
+  double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  if (!fh || !first_flag || !first_hist || !pg->list) return;
+  const int dnum = pg->dnum();
+  if (fh->get_dnum() != dnum) return;
+  const int *tag = atom->tag;
+  NeighList *list = pg->list;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int np = fh->n_partner(i);
+    if (np == 0) continue;
+    /* any bonded partner at all? (most atoms have none) */
+    bool any = false;
+    for (int m = 0; m < np && !any; m++) {
+      const double *h = fh->contacthistory(i, m);
+      any = h[history_offset_ + H_DELTA_B] > 0. || h[history_offset_ + H_BOND_ENERGY] != 0.;
+    }
+    if (!any) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (first_flag[i][jj]) continue;   /* carried by the build */
+      const int tj = tag[jlist[jj] & NEIGHMASK];
+      for (int m = 0; m < np; m++) {
+        if (fh->partner(i, m) != tj) continue;
+        const double *h = fh->contacthistory(i, m);
+        if (h[history_offset_ + H_DELTA_B] > 0. || h[history_offset_ + H_BOND_ENERGY] != 0.) {
+          double *dst = &first_hist[i][dnum * jj];
+          for (int d = 0; d < dnum; d++) dst[d] = h[d];
+          first_flag[i][jj] = 1 | kBondFlag;
+        }
+        break;
+      }
+    }
+  }
 }
 
 /* After the pair loop of a real step: every rank learns every bond broken

@@ -64,6 +64,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     double normal_energy;
   };
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
+  /* a bit of the contact flag (unused by LIGGGHTS): the pair holds a bond or
+   * bond-spring energy, so the loop evaluates it also when apart.  Set by
+   * the pair loop and by fix melt/layer when a bond forms. */
+  static const int kBondFlag = 1 << 20;
 
   GranularMeltable(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash);
   ~GranularMeltable() override;
@@ -97,6 +101,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   double contact_viscosity(int i, int j, int itype, int jtype) const;
   void read_bond_parameters();
   void synchronise_bond_breaks(LAMMPS_NS::PairGran *pg, double *power_atom);
+  void restore_separated_bonds(LAMMPS_NS::PairGran *pg);
 
   LAMMPS_NS::PairGran *parent_;
   int64_t hash_;

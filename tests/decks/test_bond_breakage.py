@@ -69,7 +69,8 @@ def read_local_dumps(path):
     out, lines, k = {}, open(path).read().splitlines(), 0
     while k < len(lines):
         step, n = int(lines[k + 1]), int(lines[k + 3])
-        out[step] = np.array([[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]]).reshape(n, -1)
+        rows = [[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]]
+        out[step] = np.array(rows) if n else np.zeros((0, 15))
         k += 9 + n
     return out
 
@@ -112,7 +113,13 @@ LOADS = {
                 f"fix r2 g2 move rotate {R - DELTA / 2!r} 0 0 0 0 -1 {4 * math.pi / OMEGA!r}", 3000),
     "twisting": ("group g2 id 2\n"
                  f"fix r2 g2 move rotate {R - DELTA / 2!r} 0 0 1 0 0 {2 * math.pi / OMEGA!r}", 3000),
+    # a strong bond pulled beyond touching (delta < 0), with a neighbour-list
+    # rebuild every step: LIGGGHTS carries only touching pairs' history
+    # through a rebuild, the pair style must put the bond back
+    "tension_apart": ("group g2 id 2\nneigh_modify every 1 delay 0 check no\n"
+                      "fix load g2 move linear %r 0 0" % SPEED, 7000),
 }
+STRENGTH = {"tension_apart": 20 * SIGMA_U}
 
 
 @pytest.fixture(scope="module", params=[(case, n) for case in LOADS for n in (1, 2)],
@@ -120,15 +127,15 @@ LOADS = {
 def run(request):
     case, nranks = request.param
     load, nload = LOADS[case]
-    return case, run_bond(case, pair_grains(), load, nload, nranks, [SIGMA_U] * 4)
+    return case, run_bond(case, pair_grains(), load, nload, nranks, [STRENGTH.get(case, SIGMA_U)] * 4)
 
 
 def load_of_step(case, k):
     """Closed-form state after k loading steps: (delta_s, F_n, criterion holds, expected mode)."""
-    if case == "tension":
+    if case in ("tension", "tension_apart"):
         ds = DELTA - SPEED * k * DT
         fn = eq3(ds)
-        return ds, fn, -fn / AREA >= SIGMA_U, "tension"
+        return ds, fn, -fn / AREA >= STRENGTH.get(case, SIGMA_U), "tension"
     if case == "shear":
         d = SPEED * k * DT
         ds = 2 * R - math.hypot(2 * R - DELTA, d)
@@ -181,6 +188,9 @@ def test_breaks_within_one_step_of_closed_form(run):
     broken = (last["heat[14]"][-1], last["heat[15]"][-1])
     assert broken == ((1, 0) if mode == "tension" else (0, 1))
     assert last["heat[9]"][-1] == 0                           # no bond left
+    if case == "tension_apart":      # apart: not listed by compute pair/gran/local
+        assert len(r["contacts"][step + 1]) == 0
+        return
     # the failure index rose towards 1 and the bond is gone after the break
     before = r["contacts"][step - 1]
     assert 0.98 < before[0, 14] < 1.0
@@ -193,6 +203,9 @@ def test_loads_follow_closed_form_until_break(run):
     for step in range(NFREEZE + 10, step_break - 1, 97):
         k = step - NFREEZE
         ds, fn, _, _ = load_of_step(case, k)
+        if len(r["contacts"][step]) == 0:          # tension_apart beyond touching: see below
+            assert case == "tension_apart" and ds < 0
+            continue
         c, s = r["contacts"][step][0], r["state"][step]
         fn_code = normal_force(c, s)
         assert fn_code == pytest.approx(fn, rel=1e-9, abs=1e-9)
@@ -210,6 +223,22 @@ def test_loads_follow_closed_form_until_break(run):
             assert abs(c[13]) == pytest.approx(theta, rel=1e-9)
             assert abs(s[0, 7]) == pytest.approx(K_TWIST * theta, rel=1e-9)
             assert abs(s[1, 7]) == pytest.approx(K_TWIST * theta, rel=1e-9)
+
+
+def test_bond_holds_beyond_touching_through_rebuilds(run):
+    case, r = run
+    if case != "tension_apart":
+        pytest.skip("tension_apart run only")
+    step_break = [e for e in r["events"] if e[3] == "tension"][0][0]
+    apart = [s for s in range(NFREEZE + 1, step_break) if DELTA - SPEED * (s - NFREEZE) * DT < -0.005]
+    assert len(apart) > 100                                   # many steps (and rebuilds) apart
+    for step in apart[::37]:
+        c = r["contacts"]
+        # the pair is not in compute pair/gran/local beyond touching; the
+        # forces on the grains are the bond's tension (Eq. 3, tension branch)
+        s = r["state"][step]
+        fx_on_2 = s[1, 4]
+        assert fx_on_2 == pytest.approx(eq3(DELTA - SPEED * (step - NFREEZE) * DT), rel=1e-9)
 
 
 def test_tension_force_continuous_through_crossover(run):
