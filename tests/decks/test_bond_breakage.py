@@ -256,6 +256,23 @@ def test_tension_force_continuous_through_crossover(run):
     assert f[0] > 0 > f[-1]                                   # compression, then tension
 
 
+# ---- bonding again after a break --------------------------------------------
+
+def test_broken_contact_bonds_again_at_next_freezing():
+    """A bond pulled to its strength breaks (the grains still touch); the
+    contact goes on as an ordinary one.  Heating then melts a layer on both
+    grains, a sink freezes it again, and the same pair bonds anew."""
+    load = ("group g2 id 2\nfix load g2 move linear %r 0 0\nrun 2600\nunfix load\n"
+            "set group all property/atom heatSource 1.0\nrun 3000\n"
+            "set group all property/atom heatSource -1.0" % SPEED)
+    r = run_bond("rebond", pair_grains(), load, 1000, 1, [SIGMA_U] * 4)
+    modes = [e[3] for e in r["events"] if e[1:3] == (1, 2)]
+    assert modes == ["formed", "tension", "formed"], r["events"]
+    assert r["events"][2][0] > NFREEZE + 2600 + 3000             # during the last freezing
+    c = r["contacts"][max(r["contacts"])]
+    assert len(c) == 1 and c[0, 5] > 0                            # bonded again at the end
+
+
 # ---- a bonded chain across the rank boundary --------------------------------
 
 CHAIN = 6
