@@ -572,13 +572,12 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
           const double mu = coeff_frict_[itype][jtype];
           int mode = mb::break_mode(st, sigma_u, mu);
           /* a bond stretched so far that the next neighbour rebuild could
-           * drop the pair breaks in tension (warned once) */
+           * drop the pair breaks in tension (rank 0 warns once, after the
+           * breaks of the step are gathered) */
+          bool stretched = false;
           if (mode == mb::INTACT && -deltan > 0.5 * neighbor->skin) {
             mode = mb::BROKEN_TENSION;
-            if (!warned_stretch_ && comm->me == 0)
-              error->warning(FLERR, "pair_style gran model meltable: a bond stretched beyond half the "
-                                    "neighbor skin was broken (set bondStrength, or raise the skin)");
-            warned_stretch_ = true;
+            stretched = true;
           }
           if (mode != mb::INTACT) {
             /* the springs' energy becomes heat; the jump of Eq. 3's energy
@@ -588,6 +587,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
             power += mb::spring_energy(kb, sq, rq, btwist * btwist) / dt;
             BondEvent ev;
             ev.normal_energy = mb::normal_energy_released(e_star, reff_s, delta_s, delta_b);
+            ev.stretched = stretched ? 1 : 0;
             const bool i_low = atom->tag[i] < atom->tag[j];
             ev.tag_lo = i_low ? atom->tag[i] : atom->tag[j];
             ev.tag_hi = i_low ? atom->tag[j] : atom->tag[i];
@@ -856,10 +856,10 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
   MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
   if (total == 0) return;
 
-  /* gather: 7 doubles per event (tags and mode are exact in a double) */
+  /* gather: 8 doubles per event (tags, mode, flag are exact in a double) */
   const int nprocs = comm->nprocs;
   std::vector<int> counts(nprocs), displs(nprocs);
-  int mine_d = 7 * mine;
+  int mine_d = 8 * mine;
   MPI_Allgather(&mine_d, 1, MPI_INT, &counts[0], 1, MPI_INT, world);
   int sum = 0;
   for (int p = 0; p < nprocs; p++) {
@@ -869,19 +869,25 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
   std::vector<double> send(mine_d + 1), recv(sum + 1);
   for (int k = 0; k < mine; k++) {
     const BondEvent &e = my_breaks_[k];
-    double *b = &send[7 * k];
+    double *b = &send[8 * k];
     b[0] = e.tag_lo; b[1] = e.tag_hi; b[2] = e.mode; b[3] = e.x[0]; b[4] = e.x[1]; b[5] = e.x[2];
     b[6] = e.normal_energy;
+    b[7] = e.stretched;
   }
   MPI_Allgatherv(&send[0], mine_d, MPI_DOUBLE, &recv[0], &counts[0], &displs[0], MPI_DOUBLE, world);
   for (int k = 0; k < total; k++) {
-    const double *b = &recv[7 * k];
+    const double *b = &recv[8 * k];
     BondEvent e;
     e.tag_lo = static_cast<int>(b[0]);
     e.tag_hi = static_cast<int>(b[1]);
     e.mode = static_cast<int>(b[2]);
     e.x[0] = b[3]; e.x[1] = b[4]; e.x[2] = b[5];
     e.normal_energy = b[6];
+    e.stretched = static_cast<int>(b[7]);
+    if (e.stretched && !warned_stretch_ && comm->me == 0)
+      error->warning(FLERR, "pair_style gran model meltable: a bond stretched beyond half the neighbor "
+                            "skin was broken in tension (set bondStrength, or raise the skin)");
+    if (e.stretched) warned_stretch_ = true;
     breaks_.push_back(e);
   }
   /* one entry per pair, the same whichever rank found it first */
@@ -899,13 +905,9 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
 
   /* break the copies still bonded (their loads this step were computed with
    * the bond; from the next step on every copy agrees) */
-  double **x = atom->x;
-  const double *radius = atom->radius;
   const int *tag = atom->tag;
-  const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  const double *melt = fix_melt_->vector_atom;
   const int dnum = pg->dnum();
   double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
   if (!first_hist) return;

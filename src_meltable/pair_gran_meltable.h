@@ -62,6 +62,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     /* Eq. 3's elastic energy the break removed, U_n(delta_s, delta_b) -
      * U_n(delta_s, 0) (negative for a compressed bond): a ledger item */
     double normal_energy;
+    int stretched;   /* broken by the stretch limit (gap > half the skin) */
   };
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
   /* a bit of the contact flag (unused by LIGGGHTS): the pair holds a bond or

@@ -27,6 +27,7 @@ form says the criterion holds, to +-1 (the shear case's spring differs from
 the displacement by O(angle^2) ~ 1e-4, a fraction of a step).
 """
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -93,7 +94,7 @@ def run_bond(name, grains, load, nload, nranks, strength, rest=1.0, every=1, box
              s11=strength[0], s12=strength[1], s21=strength[2], s22=strength[3], rest=rest, mu=MU, load="load.in",
              state="state", contacts="contacts", events="events")
     blocks, text, _ = run_deck(DECK, nranks, wd, v)
-    return dict(blocks=blocks, state=dict(read_dumps(wd / "state")),
+    return dict(dir=wd, blocks=blocks, state=dict(read_dumps(wd / "state")),
                 contacts=read_local_dumps(wd / "contacts"), events=read_events(wd / "events"))
 
 
@@ -271,6 +272,21 @@ def test_broken_contact_bonds_again_at_next_freezing():
     assert r["events"][2][0] > NFREEZE + 2600 + 3000             # during the last freezing
     c = r["contacts"][max(r["contacts"])]
     assert len(c) == 1 and c[0, 5] > 0                            # bonded again at the end
+
+
+def test_unbreakable_bond_stretched_past_half_skin_breaks_with_warning():
+    """Without a break before, a bond whose gap exceeds half the neighbour
+    skin (0.2 in in.bond) breaks in tension, with a warning: the next
+    rebuild could drop the pair from the neighbour list."""
+    speed = 1.0
+    r = run_bond("stretch", pair_grains(), "group g2 id 2\nfix load g2 move linear %r 0 0" % speed, 2000, 2,
+                 [1e12] * 4)
+    breaks = [e for e in r["events"] if e[3] in ("tension", "shear")]
+    assert len(breaks) == 1 and breaks[0][3] == "tension"
+    gap = speed * (breaks[0][0] - NFREEZE) * DT - DELTA      # r - (R_1 + R_2) at the break
+    assert 0.1 - 1e-9 < gap < 0.1 + 1.01 * speed * DT     # the first step beyond 0.1
+    log = (Path(r["dir"]) / "log.liggghts").read_text()
+    assert "WARNING" in log and "half the neighbor skin" in log
 
 
 # ---- a bonded chain across the rank boundary --------------------------------
