@@ -54,6 +54,27 @@ GranularMeltable *GranularMeltable::instance(LAMMPS *lmp)
   return it == instances().end() ? NULL : it->second;
 }
 
+/* s += v dt, then the component along n removed (the stock tangential
+ * spring's update, for the bond's shear and bending springs) */
+static inline void advance_in_plane(double *s, double v1, double v2, double v3, double dt,
+                                    double enx, double eny, double enz)
+{
+  s[0] += v1 * dt;
+  s[1] += v2 * dt;
+  s[2] += v3 * dt;
+  const double sn = s[0] * enx + s[1] * eny + s[2] * enz;
+  s[0] -= sn * enx;
+  s[1] -= sn * eny;
+  s[2] -= sn * enz;
+}
+
+/* a bond removed (broken or melted away): its springs, failure index and
+ * spring energy back to 0 */
+void GranularMeltable::clear_bond_springs(double *hist) const
+{
+  for (int k = H_BOND_SHEAR; k <= H_BOND_ENERGY; k++) hist[history_offset_ + k] = 0.;
+}
+
 int64_t GranularMeltable::model_hashcode()
 {
   return Utils::generate_gran_hashcode(ContactModels::MELTABLE, ContactModels::TANGENTIAL_HISTORY,
@@ -543,20 +564,8 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
           power += (hist[history_offset_ + H_BOND_ENERGY] -
                     mb::spring_energy(kb, sq_prev, rq_prev, btwist * btwist)) / dt;
           /* increments, kept perpendicular to n as the stock shear spring */
-          bshear[0] += vtr1 * dt;
-          bshear[1] += vtr2 * dt;
-          bshear[2] += vtr3 * dt;
-          const double sn = bshear[0] * enx + bshear[1] * eny + bshear[2] * enz;
-          bshear[0] -= sn * enx;
-          bshear[1] -= sn * eny;
-          bshear[2] -= sn * enz;
-          broll[0] += wb1 * dt;
-          broll[1] += wb2 * dt;
-          broll[2] += wb3 * dt;
-          const double rn = broll[0] * enx + broll[1] * eny + broll[2] * enz;
-          broll[0] -= rn * enx;
-          broll[1] -= rn * eny;
-          broll[2] -= rn * enz;
+          advance_in_plane(bshear, vtr1, vtr2, vtr3, dt, enx, eny, enz);
+          advance_in_plane(broll, wb1, wb2, wb3, dt, enx, eny, enz);
           btwist += wn * dt;
         }
         const double sq = bshear[0] * bshear[0] + bshear[1] * bshear[1] + bshear[2] * bshear[2];
@@ -599,11 +608,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
             }
             my_breaks_.push_back(ev);
             delta_b = 0.;
-            bshear[0] = bshear[1] = bshear[2] = 0.;
-            broll[0] = broll[1] = broll[2] = 0.;
-            btwist = 0.;
-            hist[history_offset_ + H_BOND_FAILURE] = 0.;
-            hist[history_offset_ + H_BOND_ENERGY] = 0.;
+            clear_bond_springs(hist);
             bonded = false;
             a_b = 0.;
           } else {
@@ -615,11 +620,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         /* the bond melted away (fix melt/layer set delta_b = 0): its springs
          * are cleared and their energy becomes heat */
         power += hist[history_offset_ + H_BOND_ENERGY] / dt;
-        bshear[0] = bshear[1] = bshear[2] = 0.;
-        broll[0] = broll[1] = broll[2] = 0.;
-        btwist = 0.;
-        hist[history_offset_ + H_BOND_FAILURE] = 0.;
-        hist[history_offset_ + H_BOND_ENERGY] = 0.;
+        clear_bond_springs(hist);
       }
       if (flag && update_history) {
         if (bonded) *flag |= kBondFlag;
@@ -934,10 +935,7 @@ void GranularMeltable::synchronise_bond_breaks(PairGran *pg, double *power_atom)
       power_atom[i] += 0.5 * heat / dt;
       if (j < nlocal) power_atom[j] += 0.5 * heat / dt;
       delta_b = 0.;
-      for (int d = 0; d < 3; d++) hist[history_offset_ + H_BOND_SHEAR + d] = hist[history_offset_ + H_BOND_ROLL + d] = 0.;
-      hist[history_offset_ + H_BOND_TWIST] = 0.;
-      hist[history_offset_ + H_BOND_FAILURE] = 0.;
-      hist[history_offset_ + H_BOND_ENERGY] = 0.;
+      clear_bond_springs(hist);
     }
   }
 }

@@ -103,6 +103,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void read_bond_parameters();
   void synchronise_bond_breaks(LAMMPS_NS::PairGran *pg, double *power_atom);
   void restore_separated_bonds(LAMMPS_NS::PairGran *pg);
+  void clear_bond_springs(double *hist) const;
 
   LAMMPS_NS::PairGran *parent_;
   int64_t hash_;
