@@ -12,13 +12,14 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "pair_gran.h"
-#include "pair_gran_proxy.h"
+#include "pair_gran_meltable.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
+using LIGGGHTS::PairStyles::MeltableBonds;
 
 ComputeClusterBond::ComputeClusterBond(LAMMPS *lmp, int &iarg, int narg, char **arg)
-  : Compute(lmp, iarg, narg, arg), pair_(NULL), delta_b_offset_(-1), nmax_(0), cluster_(NULL)
+  : Compute(lmp, iarg, narg, arg), pair_(NULL), history_offset_(-1), nmax_(0), cluster_(NULL)
 {
   if (narg != iarg) error->all(FLERR, "compute cluster/bond: takes no keywords (compute ID group cluster/bond)");
   peratom_flag = 1;
@@ -40,9 +41,10 @@ ComputeClusterBond::~ComputeClusterBond()
 void ComputeClusterBond::init()
 {
   pair_ = static_cast<PairGran *>(force->pair_match("gran", 1));
-  if (!pair_ || !pair_->contact_match("normal", "meltable"))
+  LIGGGHTS::PairStyles::GranularMeltable *meltable = LIGGGHTS::PairStyles::GranularMeltable::instance(lmp);
+  if (!pair_ || !pair_->contact_match("normal", "meltable") || !meltable)
     error->all(FLERR, "compute cluster/bond: needs pair_style gran model meltable tangential history");
-  delta_b_offset_ = static_cast<PairGranProxy *>(pair_)->get_history_offset("delta_b");
+  history_offset_ = meltable->history_offset();
 }
 
 /* Connected components by label propagation: every grain starts with its
@@ -77,7 +79,7 @@ void ComputeClusterBond::label()
         const double *hist = first_hist[i];
         for (int jj = 0; jj < list->numneigh[i]; jj++) {
           const int j = list->firstneigh[i][jj] & NEIGHMASK;
-          if (!(mask[j] & groupbit) || !(hist[dnum * jj + delta_b_offset_] > 0.)) continue;
+          if (!(mask[j] & groupbit) || !MeltableBonds::is_bonded(&hist[dnum * jj + history_offset_])) continue;
           const double m = std::min(cluster_[i], cluster_[j]);
           if (cluster_[i] > m) { cluster_[i] = m; changed = 1; }
           if (cluster_[j] > m) { cluster_[j] = m; if (j < nlocal) changed = 1; }

@@ -1,6 +1,6 @@
 /* meltable: compute cluster/bond -- clusters ("super-particles") of grains
  * welded by solidification: the connected components of the bond graph
- * (contacts of pair_style gran model meltable with delta_b > 0), across MPI
+ * (contacts of pair_style gran model meltable that MeltableBonds::is_bonded), across MPI
  * ranks.  docs/compute_cluster_bond.md.
  *
  *   compute ID group cluster/bond
@@ -22,7 +22,10 @@ namespace LAMMPS_NS {
 
 class ComputeClusterBond : public Compute {
  public:
-  enum { OUT_CLUSTERS = 0, OUT_LARGEST, OUT_IN_CLUSTERS, OUT_HIST0, NBINS = 16, OUT_COUNT = OUT_HIST0 + NBINS };
+  /* size histogram: bins [2,4), [4,8), ..., the last one open */
+  static const int NBINS = 16;
+  /* global vector, 1-based in c_ID[n]; OUT_HIST0 .. OUT_HIST0 + NBINS - 1: the histogram */
+  enum Output { OUT_CLUSTERS = 0, OUT_LARGEST, OUT_IN_CLUSTERS, OUT_HIST0, OUT_COUNT = OUT_HIST0 + NBINS };
 
   ComputeClusterBond(class LAMMPS *, int &iarg, int, char **);
   ~ComputeClusterBond() override;
@@ -36,7 +39,7 @@ class ComputeClusterBond : public Compute {
  private:
   void label();
   class PairGran *pair_;
-  int delta_b_offset_;
+  int history_offset_;   /* first history slot of the pair style */
   int nmax_;
   double *cluster_;
 };

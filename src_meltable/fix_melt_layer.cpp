@@ -12,64 +12,50 @@
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "force.h"
+#include "meltable_args.h"
+#include "meltable_bonds.h"
+#include "meltable_contact_kernel.h"
 #include "meltable_heat_kernel.h"
+#include "meltable_history.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "meltable_bond_kernel.h"
 #include "pair_gran.h"
 #include "pair_gran_meltable.h"
-#include "pair_gran_proxy.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace mh = meltable::heat;
+using LIGGGHTS::PairStyles::GranularMeltable;
+using LIGGGHTS::PairStyles::MeltableBonds;
 
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), delta_b_offset_(-1), contact_radius_offset_(-1),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), meltable_(NULL), history_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
     bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.),
-    events_fp_(NULL), events_opened_(false),
     n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false)
 {
   count_and_volume_[0] = count_and_volume_[1] = 0.;
   bool have_theta0 = false;
-  for (int iarg = 3; iarg < narg; iarg += 2) {
-    const std::string key = arg[iarg];
-    if (key != "theta0" && key != "max_melt_depth" && key != "bond_events") {
-      const std::string msg = std::string(kStyle) + ": unknown keyword '" + key +
-                              "' (allowed: theta0, max_melt_depth, bond_events)";
-      error->all(FLERR, msg.c_str());
-    }
-    if (iarg + 1 >= narg) {
-      const std::string msg = std::string(kStyle) + ": keyword '" + key + "' needs a value";
-      error->all(FLERR, msg.c_str());
-    }
-    if (key == "bond_events") {
-      events_path_ = arg[iarg + 1];
-      continue;
-    }
-    char *end = NULL;
-    const double value = strtod(arg[iarg + 1], &end);
-    if (end == arg[iarg + 1] || *end != '\0' || !std::isfinite(value)) {
-      const std::string msg = std::string(kStyle) + ": " + key + " '" + arg[iarg + 1] + "' is not a number";
-      error->all(FLERR, msg.c_str());
-    }
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events");
+  for (; kw.more(); kw.next()) {
+    const std::string key = kw.key();
     if (key == "theta0") {
-      theta0_ = value;
+      theta0_ = kw.number();
       have_theta0 = true;
+    } else if (key == "max_melt_depth") {
+      max_melt_depth_ = kw.number();
+      if (!(max_melt_depth_ > 0. && max_melt_depth_ <= 1.))
+        kw.fail("max_melt_depth '" + kw.value() + "' (allowed: 0 < f <= 1, a fraction of the radius)");
+    } else if (key == "bond_events") {
+      events_path_ = kw.value();
     } else {
-      if (!(value > 0. && value <= 1.)) {
-        const std::string msg = std::string(kStyle) + ": max_melt_depth '" + arg[iarg + 1] +
-                                "' (allowed: 0 < f <= 1, a fraction of the radius)";
-        error->all(FLERR, msg.c_str());
-      }
-      max_melt_depth_ = value;
+      kw.unknown();
     }
   }
   if (!have_theta0)
@@ -86,10 +72,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   for (int k = 0; k < OUT_COUNT; k++) local_[k] = global_[k] = 0.;
 }
 
-FixMeltLayer::~FixMeltLayer()
-{
-  if (events_fp_) fclose(events_fp_);
-}
+FixMeltLayer::~FixMeltLayer() {}
 
 int FixMeltLayer::setmask()
 {
@@ -142,12 +125,10 @@ void FixMeltLayer::connect_properties()
 void FixMeltLayer::init()
 {
   pair_ = static_cast<PairGran *>(force->pair_match("gran", 1));
-  if (!pair_ || !pair_->contact_match("normal", "meltable"))
+  meltable_ = GranularMeltable::instance(lmp);
+  if (!pair_ || !pair_->contact_match("normal", "meltable") || !meltable_)
     error->all(FLERR, "fix melt/layer: needs pair_style gran model meltable tangential history");
-  delta_b_offset_ = static_cast<PairGranProxy *>(pair_)->get_history_offset("delta_b");
-  contact_radius_offset_ = static_cast<PairGranProxy *>(pair_)->get_history_offset("contact_radius");
-  if (delta_b_offset_ < 0 || contact_radius_offset_ < 0)
-    error->all(FLERR, "fix melt/layer: pair style has no delta_b / contact_radius history");
+  history_offset_ = meltable_->history_offset();
 
   const int ntypes = atom->ntypes;
   auto per_type = [&](const char *name, std::vector<double> &out) {
@@ -188,25 +169,8 @@ void FixMeltLayer::init()
   }
   connect_properties();
 
-  /* every rank takes part (the same test on all: events_opened_) */
-  if (!events_path_.empty() && !events_opened_) {
-    events_opened_ = true;
-    int ok = 1;
-    if (comm->me == 0) {
-      events_fp_ = fopen(events_path_.c_str(), "w");
-      ok = events_fp_ != NULL;
-    }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-    if (!ok) {
-      const std::string msg = std::string(kStyle) + ": bond_events: cannot open file '" + events_path_ + "'";
-      error->all(FLERR, msg.c_str());
-    }
-  }
-  if (events_fp_ && ftell(events_fp_) == 0) {
-    fprintf(events_fp_, "# bond events of fix %s melt/layer: formed (freezing), melted, tension, shear (broken)\n"
-                        "# step time tag1 tag2 x y z mode\n", id);
-    fflush(events_fp_);
-  }
+  /* collective; the bonds' owner writes the events */
+  meltable_->bonds().open_event_file(events_path_, id);
 }
 
 /* The deck may have set meltThickness (set ... property/atom): the molten
@@ -243,22 +207,56 @@ void FixMeltLayer::setup(int)
   double *dD = fix_dD_->vector_atom;
   for (int i = 0; i < atom->nlocal; i++) dD[i] = 0.;
   comm->forward_comm_fix(this);
-  contact_pass(false, false);
+  melt_contact_pass(false);
   local_sums();
 }
 
-/* One pass over the contacts of the pair style (touching pairs of group
- * atoms): conduction into conduction_, and/or the bond update of Eq. 5 and
- * the contact counts (each pair counted on one rank only). */
-void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
+/* Conduction over the touching contacts of two group grains, Q_ij = 2 a k_s
+ * (theta_j - theta_i) (docs/model.md section 4), through the contact radius
+ * a = sqrt(R* delta) the pair style wrote this step (same positions). */
+void FixMeltLayer::conduction_pass()
 {
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int *type = atom->type;
-  const int *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double *T = fix_temp_->vector_atom;
+  NeighList *list = pair_->list;
+  double **first_hist = pair_->listgranhistory ? pair_->listgranhistory->firstdouble : NULL;
+  const int dnum = pair_->dnum();
+  if (!list || !first_hist) return;
+  conduction_.assign(nlocal, 0.);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit)) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      if (!(dx * dx + dy * dy + dz * dz < radsum * radsum)) continue;
+      const double a = first_hist[i][dnum * jj + history_offset_ + meltable::history::kConductionRadius];
+      const double q = mh::contact_conductance(a, conductivity_[type[i]], conductivity_[type[j]]) * (T[j] - T[i]);
+      conduction_[i] += q;
+      if (j < nlocal) conduction_[j] -= q;
+    }
+  }
+}
+
+/* The contacts after the melt changed: the bond overlap of every contact of
+ * two group grains follows Eq. 5 (MeltableBonds::follow_melt), the elastic
+ * energy the change frees is tallied (output 16), and bonds and
+ * melt-involved contacts are counted (each pair on one rank only).  With
+ * update_bonds false (setup) only the counts. */
+void FixMeltLayer::melt_contact_pass(bool update_bonds)
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
   const double *D = fix_melt_->vector_atom;
   const double *dD = fix_dD_->vector_atom;
   NeighList *list = pair_->list;
@@ -266,21 +264,14 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
   int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
   const int dnum = pair_->dnum();
   if (!list || !first_hist) return;
-
-  if (conduct) conduction_.assign(nlocal, 0.);
-  if (!conduct) n_bonds_ = n_melt_contacts_ = 0.;
-
-  using LIGGGHTS::PairStyles::GranularMeltable;
-  const GranularMeltable *meltable = update_bonds ? GranularMeltable::instance(lmp) : NULL;
-
+  n_bonds_ = n_melt_contacts_ = 0.;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const bool i_in = mask[i] & groupbit;
-    /* conduction, bonds and counts: pairs of group grains; the elastic
-     * energy a melt change frees: pairs with a group grain */
+    /* bonds and counts: pairs of group grains; the elastic energy a melt
+     * change frees: pairs with a group grain */
     if (!i_in && !update_bonds) continue;
     const int *jlist = list->firstneigh[i];
-    double *hist_i = first_hist[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const bool both = i_in && (mask[j] & groupbit);
@@ -289,61 +280,49 @@ void FixMeltLayer::contact_pass(bool conduct, bool update_bonds)
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
       const bool touching = rsq < radsum * radsum;
-      double *const hist = &hist_i[dnum * jj];
-      if (conduct) {
-        if (!touching) continue;
-        /* Q_ij = 2 a k_s (theta_j - theta_i), a = sqrt(R* delta) (section 4),
-         * the pair style's contact_radius of this step (same positions) */
-        const double a = hist[contact_radius_offset_];
-        const double q = mh::contact_conductance(a, conductivity_[type[i]], conductivity_[type[j]]) * (T[j] - T[i]);
-        conduction_[i] += q;
-        if (j < nlocal) conduction_[j] -= q;
-        continue;
-      }
+      double *const slots = &first_hist[i][dnum * jj] + history_offset_;
       /* a bond holds its grains also beyond touching (tension); a pair
        * that never touched (contact flag 0) has none */
       if (!touching && !(first_flag && first_flag[i][jj])) continue;
-      double &delta_b = hist[delta_b_offset_];
-      if (!touching && !(delta_b > 0.)) continue;
+      if (!touching && !MeltableBonds::is_bonded(slots)) continue;
       const bool counted = j < nlocal || tag[i] < tag[j];
       /* Eq. 5 and the elastic energy change only where a melt layer changed */
-      if (update_bonds && (dD[i] != 0. || dD[j] != 0.)) {
-        const double delta = radsum - std::sqrt(rsq);
-        const double old = delta_b;
-        if (both) delta_b = mh::bond_overlap_update(old, dD[i], dD[j], delta - (D[i] + D[j]));
-        if (meltable) {
-          /* the melt change moved the solid overlap (and Eq. 5 the bond):
-           * the elastic energy of Eq. 3 this frees without work is an item
-           * of the energy ledger (output 16; the model does not make it
-           * heat), half counted for each local grain */
-          const double e_star = meltable->effective_modulus(type[i], type[j]);
-          const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
-          const double u_old = meltable::contact::normal_elastic_energy(
-              e_star, meltable::contact::effective_radius(radius[i] - Di0, radius[j] - Dj0), delta - (Di0 + Dj0), old);
-          const double u_new = meltable::contact::normal_elastic_energy(
-              e_star, meltable::contact::effective_radius(radius[i] - D[i], radius[j] - D[j]), delta - (D[i] + D[j]),
-              delta_b);
-          const double half = 0.5 * (u_old - u_new);
-          melt_elastic_release_ += j < nlocal ? 2. * half : half;
-        }
-        /* a new bond: the pair style evaluates it also when apart */
-        if (both && old == 0. && delta_b > 0. && first_flag) first_flag[i][jj] |= GranularMeltable::kBondFlag;
-        if (both && counted && old == 0. && delta_b > 0.) {
-          bonds_formed_ += 1.;
-          record_event(i, j, EVENT_FORMED);
-        }
-        if (both && counted && old > 0. && delta_b == 0.) {
-          bonds_melted_ += 1.;
-          record_event(i, j, EVENT_MELTED);
-        }
-      }
-      if (!both) continue;
-      if (counted) {
-        if (delta_b > 0.) n_bonds_ += 1.;
-        if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
-      }
+      if (update_bonds && (dD[i] != 0. || dD[j] != 0.))
+        follow_melt_at_contact(i, j, slots, first_flag ? &first_flag[i][jj] : NULL, both, counted,
+                               radsum - std::sqrt(rsq));
+      if (!both || !counted) continue;
+      if (MeltableBonds::is_bonded(slots)) n_bonds_ += 1.;
+      if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
     }
   }
+}
+
+/* One contact whose melt changed (total overlap delta): Eq. 5 between two
+ * group grains, and the elastic energy of Eq. 3 the change frees without
+ * work, an item of the energy ledger (output 16; the model does not make it
+ * heat), half counted for each local grain. */
+void FixMeltLayer::follow_melt_at_contact(int i, int j, double *slots, int *flag, bool both, bool counted,
+                                          double delta)
+{
+  namespace mc = meltable::contact;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const double *D = fix_melt_->vector_atom;
+  const double *dD = fix_dD_->vector_atom;
+  const double old = slots[meltable::history::DELTA_B];
+  if (both) {
+    const int kind = meltable_->bonds().follow_melt(i, j, slots, flag, delta - (D[i] + D[j]), dD[i], dD[j], counted);
+    if (kind == MeltableBonds::FORMED) bonds_formed_ += 1.;
+    if (kind == MeltableBonds::MELTED) bonds_melted_ += 1.;
+  }
+  const double e_star = meltable_->effective_modulus(type[i], type[j]);
+  const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
+  const double u_old = mc::normal_elastic_energy(e_star, mc::effective_radius(radius[i] - Di0, radius[j] - Dj0),
+                                                 delta - (Di0 + Dj0), old);
+  const double u_new = mc::normal_elastic_energy(e_star, mc::effective_radius(radius[i] - D[i], radius[j] - D[j]),
+                                                 delta - (D[i] + D[j]), slots[meltable::history::DELTA_B]);
+  const double half = 0.5 * (u_old - u_new);
+  melt_elastic_release_ += j < atom->nlocal ? 2. * half : half;
 }
 
 void FixMeltLayer::end_of_step()
@@ -353,7 +332,7 @@ void FixMeltLayer::end_of_step()
   /* ghosts were re-created by a neighbour rebuild this step: refresh them */
   if (neighbor->ago == 0) comm->forward_comm_fix(this);
 
-  contact_pass(true, false);
+  conduction_pass();
 
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
@@ -403,90 +382,23 @@ void FixMeltLayer::end_of_step()
     else heat_removed_ -= source[i] * dt;
   }
   comm->forward_comm_fix(this);
-  events_.clear();
-  contact_pass(false, true);
+  melt_contact_pass(true);
   bond_events_of_step();
   local_sums();
 }
 
-/* A bond event of this rank (pair counted here), at the contact point seen
- * from the grain with the smaller tag. */
-void FixMeltLayer::record_event(int i, int j, int mode)
-{
-  if (!events_fp_ && events_path_.empty()) return;
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const int *tag = atom->tag;
-  const int lo = tag[i] < tag[j] ? i : j, hi = lo == i ? j : i;
-  const double d[3] = {x[hi][0] - x[lo][0], x[hi][1] - x[lo][1], x[hi][2] - x[lo][2]};
-  const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  const double arm = r > 0. ? (radius[lo] - 0.5 * (radius[lo] + radius[hi] - r)) / r : 0.;
-  const double ev[6] = {double(tag[lo]), double(tag[hi]), double(mode),
-                        x[lo][0] + arm * d[0], x[lo][1] + arm * d[1], x[lo][2] + arm * d[2]};
-  events_.insert(events_.end(), ev, ev + 6);
-}
-
-/* This step's bond events: the breaks of the pair style (the same list on
- * every rank) are counted on rank 0; with bond_events, rank 0 writes the
- * breaks and the formations / meltings gathered from all ranks. */
+/* This step's bond breaks (the pair style's list, the same on every rank)
+ * counted on rank 0; the bonds' owner writes the events file. */
 void FixMeltLayer::bond_events_of_step()
 {
-  using LIGGGHTS::PairStyles::GranularMeltable;
-  GranularMeltable *pair = GranularMeltable::instance(lmp);
-  const bool have_breaks = pair && pair->bond_breaks_step() == update->ntimestep;
-  if (have_breaks && comm->me == 0)
-    for (const GranularMeltable::BondEvent &e : pair->bond_breaks()) {
-      if (e.mode == meltable::bond::BROKEN_TENSION) bonds_broken_tension_ += 1.;
+  MeltableBonds &bonds = meltable_->bonds();
+  if (bonds.breaks_step() == update->ntimestep && comm->me == 0)
+    for (const MeltableBonds::Event &e : bonds.breaks()) {
+      if (e.kind == MeltableBonds::BROKEN_TENSION) bonds_broken_tension_ += 1.;
       else bonds_broken_shear_ += 1.;
       break_elastic_release_ += e.normal_energy;
     }
-  if (events_path_.empty()) return;
-
-  int mine = static_cast<int>(events_.size()), total = 0;
-  MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, world);
-  std::vector<double> all;
-  if (total > 0) {
-    const int nprocs = comm->nprocs;
-    std::vector<int> counts(nprocs), displs(nprocs);
-    MPI_Gather(&mine, 1, MPI_INT, &counts[0], 1, MPI_INT, 0, world);
-    int sum = 0;
-    for (int p = 0; p < nprocs; p++) {
-      displs[p] = sum;
-      sum += counts[p];
-    }
-    all.resize(comm->me == 0 ? sum + 1 : 1);
-    events_.push_back(0.);
-    MPI_Gatherv(&events_[0], mine, MPI_DOUBLE, &all[0], &counts[0], &displs[0], MPI_DOUBLE, 0, world);
-    events_.pop_back();
-    all.resize(comm->me == 0 ? sum : 0);
-  }
-  if (comm->me != 0 || !events_fp_) return;
-  if (have_breaks)
-    for (const GranularMeltable::BondEvent &e : pair->bond_breaks()) {
-      const double ev[6] = {double(e.tag_lo), double(e.tag_hi),
-                            double(e.mode == meltable::bond::BROKEN_TENSION ? EVENT_TENSION : EVENT_SHEAR),
-                            e.x[0], e.x[1], e.x[2]};
-      all.insert(all.end(), ev, ev + 6);
-    }
-  if (all.empty()) return;
-  /* one line per event, sorted by (tag1, tag2, mode) so the file does not
-   * depend on the number of ranks */
-  const size_t n = all.size() / 6;
-  std::vector<size_t> order(n);
-  for (size_t k = 0; k < n; k++) order[k] = k;
-  std::sort(order.begin(), order.end(), [&all](size_t p, size_t q) {
-    for (int c = 0; c < 3; c++)
-      if (all[6 * p + c] != all[6 * q + c]) return all[6 * p + c] < all[6 * q + c];
-    return false;
-  });
-  static const char *const names[4] = {"formed", "melted", "tension", "shear"};
-  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-  for (size_t k : order) {
-    const double *e = &all[6 * k];
-    fprintf(events_fp_, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %s\n", update->ntimestep, time,
-            static_cast<int>(e[0]), static_cast<int>(e[1]), e[3], e[4], e[5], names[static_cast<int>(e[2])]);
-  }
-  fflush(events_fp_);
+  bonds.write_step_events();
 }
 
 void FixMeltLayer::local_sums()

@@ -27,6 +27,12 @@ FixStyle(melt/layer,FixMeltLayer)
 
 #include "fix.h"
 
+namespace LIGGGHTS {
+namespace PairStyles {
+class GranularMeltable;
+}
+}
+
 namespace LAMMPS_NS {
 
 class FixMeltLayer : public Fix {
@@ -56,14 +62,14 @@ class FixMeltLayer : public Fix {
     OUT_BONDS_BROKEN_SHEAR, OUT_MELT_ELASTIC_RELEASE,
     OUT_BREAK_ELASTIC_RELEASE, OUT_COUNT
   };
-  enum EventMode { EVENT_FORMED = 0, EVENT_MELTED = 1, EVENT_TENSION = 2, EVENT_SHEAR = 3 };
 
  private:
   void connect_properties();
   void sync_melt_volume_with_thickness();
-  void contact_pass(bool conduct, bool update_bonds);
+  void conduction_pass();
+  void melt_contact_pass(bool update_bonds);
+  void follow_melt_at_contact(int i, int j, double *slots, int *flag, bool both, bool counted, double delta);
   void local_sums();
-  void record_event(int i, int j, int mode);
   void bond_events_of_step();
 
   double theta0_;
@@ -72,7 +78,8 @@ class FixMeltLayer : public Fix {
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 
   class PairGran *pair_;
-  int delta_b_offset_, contact_radius_offset_;
+  LIGGGHTS::PairStyles::GranularMeltable *meltable_;   /* the pair style; owns the bonds */
+  int history_offset_;                                 /* its first history slot */
   class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_dD_;
 
   std::vector<double> conduction_;   /* per local atom, this step */
@@ -81,13 +88,9 @@ class FixMeltLayer : public Fix {
   double heat_generated_, heat_removed_, heat_added_, heat_outside_;
   double bonds_formed_, bonds_melted_;
   double bonds_broken_tension_, bonds_broken_shear_;   /* counted on rank 0 only */
-  double melt_elastic_release_;
-  double break_elastic_release_;   /* Eq. 3 energy removed by bond breaks (cumulative, rank 0) */   /* Eq. 3 energy freed by melt changes (cumulative, this rank's share) */
-  /* bond events of this step found on this rank (tag_lo, tag_hi, mode, x, y, z) */
-  std::vector<double> events_;
-  std::string events_path_;
-  FILE *events_fp_;     /* rank 0 only */
-  bool events_opened_;  /* the same on every rank */
+  double melt_elastic_release_;    /* Eq. 3 energy freed by melt changes (cumulative, this rank's share) */
+  double break_elastic_release_;   /* Eq. 3 energy removed by bond breaks (cumulative, rank 0) */
+  std::string events_path_;   /* bond_events keyword (the file is MeltableBonds') */
   /* this step, this rank */
   double n_bonds_, n_melt_contacts_;
   double local_[OUT_COUNT];

@@ -15,6 +15,7 @@
 #include "fix_property_atom.h"
 #include "force.h"
 #include "group.h"
+#include "meltable_args.h"
 #include "meltable_heat_kernel.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -40,39 +41,25 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
   bool have_kd = false, have_vd = false, have_sigma = false;
-  auto number = [&](int iarg) {
-    if (iarg + 1 >= narg) fail(error, std::string("keyword '") + arg[iarg] + "' needs a value");
-    char *end = NULL;
-    const double v = strtod(arg[iarg + 1], &end);
-    if (end == arg[iarg + 1] || *end != '\0' || !std::isfinite(v))
-      fail(error, std::string(arg[iarg]) + " '" + arg[iarg + 1] + "' is not a number");
-    return v;
-  };
-  auto group_bit = [&](int iarg) {
-    if (iarg + 1 >= narg) fail(error, std::string("keyword '") + arg[iarg] + "' needs a group ID");
-    const int g = group->find(arg[iarg + 1]);
-    if (g < 0) fail(error, std::string(arg[iarg]) + " group '" + arg[iarg + 1] + "' does not exist");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, ks");
+  auto group_bit = [&]() {
+    const std::string name = kw.value("a group ID");
+    const int g = group->find(name.c_str());
+    if (g < 0) kw.fail(kw.key() + " group '" + name + "' does not exist");
     return group->bitmask[g];
   };
-  for (int iarg = 3; iarg < narg; iarg += 2) {
-    const std::string key = arg[iarg];
-    if (key == "sigma") { sigma_ = number(iarg); have_sigma = true; }
-    else if (key == "kd") { kd_ = number(iarg); have_kd = true; }
-    else if (key == "vd") { vd_ = number(iarg); have_vd = true; }
-    else if (key == "etad") etad_ = number(iarg);
-    else if (key == "mass") { mass_ = number(iarg); mass_given_ = true; }
-    else if (key == "ks") { ks_ = number(iarg); ks_given_ = true; }
-    else if (key == "bottom") bottom_bit_ = group_bit(iarg);
-    else if (key == "gouge") gouge_bit_ = group_bit(iarg);
-    else if (key == "heat_loss") {
-      if (iarg + 1 >= narg) fail(error, "keyword 'heat_loss' needs a value");
-      const std::string v = arg[iarg + 1];
-      if (v == "yes") heat_loss_ = true;
-      else if (v == "no") heat_loss_ = false;
-      else fail(error, "heat_loss '" + v + "' (allowed: yes, no)");
-    } else
-      fail(error, "unknown keyword '" + key + "' (allowed: sigma, kd, vd, etad, mass, bottom, gouge, "
-                  "heat_loss, ks)");
+  for (; kw.more(); kw.next()) {
+    const std::string key = kw.key();
+    if (key == "sigma") { sigma_ = kw.number(); have_sigma = true; }
+    else if (key == "kd") { kd_ = kw.number(); have_kd = true; }
+    else if (key == "vd") { vd_ = kw.number(); have_vd = true; }
+    else if (key == "etad") etad_ = kw.number();
+    else if (key == "mass") { mass_ = kw.number(); mass_given_ = true; }
+    else if (key == "ks") { ks_ = kw.number(); ks_given_ = true; }
+    else if (key == "bottom") bottom_bit_ = group_bit();
+    else if (key == "gouge") gouge_bit_ = group_bit();
+    else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
+    else kw.unknown();
   }
   if (!have_sigma || !have_kd || !have_vd || !bottom_bit_ || !gouge_bit_)
     fail(error, "needs sigma, kd, vd, bottom and gouge "

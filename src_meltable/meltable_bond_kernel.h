@@ -1,10 +1,10 @@
 /* meltable: the solid bond of Meltable-DEM as pure functions.
  *
- * A bond forms when melt freezes between two grains (model section 6,
+ * A bond forms when melt freezes between two grains (docs/model.md section 6,
  * paper Eq. 5) and is a disc of radius a_b = sqrt(R*_s delta_b) between the
  * solid cores.  Besides the bonded branch of the normal law (Eq. 3, in
  * meltable_contact_kernel.h) it resists relative shear, rolling (bending)
- * and twisting elastically, as a parallel bond over that disc (model
+ * and twisting elastically, as a parallel bond over that disc (docs/model.md
  * section 3):
  *
  *   A = pi a_b^2,   I = pi a_b^4 / 4,   J = pi a_b^4 / 2
@@ -37,7 +37,7 @@
 namespace meltable {
 namespace bond {
 
-using contact::kPi;
+using meltable::kPi;
 
 /* ---- section of the bond disc ------------------------------------------ */
 
@@ -108,6 +108,17 @@ inline double effective_moment_of_inertia(double m_i, double R_i, double m_j, do
 {
   const double I_i = 0.4 * m_i * R_i * R_i, I_j = 0.4 * m_j * R_j * R_j;
   return I_i * I_j / (I_i + I_j);
+}
+
+/* The moment of inertia the bond's bending and twisting dashpots act on:
+ * effective_moment_of_inertia of the pair, or against a frozen grain (a
+ * wall) the moving grain's own 2/5 m R^2. */
+inline double effective_rotational_inertia(double m_i, double R_i, double m_j, double R_j, bool frozen_i,
+                                           bool frozen_j)
+{
+  if (frozen_j) return 0.4 * m_i * R_i * R_i;
+  if (frozen_i) return 0.4 * m_j * R_j * R_j;
+  return effective_moment_of_inertia(m_i, R_i, m_j, R_j);
 }
 
 /* ---- stresses and the Mohr-Coulomb criterion ---------------------------- */

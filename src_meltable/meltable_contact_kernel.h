@@ -5,8 +5,8 @@
  * check them against closed forms.  The pair style
  * (pair_gran_meltable.cpp) is thin glue around these.
  *
- * Equations refer to docs/meltable-model.md (sections 2 and 3), which
- * restates Gan, Rognon & Einav (Phil. Mag. 2012):
+ * Equations: docs/model.md sections 2 and 3 (Gan, Rognon & Einav,
+ * Phil. Mag. 2012):
  *   Eq. 3  normal force with bonded branch
  *   Eq. 4  effective modulus E* (the 4/3 is inside E*)
  *
@@ -18,10 +18,13 @@
 
 #include <cmath>
 
+#include "meltable_math.h"
+
 namespace meltable {
 namespace contact {
 
-constexpr double kPi = 3.14159265358979323846;
+using meltable::kPi;
+using meltable::harmonic_mean;
 /* sqrt(5/6), the factor in LIGGGHTS's Hertz damping (normal_model_hertz.h) */
 constexpr double kSqrtFiveOverSix = 0.91287092917527685576161630466800355658790782499663875;
 
@@ -61,39 +64,62 @@ inline double effective_radius(double R_i, double R_j)
   return s > 0. ? R_i * R_j / s : 0.;
 }
 
-/* Harmonic mean 2 k_i k_j / (k_i + k_j), used to mix two types' conductivity. */
-inline double harmonic_mean(double k_i, double k_j)
+/* Effective mass of a pair, m_i m_j / (m_i + m_j); against a frozen grain
+ * (fix freeze: a wall) the moving grain's own mass (as stock LIGGGHTS). */
+inline double effective_mass(double m_i, double m_j, bool frozen_i, bool frozen_j)
 {
-  const double s = k_i + k_j;
-  return s > 0. ? 2. * k_i * k_j / s : 0.;
+  if (frozen_j) return m_i;
+  if (frozen_i) return m_j;
+  return m_i * m_j / (m_i + m_j);
 }
 
-/* ---- geometry (model section 2) --------------------------------------- */
+/* ---- geometry (docs/model.md section 2) ----------------------------------- */
 
-struct Geometry {
+/* Everything the sub-models of a contact need of its shape, filled once per
+ * pair and step.  Symmetric under i <-> j: a pair across two ranks is
+ * evaluated on both with i and j swapped, and must give the same numbers
+ * (hence D_i + D_j summed first, and R_i R_j / (R_i + R_j) for R*). */
+struct ContactGeometry {
   double delta;      /* total overlap R_i + R_j - r */
-  double delta_s;    /* solid-core overlap delta - D_i - D_j (may be < 0) */
+  double delta_s;    /* solid-core overlap delta - (D_i + D_j) (may be < 0) */
   double reff;       /* R*   */
   double reff_s;     /* R*_s (solid cores) */
-  double a;          /* total contact radius sqrt(R* delta) */
+  double a;          /* total contact radius sqrt(R* delta), 0 if delta <= 0 */
   double a_s;        /* solid contact radius sqrt(R*_s delta_s), 0 if delta_s <= 0 */
   double a_b;        /* bond radius sqrt(R*_s delta_b), 0 if delta_b <= 0 */
+  double arm_i;      /* lever arm of the contact point from i's centre, R_i - delta/2 */
+  double arm_j;      /* the same from j's centre, R_j - delta/2 */
   bool melt_involved;/* D_i + D_j > 0 */
 };
+typedef ContactGeometry Geometry;
 
-inline Geometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
-                                 double r, double delta_b)
+inline ContactGeometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
+                                        double r, double delta_b)
 {
-  Geometry g;
+  ContactGeometry g;
   g.delta = R_i + R_j - r;
-  g.delta_s = g.delta - D_i - D_j;
+  g.delta_s = g.delta - (D_i + D_j);
   g.reff = R_i * R_j / (R_i + R_j);
   g.reff_s = effective_radius(R_i - D_i, R_j - D_j);
   g.a = g.delta > 0. ? std::sqrt(g.reff * g.delta) : 0.;
   g.a_s = g.delta_s > 0. ? std::sqrt(g.reff_s * g.delta_s) : 0.;
   g.a_b = delta_b > 0. ? std::sqrt(g.reff_s * delta_b) : 0.;
+  g.arm_i = R_i - 0.5 * g.delta;
+  g.arm_j = R_j - 0.5 * g.delta;
   g.melt_involved = (D_i + D_j) > 0.;
   return g;
+}
+
+/* The contact point, seen from the grain with the smaller tag ("lo"): on the
+ * line of centres at the lever arm R_lo - delta/2 from its centre.  One
+ * formula for every bond event (formed, melted, broken), whichever rank or
+ * image reports it. */
+inline void contact_point(const double *x_lo, const double *x_hi, double R_lo, double R_hi, double *point)
+{
+  const double d[3] = {x_hi[0] - x_lo[0], x_hi[1] - x_lo[1], x_hi[2] - x_lo[2]};
+  const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double arm = r > 0. ? (R_lo - 0.5 * (R_lo + R_hi - r)) / r : 0.;
+  for (int k = 0; k < 3; k++) point[k] = x_lo[k] + arm * d[k];
 }
 
 /* ---- normal elastic force, model Eq. 3 ----------------------------------
@@ -121,14 +147,6 @@ inline double normal_elastic_force(double e_star, double reff_s, double delta_s,
   const double a_s = delta_s > 0. ? std::sqrt(reff_s * delta_s) : 0.;
   const double a_b = delta_b > 0. ? std::sqrt(reff_s * delta_b) : 0.;
   return normal_elastic_force_radii(e_star, a_s, a_b, delta_s, delta_b);
-}
-
-/* dF_n / d delta_s of Eq. 3: 3/2 E* a_s above the bond, 3/2 E* a_b below. */
-inline double normal_elastic_stiffness(double e_star, double reff_s, double delta_s, double delta_b)
-{
-  if (delta_b > 0. && delta_s <= delta_b) return 1.5 * e_star * std::sqrt(reff_s * delta_b);
-  if (delta_s <= 0.) return 0.;
-  return 1.5 * e_star * std::sqrt(reff_s * delta_s);
 }
 
 /* Elastic energy stored in the normal spring of Eq. 3, relative to the
@@ -188,19 +206,31 @@ inline double arrhenius_viscosity(double eta_ref, double t_activation, double th
 
 /* ---- friction (Mindlin spring with Coulomb limit) ------------------------
  * Given the elastic tangential force magnitude |F_t,el| = k_t |xi| of the
- * spring and the limit mu |F_n|, return the factor that scales the spring
- * back onto the Coulomb cone (1 when sticking). */
-inline double coulomb_scale(double ft_spring, double mu, double fn)
+ * spring and the normal force F_n: the Coulomb limit mu |F_n|, whether the
+ * contact slips (|F_t,el| above the limit), and the factor that scales the
+ * spring back onto the Coulomb cone (1 when sticking). */
+struct CoulombCut {
+  double limit;   /* mu |F_n| */
+  bool slipping;  /* |F_t,el| > mu |F_n| */
+  double scale;   /* mu |F_n| / |F_t,el| when slipping, else 1 */
+};
+
+inline CoulombCut coulomb_cut(double ft_spring, double mu, double fn)
 {
-  const double limit = mu * std::fabs(fn);
-  return ft_spring > limit && ft_spring > 0. ? limit / ft_spring : 1.;
+  CoulombCut c;
+  c.limit = mu * std::fabs(fn);
+  c.slipping = ft_spring > c.limit && ft_spring > 0.;
+  c.scale = c.slipping ? c.limit / ft_spring : 1.;
+  return c;
 }
+
+inline double coulomb_scale(double ft_spring, double mu, double fn) { return coulomb_cut(ft_spring, mu, fn).scale; }
 
 /* Coulomb rule of the model: dry solid contacts carry friction, melt-involved
  * ones none (mu = 0). */
 inline bool has_friction(bool melt_involved, double delta_s) { return !melt_involved && delta_s > 0.; }
 
-/* ---- dissipated power (model section 4: becomes heat) --------------------- */
+/* ---- dissipated power (docs/model.md section 4: becomes heat) ------------- */
 
 /* Dashpot gamma on velocity v: P = gamma v^2 (>= 0). */
 inline double dashpot_power(double gamma, double v_sq) { return gamma * v_sq; }

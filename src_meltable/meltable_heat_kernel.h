@@ -1,7 +1,7 @@
 /* meltable: per-grain heat and phase change of Meltable-DEM as pure functions
  * (no LIGGGHTS types; unit-tested in tests/unit/test_heat_kernel.cpp).
  *
- * Model sections 4-6 of docs (Gan, Rognon & Einav 2012):
+ * docs/model.md sections 4-6 (Gan, Rognon & Einav 2012):
  *   conduction  Q_ij = 2 a k_s (theta_j - theta_i)            (section 4)
  *   phase change, per grain, each step                        (section 5)
  *     solid below theta_m:      m c_p dtheta/dt = Qdot
@@ -16,18 +16,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meltable_math.h"
+
 namespace meltable {
 namespace heat {
 
-constexpr double kPi = 3.14159265358979323846;
+using meltable::kPi;
 
 /* Conductance of a contact, Q_ij = G (theta_j - theta_i) with G = 2 a k_s,
  * a the total contact radius and k_s the harmonic mean of the two
  * conductivities (section 4). */
 inline double contact_conductance(double a, double k_i, double k_j)
 {
-  const double s = k_i + k_j;
-  return s > 0. ? 2. * a * (2. * k_i * k_j / s) : 0.;
+  return 2. * a * harmonic_mean(k_i, k_j);
 }
 
 inline double sphere_volume(double R) { return 4. / 3. * kPi * R * R * R; }

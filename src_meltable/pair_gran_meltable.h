@@ -2,33 +2,20 @@
  *
  * One complete granular pair style with its own pair loop, registered in
  * LIGGGHTS's granular factory under the hash of (meltable, history) by a
- * static registrar in pair_gran_meltable.cpp.  The physics is in
- * meltable_contact_kernel.h; this class only gathers per-atom and per-type
- * data, calls the kernel, and applies forces, torques and heat.
+ * static registrar in pair_gran_meltable.cpp.  The loop fills one
+ * ContactGeometry per pair and calls the sub-models of
+ * meltable_contact_models.h (bond springs, normal, tangential, bond loads,
+ * melt viscous, heat tally); this class gathers per-atom and per-type data
+ * and applies forces, torques and heat (docs/architecture.md).
  *
- * Per-contact history (offsets fixed, names for compute pair/gran/local):
- *   0-2 shearx sheary shearz   tangential spring (Mindlin, as stock history)
- *   3   delta_b                bond overlap (driven by fix melt/layer)
- *   4   contact_radius         a = sqrt(R* delta)          (diagnostic)
- *   5   delta_s                solid overlap               (diagnostic)
- *   6   melt_involved          1 if D_i + D_j > 0          (diagnostic)
- *   7   dissipated_power       power this contact turned into heat at the last step
- *   8   tangential_stiffness   k_t of the last step (for the spring-energy bookkeeping)
- *   9-11  bond_shearx/y/z      bond shear displacement xi_b
- *   12-14 bond_rollx/y/z       bond bending rotation theta_r (perpendicular to n)
- *   15  bond_twist             bond twist angle theta_w (about n)
- *   16  bond_failure_index     Mohr-Coulomb failure index of the last step, in [0, 1)
- *   17  bond_energy            elastic energy of the bond springs at the last step
- *
- * Bonds (meltable_bond_kernel.h): shear, bending and twisting springs over
- * the bond disc, Mohr-Coulomb breakage with bondStrength (per type pair).
- * Every break is collected from all ranks after the pair loop, applied to
- * every copy of the pair (pairs keyed by their two atom tags, smaller
- * first), and kept as this step's event list for fix melt/layer.
+ * Per-contact history: the table in meltable_history.h (names for compute
+ * pair/gran/local, sign rules, owners).  Bonds: MeltableBonds
+ * (meltable_bonds.h), the one owner of formation, breakage, restore after
+ * rebuilds and rank synchronisation.
  *
  * Per-atom: reads meltThickness (fix property/atom), writes dissipatedPower
  * (fix property/atom: half of every contact's dissipated power to each grain).
- * See docs/pair_gran_meltable.md. */
+ * See docs/pair_gran_meltable.md and docs/model.md sections 2-4. */
 #ifndef PAIR_GRAN_MELTABLE_H
 #define PAIR_GRAN_MELTABLE_H
 
@@ -37,6 +24,8 @@
 #include <vector>
 
 #include "granular_pair_style.h"
+#include "meltable_bonds.h"
+#include "meltable_contact_models.h"
 #include "pointers.h"
 
 namespace LAMMPS_NS {
@@ -49,26 +38,7 @@ namespace PairStyles {
 
 class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle {
  public:
-  enum HistorySlot {
-    H_SHEAR = 0, H_DELTA_B = 3, H_CONTACT_RADIUS = 4, H_DELTA_S = 5,
-    H_MELT = 6, H_POWER = 7, H_KT = 8, H_BOND_SHEAR = 9, H_BOND_ROLL = 12,
-    H_BOND_TWIST = 15, H_BOND_FAILURE = 16, H_BOND_ENERGY = 17, H_COUNT = 18
-  };
-  /* one bond event: pair keyed by tags (tag_lo < tag_hi), contact point,
-   * mode (meltable::bond::Mode for breaks) */
-  struct BondEvent {
-    int tag_lo, tag_hi, mode;
-    double x[3];
-    /* Eq. 3's elastic energy the break removed, U_n(delta_s, delta_b) -
-     * U_n(delta_s, 0) (negative for a compressed bond): a ledger item */
-    double normal_energy;
-    int stretched;   /* broken by the stretch limit (gap > half the skin) */
-  };
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
-  /* a bit of the contact flag (unused by LIGGGHTS): the pair holds a bond or
-   * bond-spring energy, so the loop evaluates it also when apart.  Set by
-   * the pair loop and by fix melt/layer when a bond forms. */
-  static const int kBondFlag = 1 << 20;
 
   GranularMeltable(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash);
   ~GranularMeltable() override;
@@ -87,23 +57,34 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* hash of `model meltable tangential history` in LIGGGHTS's encoding */
   static int64_t model_hashcode();
 
-  /* the instance serving this LAMMPS (NULL if none): fix melt/layer reads
-   * the bond breaks of the last step through it */
+  /* the instance serving this LAMMPS (NULL if none): fix melt/layer and
+   * compute cluster/bond reach the bonds through it */
   static GranularMeltable *instance(LAMMPS_NS::LAMMPS *lmp);
-  /* breaks of time step bond_breaks_step(), the same list on every rank,
-   * sorted by (tag_lo, tag_hi), one entry per pair */
-  const std::vector<BondEvent> &bond_breaks() const { return breaks_; }
-  LAMMPS_NS::bigint bond_breaks_step() const { return breaks_step_; }
-  /* E* = 4/3 Y_eff of a type pair (model Eq. 4), valid after init */
+  MeltableBonds &bonds() { return bonds_; }
+  /* first slot of this style's history in a contact's history array */
+  int history_offset() const { return history_offset_; }
+  /* E* = 4/3 Y_eff of a type pair (Eq. 4), valid after init */
   double effective_modulus(int itype, int jtype) const;
 
  private:
+  struct StepData;
   void require_positive_per_type(const char *name, const double *values, bool allow_zero);
-  double contact_viscosity(int i, int j, int itype, int jtype) const;
+  void check_type_pair_tables();
+  void read_viscosity_parameters();
   void read_bond_parameters();
-  void synchronise_bond_breaks(LAMMPS_NS::PairGran *pg, double *power_atom);
-  void restore_separated_bonds(LAMMPS_NS::PairGran *pg);
-  void clear_bond_springs(double *hist) const;
+  double contact_viscosity(int i, int j, int itype, int jtype) const;
+  meltable::model::PairParams pair_params(int itype, int jtype) const;
+  void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s);
+  double *select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist, double rsq,
+                      double radsum, bool &touching);
+  void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
+                    const double *del, double rsq, bool touching, int addflag);
+  void report_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, double *hist,
+                   LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
+                   int addflag);
+  meltable::model::PairInertia pair_inertia(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j) const;
+  void apply_load(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, const double *force,
+                  const double *torque_i, const double *torque_j);
 
   LAMMPS_NS::PairGran *parent_;
   int64_t hash_;
@@ -119,10 +100,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * pair (1-based, [i][j]); +inf strength = never breaks */
   std::vector<std::vector<double> > bond_strength_, bond_shear_ratio_;
   bool bond_strength_given_;
-  std::vector<BondEvent> my_breaks_;   /* this rank, this step */
-  std::vector<BondEvent> breaks_;      /* all ranks, step breaks_step_ */
-  LAMMPS_NS::bigint breaks_step_;
-  bool warned_stretch_;
+  MeltableBonds bonds_;
 
   /* per-type data (LIGGGHTS registry; 1-based type index) */
   double **yeff_, **geff_, **betaeff_, **coeff_frict_;

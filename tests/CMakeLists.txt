@@ -14,6 +14,8 @@ add_executable(meltable_unit_tests ${_unit_sources})
 target_include_directories(meltable_unit_tests PRIVATE "${MELTABLE_PACKAGE_DIR}")
 target_link_libraries(meltable_unit_tests PRIVATE GTest::gtest GTest::gtest_main)
 target_compile_options(meltable_unit_tests PRIVATE -Wall)
+# the docs tables generated from the code are checked against docs/
+target_compile_definitions(meltable_unit_tests PRIVATE MELTABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(meltable_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
 

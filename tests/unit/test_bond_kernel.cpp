@@ -1,5 +1,5 @@
 /* Unit tests of src_meltable/meltable_bond_kernel.h against closed forms
- * written out here (docs/meltable-model.md section 3, parallel bond over the
+ * written out here (docs/model.md section 3, parallel bond over the
  * disc of radius a_b = sqrt(R*_s delta_b)):
  *   - disc section A, I, J (also by midpoint quadrature over the disc);
  *   - stiffnesses: 3/2 E* a_b = finite-difference slope of Eq. 3 on the bonded
@@ -10,6 +10,8 @@
  *   - Mohr-Coulomb thresholds, failure index vs break mode, sigma_U = inf;
  *   - normal energy released = Simpson integral of Eq. 3 minus Hertz. */
 #include <gtest/gtest.h>
+
+#include "test_helpers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,20 +24,11 @@
 namespace mb = meltable::bond;
 namespace mc = meltable::contact;
 
+using meltable_test::kPiT;
+using meltable_test::eq3_force;
+
 namespace {
 
-constexpr double kPiT = 3.14159265358979323846;
-
-#define EXPECT_REL(actual, expected, rtol) \
-  EXPECT_NEAR((actual), (expected), (rtol) * std::fabs(expected))
-
-/* Eq. 3 written out by hand: bonded branch below delta_b, Hertz minus bond above. */
-double eq3_force(double es, double rs, double ds, double db)
-{
-  if (db > 0. && ds <= db) return 1.5 * es * std::sqrt(rs * db) * (ds - db);
-  if (ds <= 0.) return 0.;
-  return es * std::sqrt(rs) * (std::pow(ds, 1.5) - std::pow(db > 0. ? db : 0., 1.5));
-}
 
 /* Composite Simpson rule on [a, b] (signed), n even. */
 double simpson(const std::function<double(double)> &f, double a, double b, int n)

@@ -1,38 +1,33 @@
 /* Unit tests of src_meltable/meltable_contact_kernel.h against closed forms.
- * Equations: docs/meltable-model.md sections 2-3 (Gan, Rognon & Einav 2012)
+ * Equations: docs/model.md sections 2-3 (Gan, Rognon & Einav 2012)
  * and the stock LIGGGHTS Hertz model (normal_model_hertz.h,
  * tangential_model_history.h, global_properties.cpp), written out here. */
 #include <gtest/gtest.h>
+
+#include "test_helpers.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "meltable_bond_kernel.h"
 #include "meltable_contact_kernel.h"
 
 namespace mc = meltable::contact;
+namespace mb = meltable::bond;
+
+using meltable_test::kPiT;
+using meltable_test::eq3_force;
 
 namespace {
 
-constexpr double kPiT = 3.14159265358979323846;
-
 /* |actual - expected| <= rtol |expected| */
-#define EXPECT_REL(actual, expected, rtol) \
-  EXPECT_NEAR((actual), (expected), (rtol) * std::fabs(expected))
-
 /* LIGGGHTS global_properties.cpp, written out. */
 double liggghts_yeff(double Ei, double ni, double Ej, double nj)
 {
   return 1. / ((1. - std::pow(ni, 2.)) / Ei + (1. - std::pow(nj, 2.)) / Ej);
 }
 
-/* Eq. 3 written out independently (branches by hand). */
-double eq3_force(double es, double rs, double ds, double db)
-{
-  if (db > 0. && ds <= db) return 1.5 * es * std::sqrt(rs * db) * (ds - db);
-  if (ds <= 0.) return 0.;
-  return es * std::sqrt(rs) * (std::pow(ds, 1.5) - std::pow(db > 0. ? db : 0., 1.5));
-}
 
 /* Two grains colliding head-on (1D), RK4; contact force F = k(d) d + g(d) d',
  * overlap d = (x1 - x2) grows while they approach.  Returns the restitution
@@ -310,8 +305,7 @@ TEST(NormalForce, DerivativeContinuousAtBond)
   const double left = (F0 - mc::normal_elastic_force(es, rs, db - h, db)) / h;
   EXPECT_REL(right, k, 1e-5);
   EXPECT_REL(left, k, 1e-5);
-  EXPECT_REL(mc::normal_elastic_stiffness(es, rs, db, db), k, 1e-14);
-  EXPECT_REL(mc::normal_elastic_stiffness(es, rs, db + h, db), k, 1e-5);
+  EXPECT_REL(mb::stiffness(es, ab, 1.).normal, k, 1e-14);
 }
 
 TEST(NormalForce, TensionOnBondedBranch)
@@ -338,6 +332,10 @@ TEST(NormalForce, NoForceWithoutSolidOverlapOrBond)
 
 /* ---- stiffness dF/d delta_s ---------------------------------------------- */
 
+/* The slope of Eq. 3 the styles use is the bonded branch's 3/2 E* a_b (the
+ * bond's normal stiffness, meltable_bond_kernel.h); above the bond the
+ * slope is Hertz's 3/2 E* a_s (written out here).  Both against central
+ * finite differences of the force. */
 TEST(NormalStiffness, MatchesFiniteDifferences)
 {
   const double es = 3.7, rs = 0.8;
@@ -348,15 +346,12 @@ TEST(NormalStiffness, MatchesFiniteDifferences)
     const double h = 1e-6 * std::max(std::fabs(c.ds), 1e-2);
     const double fd = (mc::normal_elastic_force(es, rs, c.ds + h, c.db) -
                        mc::normal_elastic_force(es, rs, c.ds - h, c.db)) / (2. * h);
-    EXPECT_REL(mc::normal_elastic_stiffness(es, rs, c.ds, c.db), fd, 1e-7)
-        << "ds=" << c.ds << " db=" << c.db;
+    const double k = (c.db > 0. && c.ds <= c.db) ? mb::stiffness(es, std::sqrt(rs * c.db), 1.).normal
+                                                 : 1.5 * es * std::sqrt(rs * c.ds);
+    EXPECT_REL(k, fd, 1e-7) << "ds=" << c.ds << " db=" << c.db;
   }
-  /* closed forms: 3/2 E* sqrt(R*_s delta_s) above, 3/2 E* a_b below */
-  EXPECT_REL(mc::normal_elastic_stiffness(2., 0.5, 0.05, 0.), 1.5 * 2. * std::sqrt(0.025), 1e-14);
-  EXPECT_REL(mc::normal_elastic_stiffness(2., 0.5, 0.05, 0.02), 1.5 * 2. * std::sqrt(0.025), 1e-14);
-  EXPECT_REL(mc::normal_elastic_stiffness(2., 0.5, -0.3, 0.02), 0.3, 1e-14);
-  EXPECT_EQ(mc::normal_elastic_stiffness(2., 0.5, -0.3, 0.), 0.);
-  EXPECT_EQ(mc::normal_elastic_stiffness(2., 0.5, 0., 0.), 0.);
+  /* closed form below the bond: 3/2 E* a_b */
+  EXPECT_REL(mb::stiffness(2., std::sqrt(0.5 * 0.02), 1.).normal, 0.3, 1e-14);
 }
 
 /* ---- elastic energy -------------------------------------------------------- */

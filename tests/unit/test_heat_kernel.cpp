@@ -1,8 +1,10 @@
 /* Unit tests of src_meltable/meltable_heat_kernel.h against closed forms.
- * Equations: docs/meltable-model.md section 1 (V_m), 4 (conduction, wall
+ * Equations: docs/model.md section 1 (V_m), 4 (conduction, wall
  * loss), 5 (phase change, paper Eq. 2), 6 (bonding, paper Eq. 5);
  * Gan, Rognon & Einav 2012.  Every expected value is written out here. */
 #include <gtest/gtest.h>
+
+#include "test_helpers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,18 +14,16 @@
 
 namespace mh = meltable::heat;
 
+using meltable_test::kPiT;
+using meltable_test::eq3_force;
+
 namespace {
 
-constexpr double kPiH = 3.14159265358979323846;
-
 /* |actual - expected| <= rtol |expected| */
-#define EXPECT_REL_H(actual, expected, rtol) \
-  EXPECT_NEAR((actual), (expected), (rtol) * std::fabs(expected))
-
-double sphere_vol(double R) { return 4. / 3. * kPiH * std::pow(R, 3.); }
+double sphere_vol(double R) { return 4. / 3. * kPiT * std::pow(R, 3.); }
 
 /* V_m = 4/3 pi (R^3 - (R-D)^3), expanded (no cancellation for small D). */
-double vm_ref(double R, double D) { return 4. / 3. * kPiH * D * (3. * R * R - 3. * R * D + D * D); }
+double vm_ref(double R, double D) { return 4. / 3. * kPiT * D * (3. * R * R - 3. * R * D + D * D); }
 
 /* Section 5 as an enthalpy inverse: the state holding heat content
  * H = C theta + rhoL Vm (solid / melting at theta_m / superheated). */
@@ -76,7 +76,7 @@ TEST(HeatConductance, HarmonicMeanClosedForm)
     const double a = std::pow(10., la(g)), ki = std::pow(10., lk(g)), kj = std::pow(10., lk(g));
     const double kstar = 1. / (0.5 * (1. / ki + 1. / kj));
     const double G = mh::contact_conductance(a, ki, kj);
-    EXPECT_REL_H(G, 2. * a * kstar, 1e-13);
+    EXPECT_REL(G, 2. * a * kstar, 1e-13);
     EXPECT_EQ(G, mh::contact_conductance(a, kj, ki));
     /* harmonic mean lies between min and max, below the arithmetic mean */
     EXPECT_LE(G, 2. * a * 0.5 * (ki + kj) * (1. + 1e-15));
@@ -87,9 +87,9 @@ TEST(HeatConductance, HarmonicMeanClosedForm)
 TEST(HeatConductance, EqualConductivitiesGiveTwoAK)
 {
   for (double a : {1e-6, 0.01, 0.37, 2.5})
-    for (double k : {1e-3, 0.8, 2.9, 400.}) EXPECT_REL_H(mh::contact_conductance(a, k, k), 2. * a * k, 1e-15);
+    for (double k : {1e-3, 0.8, 2.9, 400.}) EXPECT_REL(mh::contact_conductance(a, k, k), 2. * a * k, 1e-15);
   /* Q_ij = G (theta_j - theta_i) into i; 2 a k = 2*0.1*3 = 0.6 -> 0.6*50 = 30 */
-  EXPECT_REL_H(mh::contact_conductance(0.1, 3., 3.) * (350. - 300.), 30., 1e-14);
+  EXPECT_REL(mh::contact_conductance(0.1, 3., 3.) * (350. - 300.), 30., 1e-14);
 }
 
 TEST(HeatConductance, ZeroCases)
@@ -106,26 +106,26 @@ TEST(HeatConductance, ZeroCases)
 TEST(HeatMeltGeometry, MeltVolumeClosedForm)
 {
   /* V_m = 4/3 pi D (3R^2 - 3RD + D^2); R=1, D=1/2 -> 7/6 pi */
-  EXPECT_REL_H(mh::melt_volume(1., 0.5), 7. / 6. * kPiH, 1e-14);
-  EXPECT_REL_H(mh::melt_volume(2., 1.), 4. / 3. * kPiH * 7., 1e-14);
+  EXPECT_REL(mh::melt_volume(1., 0.5), 7. / 6. * kPiT, 1e-14);
+  EXPECT_REL(mh::melt_volume(2., 1.), 4. / 3. * kPiT * 7., 1e-14);
   std::mt19937_64 g(12);
   std::uniform_real_distribution<double> lr(-4., 2.), f(1e-3, 1.);
   for (int i = 0; i < 2000; ++i) {
     const double R = std::pow(10., lr(g)), D = f(g) * R;
-    EXPECT_REL_H(mh::melt_volume(R, D), vm_ref(R, D), 1e-12);
+    EXPECT_REL(mh::melt_volume(R, D), vm_ref(R, D), 1e-12);
   }
 }
 
 TEST(HeatMeltGeometry, MeltThicknessClosedForm)
 {
   /* V_m = f V  ->  D = R (1 - (1 - f)^(1/3)); f = 7/8 -> D = R/2 */
-  EXPECT_REL_H(mh::melt_thickness(2., 7. / 8. * sphere_vol(2.)), 1., 1e-14);
-  EXPECT_REL_H(mh::melt_thickness(1., 19. / 27. * sphere_vol(1.)), 1. / 3. * 1., 1e-13); /* (1-f)=8/27 */
+  EXPECT_REL(mh::melt_thickness(2., 7. / 8. * sphere_vol(2.)), 1., 1e-14);
+  EXPECT_REL(mh::melt_thickness(1., 19. / 27. * sphere_vol(1.)), 1. / 3. * 1., 1e-13); /* (1-f)=8/27 */
   std::mt19937_64 g(13);
   std::uniform_real_distribution<double> lr(-4., 2.), ff(1e-3, 0.97);
   for (int i = 0; i < 2000; ++i) {
     const double R = std::pow(10., lr(g)), fr = ff(g);
-    EXPECT_REL_H(mh::melt_thickness(R, fr * sphere_vol(R)), R * (1. - std::pow(1. - fr, 1. / 3.)), 1e-12);
+    EXPECT_REL(mh::melt_thickness(R, fr * sphere_vol(R)), R * (1. - std::pow(1. - fr, 1. / 3.)), 1e-12);
   }
 }
 
@@ -138,9 +138,9 @@ TEST(HeatMeltGeometry, RoundTrip)
   for (int i = 0; i < 5000; ++i) {
     const double R = std::pow(10., lr(g));
     const double D = fd(g) * R;
-    EXPECT_REL_H(mh::melt_thickness(R, mh::melt_volume(R, D)), D, 1e-12);
+    EXPECT_REL(mh::melt_thickness(R, mh::melt_volume(R, D)), D, 1e-12);
     const double Vm = fv(g) * sphere_vol(R);
-    EXPECT_REL_H(mh::melt_volume(R, mh::melt_thickness(R, Vm)), Vm, 1e-12);
+    EXPECT_REL(mh::melt_volume(R, mh::melt_thickness(R, Vm)), Vm, 1e-12);
   }
 }
 
@@ -151,7 +151,7 @@ TEST(HeatMeltGeometry, DerivativeIsCoreArea)
     for (double fr : {0.1, 0.4, 0.8}) {
       const double D = fr * R, h = 1e-5 * R, Rs = R - D;
       const double dV = (mh::melt_volume(R, D + h) - mh::melt_volume(R, D - h)) / (2. * h);
-      EXPECT_REL_H(dV, 4. * kPiH * Rs * Rs, 1e-8);
+      EXPECT_REL(dV, 4. * kPiT * Rs * Rs, 1e-8);
     }
 }
 
@@ -162,8 +162,8 @@ TEST(HeatMeltGeometry, LimitsAndClipping)
   for (int i = 0; i < 2000; ++i) {
     const double R = std::pow(10., lr(g)), V = sphere_vol(R);
     EXPECT_EQ(mh::melt_volume(R, 0.), 0.);
-    EXPECT_REL_H(mh::melt_volume(R, R), V, 1e-14);
-    EXPECT_REL_H(mh::sphere_volume(R), V, 1e-15);
+    EXPECT_REL(mh::melt_volume(R, R), V, 1e-14);
+    EXPECT_REL(mh::sphere_volume(R), V, 1e-15);
     EXPECT_EQ(mh::melt_thickness(R, 1.5 * V), R);
     EXPECT_EQ(mh::melt_thickness(R, 1e300), R);
     EXPECT_EQ(mh::melt_thickness(R, -0.1 * V), 0.);
@@ -333,14 +333,14 @@ TEST(HeatAddHeat, OneStepSolidToSuperheatAndBack)
   const double E = C * (tm - th0) + rL * V + C * 50.;
   const mh::PhaseState s = mh::add_heat({th0, 0.}, E, C, rL, V, tm);
   EXPECT_EQ(s.Vm, V);
-  EXPECT_REL_H(s.theta, tm + 50., 1e-13);
+  EXPECT_REL(s.theta, tm + 50., 1e-13);
   const mh::PhaseState b = mh::add_heat(s, -E, C, rL, V, tm);
   EXPECT_EQ(b.Vm, 0.);
-  EXPECT_REL_H(b.theta, th0, 1e-12);
+  EXPECT_REL(b.theta, th0, 1e-12);
   /* cooling from 50 above theta_m through all the melt to 25 below */
   const mh::PhaseState c = mh::add_heat({tm + 50., V}, -(C * 75. + rL * V), C, rL, V, tm);
   EXPECT_EQ(c.Vm, 0.);
-  EXPECT_REL_H(c.theta, tm - 25., 1e-13);
+  EXPECT_REL(c.theta, tm - 25., 1e-13);
 }
 
 /* Constant power P per step dt from theta0 < theta_m:
@@ -365,19 +365,19 @@ TEST(HeatAddHeat, ConstantPowerHeating)
     if (t < t1) {
       ++n_solid;
       EXPECT_EQ(s.Vm, 0.) << n;
-      EXPECT_REL_H(s.theta, th0 + P * t / C, 1e-9) << n;
+      EXPECT_REL(s.theta, th0 + P * t / C, 1e-9) << n;
       EXPECT_LT(s.theta, tm);
     } else if (t <= t2) {
       ++n_melt;
       EXPECT_EQ(s.theta, tm) << n;
-      EXPECT_REL_H(s.Vm, P * (t - t1) / rL, 1e-9) << n;
+      EXPECT_REL(s.Vm, P * (t - t1) / rL, 1e-9) << n;
       EXPECT_LT(s.Vm, V);
     } else {
       ++n_super;
       EXPECT_EQ(s.Vm, V) << n;
-      EXPECT_REL_H(s.theta, tm + P * (t - t2) / C, 1e-9) << n;
+      EXPECT_REL(s.theta, tm + P * (t - t2) / C, 1e-9) << n;
     }
-    EXPECT_REL_H(mh::heat_content(s, C, rL), H0 + n * P * dt, 1e-12) << n;
+    EXPECT_REL(mh::heat_content(s, C, rL), H0 + n * P * dt, 1e-12) << n;
     expect_phase_invariants(s, V, tm);
   }
   EXPECT_EQ(n_solid, static_cast<int>(t1 / dt));
@@ -405,19 +405,19 @@ TEST(HeatAddHeat, ConstantSinkCooling)
     if (t < t1) {
       ++n_super;
       EXPECT_EQ(s.Vm, V) << n;
-      EXPECT_REL_H(s.theta, ths - P * t / C, 1e-9) << n;
+      EXPECT_REL(s.theta, ths - P * t / C, 1e-9) << n;
       EXPECT_GT(s.theta, tm);
     } else if (t <= t2) {
       ++n_melt;
       EXPECT_EQ(s.theta, tm) << n;
-      EXPECT_REL_H(s.Vm, V - P * (t - t1) / rL, 1e-9) << n;
+      EXPECT_REL(s.Vm, V - P * (t - t1) / rL, 1e-9) << n;
       EXPECT_GT(s.Vm, 0.);
     } else {
       ++n_solid;
       EXPECT_EQ(s.Vm, 0.) << n;
-      EXPECT_REL_H(s.theta, tm - P * (t - t2) / C, 1e-9) << n;
+      EXPECT_REL(s.theta, tm - P * (t - t2) / C, 1e-9) << n;
     }
-    EXPECT_REL_H(mh::heat_content(s, C, rL), H0 - n * P * dt, 1e-12) << n;
+    EXPECT_REL(mh::heat_content(s, C, rL), H0 - n * P * dt, 1e-12) << n;
     expect_phase_invariants(s, V, tm);
   }
   EXPECT_EQ(n_super, static_cast<int>(t1 / dt));
@@ -514,16 +514,16 @@ TEST(HeatAddHeat, InvariantsAtPhaseBoundaries)
 TEST(HeatBond, GrowsByFreezing)
 {
   /* d delta_b = -(dD_i + dD_j): 0 - (-1e-4 - 2e-4) = 3e-4 */
-  EXPECT_REL_H(mh::bond_overlap_update(0., -1e-4, -2e-4, 1e-3), 3e-4, 1e-14);
-  EXPECT_REL_H(mh::bond_overlap_update(2e-4, -1e-4, 0., 1e-3), 3e-4, 1e-14);
-  EXPECT_REL_H(mh::bond_overlap_update(2e-4, 0., 0., 1e-3), 2e-4, 1e-15);
+  EXPECT_REL(mh::bond_overlap_update(0., -1e-4, -2e-4, 1e-3), 3e-4, 1e-14);
+  EXPECT_REL(mh::bond_overlap_update(2e-4, -1e-4, 0., 1e-3), 3e-4, 1e-14);
+  EXPECT_REL(mh::bond_overlap_update(2e-4, 0., 0., 1e-3), 2e-4, 1e-15);
 }
 
 TEST(HeatBond, ShrinksByMelting)
 {
-  EXPECT_REL_H(mh::bond_overlap_update(5e-4, 1e-4, 0.5e-4, 1e-3), 3.5e-4, 1e-14);
+  EXPECT_REL(mh::bond_overlap_update(5e-4, 1e-4, 0.5e-4, 1e-3), 3.5e-4, 1e-14);
   /* one layer freezes, the other melts more */
-  EXPECT_REL_H(mh::bond_overlap_update(5e-4, -1e-4, 3e-4, 1e-3), 3e-4, 1e-14);
+  EXPECT_REL(mh::bond_overlap_update(5e-4, -1e-4, 3e-4, 1e-3), 3e-4, 1e-14);
 }
 
 TEST(HeatBond, ClipsAtZeroAndAtSolidOverlap)
@@ -563,7 +563,7 @@ TEST(HeatBond, BondInTensionKeptUntilBrokenOrRemelted)
   EXPECT_GE(mh::bond_overlap_update(5e-4, -1e-4, -1e-4, -1e-5), 5e-4);
   EXPECT_GE(mh::bond_overlap_update(2e-3, -1e-4, 0., 1e-3), 2e-3);
   EXPECT_LE(mh::bond_overlap_update(2e-3, -1e-4, 0., 1e-3), 2e-3 + 1e-4);
-  EXPECT_REL_H(mh::bond_overlap_update(5e-4, 1e-4, 2e-4, -1e-5), 2e-4, 1e-12);
+  EXPECT_REL(mh::bond_overlap_update(5e-4, 1e-4, 2e-4, -1e-5), 2e-4, 1e-12);
   EXPECT_EQ(mh::bond_overlap_update(5e-4, 3e-4, 3e-4, -1e-5), 0.);
 }
 
@@ -598,12 +598,12 @@ TEST(HeatBond, FreezingTracksSolidOverlap)
 TEST(HeatWall, FluxAboveAmbient)
 {
   /* q_b = k (theta - theta0)/h: 2.5 * 50 / 0.02 = 6250 */
-  EXPECT_REL_H(mh::wall_heat_flux(2.5, 350., 300., 0.02), 6250., 1e-14);
+  EXPECT_REL(mh::wall_heat_flux(2.5, 350., 300., 0.02), 6250., 1e-14);
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> lu(-3., 3.);
   for (int i = 0; i < 1000; ++i) {
     const double k = std::pow(10., lu(g)), h = std::pow(10., lu(g)), dT = std::pow(10., lu(g)), t0 = 100. * lu(g);
-    EXPECT_REL_H(mh::wall_heat_flux(k, t0 + dT, t0, h), k * ((t0 + dT) - t0) / h, 1e-13);
+    EXPECT_REL(mh::wall_heat_flux(k, t0 + dT, t0, h), k * ((t0 + dT) - t0) / h, 1e-13);
     EXPECT_GT(mh::wall_heat_flux(k, t0 + dT, t0, h), 0.);
   }
 }

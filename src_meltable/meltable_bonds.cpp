@@ -1,0 +1,268 @@
+/* meltable: the owner of the solid bonds (see meltable_bonds.h). */
+#include "meltable_bonds.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_contact_history.h"
+#include "meltable_contact_kernel.h"
+#include "meltable_contact_models.h"
+#include "meltable_heat_kernel.h"
+#include "neigh_list.h"
+#include "pair_gran.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+namespace hs = meltable::history;
+
+namespace LIGGGHTS {
+namespace PairStyles {
+
+static bool by_tags(const MeltableBonds::Event &p, const MeltableBonds::Event &q)
+{
+  return p.tag_lo != q.tag_lo ? p.tag_lo < q.tag_lo : p.tag_hi < q.tag_hi;
+}
+
+/* (tag_lo, tag_hi, kind, contact point): a total order, so the lists and the
+ * file do not depend on the number of ranks */
+static bool by_tags_kind_point(const MeltableBonds::Event &p, const MeltableBonds::Event &q)
+{
+  if (p.tag_lo != q.tag_lo) return p.tag_lo < q.tag_lo;
+  if (p.tag_hi != q.tag_hi) return p.tag_hi < q.tag_hi;
+  if (p.kind != q.kind) return p.kind < q.kind;
+  for (int d = 0; d < 3; d++)
+    if (p.x[d] != q.x[d]) return p.x[d] < q.x[d];
+  return false;
+}
+
+MeltableBonds::MeltableBonds(LAMMPS *lmp)
+  : Pointers(lmp), breaks_step_(-1), warned_stretch_(false), events_fp_(NULL)
+{
+}
+
+MeltableBonds::~MeltableBonds()
+{
+  if (events_fp_) fclose(events_fp_);
+}
+
+MeltableBonds::Event MeltableBonds::make_event(int i, int j, int kind) const
+{
+  const int *tag = atom->tag;
+  const int lo = tag[i] < tag[j] ? i : j, hi = lo == i ? j : i;
+  Event e;
+  e.tag_lo = tag[lo];
+  e.tag_hi = tag[hi];
+  e.kind = kind;
+  meltable::contact::contact_point(atom->x[lo], atom->x[hi], atom->radius[lo], atom->radius[hi], e.x);
+  e.normal_energy = 0.;
+  e.stretched = 0;
+  return e;
+}
+
+int MeltableBonds::follow_melt(int i, int j, double *slots, int *flag, double delta_s, double dD_i, double dD_j,
+                               bool counted)
+{
+  double &delta_b = slots[hs::DELTA_B];
+  const double old = delta_b;
+  delta_b = meltable::heat::bond_overlap_update(old, dD_i, dD_j, delta_s);
+  int kind = -1;
+  if (old == 0. && delta_b > 0.) {
+    /* a new bond: the pair loop evaluates it also when apart */
+    if (flag) *flag |= kBondFlag;
+    if (counted) kind = FORMED;
+  } else if (old > 0. && delta_b == 0. && counted) {
+    kind = MELTED;
+  }
+  if (kind >= 0 && writing_events()) my_melt_events_.push_back(make_event(i, j, kind));
+  return kind;
+}
+
+void MeltableBonds::record_break(int i, int j, int kind, double normal_energy, int stretched)
+{
+  Event e = make_event(i, j, kind);
+  e.normal_energy = normal_energy;
+  e.stretched = stretched;
+  my_breaks_.push_back(e);
+}
+
+/* The one gather of bond events: every rank gets every rank's list. */
+std::vector<MeltableBonds::Event> MeltableBonds::allgather(const std::vector<Event> &mine) const
+{
+  const int n_mine = static_cast<int>(mine.size());
+  int total = 0;
+  MPI_Allreduce(&n_mine, &total, 1, MPI_INT, MPI_SUM, world);
+  std::vector<Event> all;
+  if (total == 0) return all;
+  /* 8 doubles per event (tags, kind, flag are exact in a double) */
+  const int nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs);
+  int mine_d = 8 * n_mine;
+  MPI_Allgather(&mine_d, 1, MPI_INT, &counts[0], 1, MPI_INT, world);
+  int sum = 0;
+  for (int p = 0; p < nprocs; p++) {
+    displs[p] = sum;
+    sum += counts[p];
+  }
+  std::vector<double> send(mine_d + 1), recv(sum + 1);
+  for (int k = 0; k < n_mine; k++) {
+    const Event &e = mine[k];
+    double *b = &send[8 * k];
+    b[0] = e.tag_lo; b[1] = e.tag_hi; b[2] = e.kind; b[3] = e.x[0]; b[4] = e.x[1]; b[5] = e.x[2];
+    b[6] = e.normal_energy;
+    b[7] = e.stretched;
+  }
+  MPI_Allgatherv(&send[0], mine_d, MPI_DOUBLE, &recv[0], &counts[0], &displs[0], MPI_DOUBLE, world);
+  all.resize(total);
+  for (int k = 0; k < total; k++) {
+    const double *b = &recv[8 * k];
+    Event &e = all[k];
+    e.tag_lo = static_cast<int>(b[0]);
+    e.tag_hi = static_cast<int>(b[1]);
+    e.kind = static_cast<int>(b[2]);
+    e.x[0] = b[3]; e.x[1] = b[4]; e.x[2] = b[5];
+    e.normal_energy = b[6];
+    e.stretched = static_cast<int>(b[7]);
+  }
+  return all;
+}
+
+/* After the pair loop of a real step: every rank learns every bond broken
+ * this step (they are few), and breaks the copies of those pairs it holds
+ * that are still bonded.  The two copies of a pair across ranks (or across
+ * a periodic image) see the same loads up to the last bits of the ghost
+ * positions, so a bond right at its strength could otherwise break one step
+ * later on one side. */
+void MeltableBonds::synchronise_breaks(PairGran *pg, int history_offset, double *power_atom)
+{
+  breaks_step_ = update->ntimestep;
+  breaks_ = allgather(my_breaks_);
+  if (breaks_.empty()) return;
+  for (const Event &e : breaks_)
+    if (e.stretched && !warned_stretch_) {
+      if (comm->me == 0)
+        error->warning(FLERR, "pair_style gran model meltable: a bond stretched beyond half the neighbor "
+                              "skin was broken in tension (set bondStrength, or raise the skin)");
+      warned_stretch_ = true;
+    }
+  /* one entry per pair, the same whichever rank found it first */
+  std::sort(breaks_.begin(), breaks_.end(), by_tags_kind_point);
+  breaks_.erase(std::unique(breaks_.begin(), breaks_.end(),
+                            [](const Event &p, const Event &q) { return !by_tags(p, q) && !by_tags(q, p); }),
+                breaks_.end());
+
+  /* break the copies still bonded (their loads this step were computed with
+   * the bond; from the next step on every copy agrees) */
+  const int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const int dnum = pg->dnum();
+  double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  if (!first_hist) return;
+  NeighList *list = pg->list;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      double *slots = &first_hist[i][dnum * jj] + history_offset;
+      if (!is_bonded(slots)) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      Event key;
+      key.tag_lo = std::min(tag[i], tag[j]);
+      key.tag_hi = std::max(tag[i], tag[j]);
+      if (!std::binary_search(breaks_.begin(), breaks_.end(), key, by_tags)) continue;
+      /* as a break in the loop: the springs' energy becomes heat */
+      const double heat = slots[hs::BOND_ENERGY];
+      slots[hs::DISSIPATED_POWER] += heat / dt;
+      power_atom[i] += 0.5 * heat / dt;
+      if (j < nlocal) power_atom[j] += 0.5 * heat / dt;
+      slots[hs::DELTA_B] = 0.;
+      meltable::model::clear_bond_springs(slots);
+    }
+  }
+}
+
+/* LIGGGHTS's neighbour build (neigh_gran.cpp) copies a pair's history from
+ * the contact-history fix only if the pair touches (rsq < (R_i + R_j)^2
+ * times contact_distance_factor); a bonded pair in tension beyond touching
+ * would lose its bond at every rebuild.  The fix still holds every flagged
+ * pair's history (stored at pre_exchange, or read from a restart file), so
+ * on rebuild steps the bonded ones are copied back, flagged. */
+void MeltableBonds::restore_separated(PairGran *pg, int history_offset)
+{
+  FixContactHistory *fh = pg->get_fix_history();
+  int **first_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
+  double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  if (!fh || !first_flag || !first_hist || !pg->list) return;
+  const int dnum = pg->dnum();
+  if (fh->get_dnum() != dnum) return;
+  const int *tag = atom->tag;
+  NeighList *list = pg->list;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int np = fh->n_partner(i);
+    if (np == 0) continue;
+    /* any bonded partner at all? (most atoms have none) */
+    bool any = false;
+    for (int m = 0; m < np && !any; m++) any = holds_bond_state(fh->contacthistory(i, m) + history_offset);
+    if (!any) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (first_flag[i][jj]) continue;   /* carried by the build */
+      const int tj = tag[jlist[jj] & NEIGHMASK];
+      for (int m = 0; m < np; m++) {
+        if (fh->partner(i, m) != tj) continue;
+        const double *h = fh->contacthistory(i, m);
+        if (holds_bond_state(h + history_offset)) {
+          double *dst = &first_hist[i][dnum * jj];
+          for (int d = 0; d < dnum; d++) dst[d] = h[d];
+          first_flag[i][jj] = 1 | kBondFlag;
+        }
+        break;
+      }
+    }
+  }
+}
+
+void MeltableBonds::open_event_file(const std::string &path, const char *fix_id)
+{
+  if (path.empty() || !events_path_.empty()) return;
+  events_path_ = path;
+  int ok = 1;
+  if (comm->me == 0) {
+    events_fp_ = fopen(path.c_str(), "w");
+    ok = events_fp_ != NULL;
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) {
+    const std::string msg = "fix melt/layer: bond_events: cannot open file '" + path + "'";
+    error->all(FLERR, msg.c_str());
+  }
+  if (events_fp_) {
+    fprintf(events_fp_, "# bond events of fix %s melt/layer: formed (freezing), melted, tension, shear (broken)\n"
+                        "# step time tag1 tag2 x y z mode\n", fix_id);
+    fflush(events_fp_);
+  }
+}
+
+void MeltableBonds::write_step_events()
+{
+  if (!writing_events()) return;
+  std::vector<Event> all = allgather(my_melt_events_);
+  my_melt_events_.clear();
+  if (comm->me != 0 || !events_fp_) return;
+  if (breaks_step_ == update->ntimestep) all.insert(all.end(), breaks_.begin(), breaks_.end());
+  if (all.empty()) return;
+  std::sort(all.begin(), all.end(), by_tags_kind_point);
+  static const char *const names[4] = {"formed", "melted", "tension", "shear"};
+  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  for (const Event &e : all)
+    fprintf(events_fp_, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %s\n", update->ntimestep, time, e.tag_lo,
+            e.tag_hi, e.x[0], e.x[1], e.x[2], names[e.kind]);
+  fflush(events_fp_);
+}
+
+}  // namespace PairStyles
+}  // namespace LIGGGHTS

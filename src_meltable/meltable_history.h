@@ -1,0 +1,88 @@
+/* meltable: the per-contact history of `pair_style gran model meltable`, as
+ * one table.  The enum of slots, their registration with LIGGGHTS
+ * (add_history_value), the names that compute pair/gran/local and
+ * get_history_offset() know, and the table in docs/pair_gran_meltable.md all
+ * come from MELTABLE_HISTORY_TABLE below (tests/unit/test_history_table.cpp
+ * checks the docs table against it).  No LIGGGHTS types.
+ *
+ * Columns: slot id, LIGGGHTS name, i-j sign rule ("1": the value changes sign
+ * when i and j swap, as a vector from j to i does; "0": symmetric), kind
+ * (state: carried from step to step; diagnostic: rewritten every step from
+ * state and positions), owner (the sub-model that writes it), meaning.
+ *
+ * The slot order is the restart layout: changing it needs a new restart
+ * version in GranularMeltable::write_restart_settings. */
+#ifndef MELTABLE_HISTORY_H
+#define MELTABLE_HISTORY_H
+
+namespace meltable {
+namespace history {
+
+#define MELTABLE_HISTORY_TABLE(X) \
+  X(SHEAR_X, "shearx", "1", "state", "tangential", "Mindlin spring displacement xi, x (Coulomb-limited)") \
+  X(SHEAR_Y, "sheary", "1", "state", "tangential", "Mindlin spring displacement xi, y") \
+  X(SHEAR_Z, "shearz", "1", "state", "tangential", "Mindlin spring displacement xi, z") \
+  X(DELTA_B, "delta_b", "0", "state", "bond", "bond overlap delta_b (Eq. 5; > 0: bonded)") \
+  X(CONTACT_RADIUS, "contact_radius", "0", "diagnostic", "geometry", \
+    "total contact radius a = sqrt(R* delta) of this step: fix melt/layer conducts through it") \
+  X(DELTA_S, "delta_s", "0", "diagnostic", "geometry", "solid overlap delta_s = delta - (D_i + D_j)") \
+  X(MELT_INVOLVED, "melt_involved", "0", "diagnostic", "geometry", "1 if D_i + D_j > 0") \
+  X(DISSIPATED_POWER, "dissipated_power", "0", "diagnostic", "heat tally", \
+    "power the contact turned into heat at the last step") \
+  X(TANGENTIAL_STIFFNESS, "tangential_stiffness", "0", "state", "tangential", \
+    "k_t of the last step (the spring-energy bookkeeping of the next)") \
+  X(BOND_SHEAR_X, "bond_shearx", "1", "state", "bond", "bond shear displacement xi_b, x") \
+  X(BOND_SHEAR_Y, "bond_sheary", "1", "state", "bond", "bond shear displacement xi_b, y") \
+  X(BOND_SHEAR_Z, "bond_shearz", "1", "state", "bond", "bond shear displacement xi_b, z") \
+  X(BOND_ROLL_X, "bond_rollx", "1", "state", "bond", "bond bending rotation theta_r (perpendicular to n), x") \
+  X(BOND_ROLL_Y, "bond_rolly", "1", "state", "bond", "bond bending rotation theta_r, y") \
+  X(BOND_ROLL_Z, "bond_rollz", "1", "state", "bond", "bond bending rotation theta_r, z") \
+  X(BOND_TWIST, "bond_twist", "0", "state", "bond", "bond twist angle theta_w (about n)") \
+  X(BOND_FAILURE_INDEX, "bond_failure_index", "0", "diagnostic", "bond", \
+    "Mohr-Coulomb failure index of the last step, in [0, 1) while the bond holds") \
+  X(BOND_ENERGY, "bond_energy", "0", "state", "bond", \
+    "elastic energy of the bond springs at the last step (!= 0: springs to release)")
+
+enum Slot {
+#define MELTABLE_HISTORY_ENUM(id, name, sign, kind, owner, meaning) id,
+  MELTABLE_HISTORY_TABLE(MELTABLE_HISTORY_ENUM)
+#undef MELTABLE_HISTORY_ENUM
+  COUNT,
+  /* first slots of the vector-valued entries */
+  SHEAR = SHEAR_X, BOND_SHEAR = BOND_SHEAR_X, BOND_ROLL = BOND_ROLL_X
+};
+
+/* The contract with fix melt/layer: it conducts heat through the contact
+ * radius the pair wrote this step (Q = 2 a k_s dtheta, docs/model.md
+ * section 4). */
+constexpr Slot kConductionRadius = CONTACT_RADIUS;
+
+struct SlotInfo {
+  const char *name, *sign_rule, *kind, *owner, *meaning;
+};
+
+inline const SlotInfo &slot_info(int slot)
+{
+  static const SlotInfo table[COUNT] = {
+#define MELTABLE_HISTORY_INFO(id, name, sign, kind, owner, meaning) {name, sign, kind, owner, meaning},
+    MELTABLE_HISTORY_TABLE(MELTABLE_HISTORY_INFO)
+#undef MELTABLE_HISTORY_INFO
+  };
+  return table[slot];
+}
+
+/* Slot of a LIGGGHTS history name, -1 if none. */
+inline int slot_of(const char *name)
+{
+  for (int k = 0; k < COUNT; k++) {
+    const char *a = slot_info(k).name, *b = name;
+    while (*a && *a == *b) { a++; b++; }
+    if (*a == '\0' && *b == '\0') return k;
+  }
+  return -1;
+}
+
+}  // namespace history
+}  // namespace meltable
+
+#endif

@@ -1,0 +1,321 @@
+/* Unit tests of the contact sub-models (src_meltable/meltable_contact_models.h)
+ * and the small kernels they call, against values computed independently
+ * here: rigid-body kinematics written from scratch, closed forms of Eq. 3 and
+ * of the Hertz/Mindlin contact, angular-momentum balance, energy balance of
+ * the springs.  docs/model.md sections 2-4. */
+#include <gtest/gtest.h>
+
+#include "test_helpers.h"
+
+#include <cmath>
+#include <random>
+
+#include "meltable_contact_models.h"
+
+namespace mc = meltable::contact;
+namespace mb = meltable::bond;
+namespace mm = meltable::model;
+namespace hs = meltable::history;
+
+using meltable_test::kPiT;
+using meltable_test::eq3_force;
+
+namespace {
+
+void cross(const double *a, const double *b, double *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+mm::PairParams params()
+{
+  mm::PairParams p;
+  p.yeff = 1.2e4;
+  p.geff = 3.5e3;
+  p.beta = mc::restitution_beta(0.5);
+  p.mu = 0.5;
+  p.e_star = mc::effective_modulus_from_yeff(p.yeff);
+  p.bond_strength = 10.;
+  p.bond_shear_ratio = mb::mindlin_shear_ratio(p.geff, p.yeff);
+  p.tangential_damping = true;
+  p.bond_springs = true;
+  p.bond_damping = true;
+  return p;
+}
+
+}  // namespace
+
+TEST(ContactPoint, OnTheLineAtTheLeverArm)
+{
+  /* R_lo = 1 at the origin, R_hi = 3 at (3.5, 0, 0): delta = 0.5, the
+   * point lies R_lo - delta/2 = 0.75 from the low grain */
+  const double lo[3] = {0., 0., 0.}, hi[3] = {3.5, 0., 0.};
+  double p[3];
+  mc::contact_point(lo, hi, 1., 3., p);
+  EXPECT_NEAR(p[0], 0.75, 1e-15);
+  EXPECT_EQ(p[1], 0.);
+  EXPECT_EQ(p[2], 0.);
+  /* a diagonal pair apart (delta < 0): still R_lo - delta/2 along the line */
+  const double hi2[3] = {3., 4., 0.};   /* r = 5, delta = -1, arm = 1.5 */
+  mc::contact_point(lo, hi2, 1., 3., p);
+  EXPECT_NEAR(p[0], 0.9, 1e-15);
+  EXPECT_NEAR(p[1], 1.2, 1e-15);
+}
+
+TEST(ContactGeometry, SymmetricUnderSwap)
+{
+  /* the same numbers whichever grain is i (a pair across two ranks) */
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(0., 1.);
+  for (int n = 0; n < 1000; n++) {
+    const double Ri = 0.5 + u(gen), Rj = 0.5 + u(gen);
+    const double Di = 0.1 * u(gen) * Ri, Dj = 0.1 * u(gen) * Rj;
+    const double r = (Ri + Rj) * (0.9 + 0.1 * u(gen)), db = 0.01 * u(gen);
+    const mc::ContactGeometry a = mc::contact_geometry(Ri, Rj, Di, Dj, r, db);
+    const mc::ContactGeometry b = mc::contact_geometry(Rj, Ri, Dj, Di, r, db);
+    EXPECT_EQ(a.delta_s, b.delta_s);
+    EXPECT_EQ(a.reff, b.reff);
+    EXPECT_EQ(a.a_s, b.a_s);
+    EXPECT_EQ(a.a_b, b.a_b);
+    EXPECT_EQ(a.arm_i, b.arm_j);
+    EXPECT_REL(a.arm_i + a.arm_j, r, 1e-14);   /* the arms meet at the contact point */
+  }
+}
+
+TEST(EffectiveMass, PairAndFrozenPartner)
+{
+  EXPECT_REL(mc::effective_mass(2., 3., false, false), 1.2, 1e-15);
+  EXPECT_EQ(mc::effective_mass(2., 3., true, false), 3.);
+  EXPECT_EQ(mc::effective_mass(2., 3., false, true), 2.);
+  /* spheres: I = 2/5 m R^2, combined as I_i I_j / (I_i + I_j) */
+  const double Ii = 0.4 * 2. * 1., Ij = 0.4 * 3. * 4.;
+  EXPECT_REL(mb::effective_rotational_inertia(2., 1., 3., 2., false, false), Ii * Ij / (Ii + Ij), 1e-15);
+  EXPECT_REL(mb::effective_rotational_inertia(2., 1., 3., 2., false, true), Ii, 1e-15);
+  EXPECT_REL(mb::effective_rotational_inertia(2., 1., 3., 2., true, false), Ij, 1e-15);
+}
+
+TEST(Kinematics, RigidBodyContactVelocity)
+{
+  /* velocity of the contact point on each grain, v + w x (c - x), then the
+   * relative one and its part across n, written from scratch */
+  std::mt19937 gen(11);
+  std::normal_distribution<double> g(0., 1.);
+  for (int n = 0; n < 200; n++) {
+    double del[3] = {g(gen), g(gen), g(gen)};
+    const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+    const double arm_i = 0.4 * r, arm_j = r - arm_i;
+    const double vi[3] = {g(gen), g(gen), g(gen)}, vj[3] = {g(gen), g(gen), g(gen)};
+    const double wi[3] = {g(gen), g(gen), g(gen)}, wj[3] = {g(gen), g(gen), g(gen)};
+    const mm::ContactKinematics k = mm::contact_kinematics(del, 1. / r, vi, vj, wi, wj, arm_i, arm_j);
+    const double en[3] = {del[0] / r, del[1] / r, del[2] / r};
+    /* contact point c = x_i - arm_i n = x_j + arm_j n */
+    const double ci[3] = {-arm_i * en[0], -arm_i * en[1], -arm_i * en[2]};
+    const double cj[3] = {arm_j * en[0], arm_j * en[1], arm_j * en[2]};
+    double wxi[3], wxj[3];
+    cross(wi, ci, wxi);
+    cross(wj, cj, wxj);
+    double vc[3];
+    for (int d = 0; d < 3; d++) vc[d] = (vi[d] + wxi[d]) - (vj[d] + wxj[d]);
+    const double vcn = vc[0] * en[0] + vc[1] * en[1] + vc[2] * en[2];
+    EXPECT_NEAR(k.vn, vcn, 1e-12);
+    for (int d = 0; d < 3; d++) {
+      EXPECT_NEAR(k.en[d], en[d], 1e-15);
+      EXPECT_NEAR(k.vt[d], vc[d] - vcn * en[d], 1e-12);
+    }
+    /* relative rotation: twist along n plus bending across it */
+    const mm::RelativeRotation w = mm::relative_rotation(wi, wj, k.en);
+    for (int d = 0; d < 3; d++) EXPECT_NEAR(w.wb[d] + w.wn * en[d], wi[d] - wj[d], 1e-13);
+    EXPECT_NEAR(meltable::dot3(w.wb, en), 0., 1e-13);
+  }
+}
+
+TEST(AdvanceInPlane, IncrementThenProjection)
+{
+  double s[3] = {1., 2., 3.};
+  const double rate[3] = {10., 0., 0.}, en[3] = {0., 0., 1.};
+  mm::advance_in_plane(s, rate, 0.1, en);
+  EXPECT_DOUBLE_EQ(s[0], 2.);
+  EXPECT_DOUBLE_EQ(s[1], 2.);
+  EXPECT_DOUBLE_EQ(s[2], 0.);
+}
+
+TEST(ContactLoad, AngularMomentumBalance)
+{
+  /* torque_i + torque_j + (x_i - x_j) x F = 0 when the arms meet */
+  std::mt19937 gen(3);
+  std::normal_distribution<double> g(0., 1.);
+  for (int n = 0; n < 200; n++) {
+    mc::ContactGeometry geo = mc::contact_geometry(1. + 0.2 * g(gen) * 0.1, 1.3, 0., 0., 2.2, 0.);
+    const double r = geo.arm_i + geo.arm_j;
+    mm::ContactKinematics k;
+    double e[3] = {g(gen), g(gen), g(gen)};
+    const double en = std::sqrt(meltable::dot3(e, e));
+    for (int d = 0; d < 3; d++) k.en[d] = e[d] / en;
+    mm::ContactLoad load = {};
+    load.Fn = g(gen);
+    for (int d = 0; d < 3; d++) {
+      load.Ft[d] = g(gen);
+      load.Mb[d] = g(gen);
+    }
+    double F[3], Ti[3], Tj[3], rxF[3];
+    mm::contact_force_and_torques(load, k, geo, F, Ti, Tj);
+    const double del[3] = {r * k.en[0], r * k.en[1], r * k.en[2]};
+    cross(del, F, rxF);
+    for (int d = 0; d < 3; d++) {
+      EXPECT_NEAR(F[d], load.Fn * k.en[d] + load.Ft[d], 1e-14);
+      EXPECT_NEAR(Ti[d] + Tj[d] + rxF[d], 0., 1e-12);
+    }
+  }
+}
+
+TEST(NormalForce, HertzPlusDashpot)
+{
+  /* dry: F = 4/3 Y_eff sqrt(R*) delta^3/2 - gamma_n vn, gamma_n from the
+   * stock Hertz form at a = sqrt(R* delta) */
+  const mm::PairParams p = params();
+  const mc::ContactGeometry g = mc::contact_geometry(0.5, 0.5, 0., 0., 0.99, 0.);
+  mm::ContactLoad load = {};
+  const double meff = 0.3, vn = -0.2;
+  mm::normal_force(g, 0., false, p, meff, vn, load);
+  const double a = std::sqrt(0.25 * 0.01);
+  const double gamma = -2. * std::sqrt(5. / 6.) * p.beta * std::sqrt(2. * p.yeff * a * meff);
+  EXPECT_REL(load.Fn, 4. / 3. * p.yeff * std::sqrt(0.25) * std::pow(0.01, 1.5) - gamma * vn, 1e-12);
+  EXPECT_REL(load.power, gamma * vn * vn, 1e-12);
+  /* all melt: no solid overlap, no force, no power */
+  const mc::ContactGeometry m = mc::contact_geometry(0.5, 0.5, 0.01, 0.01, 0.99, 0.);
+  mm::ContactLoad l2 = {};
+  mm::normal_force(m, 0., false, p, meff, vn, l2);
+  EXPECT_EQ(l2.Fn, 0.);
+  EXPECT_EQ(l2.power, 0.);
+}
+
+TEST(TangentialForce, StickSlipAndMelt)
+{
+  const mm::PairParams p = params();
+  const mc::ContactGeometry g = mc::contact_geometry(0.5, 0.5, 0., 0., 0.99, 0.);
+  const double kt = 8. * p.geff * std::sqrt(0.25 * 0.01), dt = 1e-4, meff = 0.3;
+  mm::ContactKinematics k = {{0., 0., 1.}, 0., {0., 0., 0.}};
+  /* sticking, at rest: F_t = -k_t xi (no dashpot at zero speed), no power */
+  double s[hs::COUNT] = {};
+  s[hs::SHEAR_X] = 1e-6;
+  s[hs::TANGENTIAL_STIFFNESS] = kt;
+  mm::ContactLoad load = {};
+  load.Fn = 100.;
+  mm::tangential_force(s, g, p, meff, k, dt, true, load);
+  EXPECT_REL(load.Ft[0], -kt * 1e-6, 1e-14);
+  EXPECT_NEAR(load.power * dt, 0., 1e-12 * 0.5 * kt * 1e-12);   /* unchanged k_t: no stiffening heat */
+  /* slipping: the force lies on the cone, |F_t| = mu F_n, and the energy the
+   * cut removes from the spring is the step's slip work */
+  double t[hs::COUNT] = {};
+  const double xi = 2. * p.mu * 100. / kt;
+  t[hs::SHEAR_Y] = xi;
+  t[hs::TANGENTIAL_STIFFNESS] = kt;
+  mm::ContactLoad l2 = {};
+  l2.Fn = 100.;
+  mm::tangential_force(t, g, p, meff, k, dt, true, l2);
+  EXPECT_REL(l2.Ft[1], -p.mu * 100., 1e-14);
+  const double e_before = 0.5 * kt * xi * xi, e_after = 0.5 * kt * t[hs::SHEAR_Y] * t[hs::SHEAR_Y];
+  EXPECT_REL(l2.power * dt, e_before - e_after, 1e-12);
+  EXPECT_REL(t[hs::SHEAR_Y], p.mu * 100. / kt, 1e-14);
+  /* melt-involved: no friction, the spring cleared, its energy is heat */
+  const mc::ContactGeometry m = mc::contact_geometry(0.5, 0.5, 1e-4, 0., 0.99, 0.);
+  double u[hs::COUNT] = {};
+  u[hs::SHEAR_X] = 1e-6;
+  u[hs::TANGENTIAL_STIFFNESS] = kt;
+  mm::ContactLoad l3 = {};
+  l3.Fn = 100.;
+  mm::tangential_force(u, m, p, meff, k, dt, true, l3);
+  EXPECT_EQ(l3.Ft[0], 0.);
+  EXPECT_EQ(u[hs::SHEAR_X], 0.);
+  EXPECT_REL(l3.power * dt, 0.5 * kt * 1e-12, 1e-14);
+}
+
+TEST(BondSprings, TensionBreakAtTheStrength)
+{
+  /* a bonded pair pulled apart: no melt, delta_s = delta < delta_b, so Eq. 3
+   * gives F = 3/2 E* a_b (delta_s - delta_b) < 0 and sigma = -F / A; it
+   * breaks exactly when sigma >= sigma_U */
+  mm::PairParams p = params();
+  const double R = 0.5, db = 1e-3;
+  const mm::ContactKinematics k = {{1., 0., 0.}, 0., {0., 0., 0.}};
+  const double w0[3] = {0., 0., 0.};
+  const double a_b = std::sqrt(0.25 * db), A = meltable::kPi * a_b * a_b;
+  /* the gap where 3/2 E* a_b (db - delta) = sigma_U A */
+  const double delta_break = db - p.bond_strength * A / (1.5 * p.e_star * a_b);
+  for (double f : {0.999, 1.001}) {
+    const double delta = db - f * (db - delta_break);
+    mc::ContactGeometry g = mc::contact_geometry(R, R, 0., 0., 2. * R - delta, db);
+    double s[hs::COUNT] = {};
+    s[hs::DELTA_B] = db;
+    double power = 0.;
+    const mm::BondSpringStep b = mm::bond_springs(s, g, p, k, w0, w0, 1e-4, true, 1., true, power);
+    if (f < 1.) {
+      EXPECT_EQ(b.mode, mb::INTACT);
+      EXPECT_TRUE(b.bonded);
+      EXPECT_NEAR(s[hs::BOND_FAILURE_INDEX], f, 1e-9);
+    } else {
+      EXPECT_EQ(b.mode, mb::BROKEN_TENSION);
+      EXPECT_FALSE(b.bonded);
+      EXPECT_EQ(s[hs::DELTA_B], 0.);
+      EXPECT_EQ(g.a_b, 0.);
+      /* the jump of Eq. 3's energy: 3/4 E* a_b (delta_s - delta_b)^2 minus
+       * the Hertz energy 2/5 E* sqrt(R*) delta_s^5/2 */
+      const double ds = delta;
+      const double expect = 0.75 * p.e_star * a_b * (ds - db) * (ds - db) -
+                            0.4 * p.e_star * std::sqrt(0.25) * std::pow(ds, 2.5);
+      EXPECT_REL(b.normal_energy, expect, 1e-9);
+    }
+  }
+}
+
+TEST(BondSprings, ShearSpringAndLoads)
+{
+  /* a bond sheared at constant speed for one step: xi_b = v dt, the shear
+   * force -K_s xi_b - gamma_s v with K_s = lambda 3/2 E* a_b */
+  const mm::PairParams p = params();
+  const double R = 0.5, db = 1e-3, dt = 1e-4;
+  mc::ContactGeometry g = mc::contact_geometry(R, R, 0., 0., 2. * R - db, db);
+  const mm::ContactKinematics k = {{1., 0., 0.}, 0., {0., 0.03, 0.}};
+  const double w0[3] = {0., 0., 0.};
+  double s[hs::COUNT] = {};
+  s[hs::DELTA_B] = db;
+  double power = 0.;
+  const mm::BondSpringStep b = mm::bond_springs(s, g, p, k, w0, w0, dt, true, 1., true, power);
+  ASSERT_TRUE(b.bonded);
+  const double a_b = std::sqrt(0.25 * db), Ks = p.bond_shear_ratio * 1.5 * p.e_star * a_b;
+  EXPECT_REL(s[hs::BOND_SHEAR_Y], 0.03 * dt, 1e-14);
+  EXPECT_REL(s[hs::BOND_ENERGY], 0.5 * Ks * (0.03 * dt) * (0.03 * dt), 1e-12);
+  mm::PairInertia m = {1., 1., R, R, false, false, 0.5};
+  mm::ContactLoad load = {};
+  mm::bond_loads(s, b, p, m, k, load);
+  const double gamma_s = -2. * std::sqrt(5. / 6.) * p.beta * std::sqrt(Ks * 0.5);
+  EXPECT_REL(load.Ft[1], -Ks * 0.03 * dt - gamma_s * 0.03, 1e-12);
+  EXPECT_REL(load.power, gamma_s * 0.0009, 1e-12);
+}
+
+TEST(MeltViscousForce, DragOnTheFullVelocity)
+{
+  const mm::ContactKinematics k = {{0., 1., 0.}, -0.5, {0.2, 0., -0.1}};
+  mm::ContactLoad load = {};
+  load.Fn = 1.;
+  const double zeta = mc::melt_viscous_coefficient(0.01, 0.25, 1.);
+  EXPECT_REL(zeta, 6. * meltable::kPi * 0.01 * 0.25, 1e-15);
+  mm::melt_viscous_force(zeta, k, load);
+  EXPECT_REL(load.Fn, 1. + zeta * 0.5, 1e-15);
+  EXPECT_REL(load.Ft[0], -zeta * 0.2, 1e-15);
+  EXPECT_REL(load.Ft[2], zeta * 0.1, 1e-15);
+  EXPECT_REL(load.power, zeta * (0.25 + 0.04 + 0.01), 1e-14);
+}
+
+TEST(CoulombCut, LimitSlipScale)
+{
+  const mc::CoulombCut c = mc::coulomb_cut(3., 0.5, -4.);
+  EXPECT_EQ(c.limit, 2.);
+  EXPECT_TRUE(c.slipping);
+  EXPECT_REL(c.scale, 2. / 3., 1e-15);
+  const mc::CoulombCut d = mc::coulomb_cut(2., 0.5, 4.);
+  EXPECT_FALSE(d.slipping);   /* at the limit: sticks */
+  EXPECT_EQ(d.scale, 1.);
+}

@@ -1,0 +1,82 @@
+/* The per-contact history table (src_meltable/meltable_history.h): one
+ * owner for the enum, the registered names and the docs table.  Checks
+ * that names are unique and round-trip, that the layout is the restart
+ * layout the pair style versions, and that docs/pair_gran_meltable.md shows
+ * exactly this table. */
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "meltable_history.h"
+
+namespace hs = meltable::history;
+
+/* The rows the docs must hold, generated from the table. */
+static std::string expected_docs_rows()
+{
+  std::ostringstream out;
+  out << "| slot | name | under i<->j | kind | owner | meaning |\n";
+  out << "|---|---|---|---|---|---|\n";
+  for (int k = 0; k < hs::COUNT; k++) {
+    const hs::SlotInfo &s = hs::slot_info(k);
+    out << "| " << k + 1 << " | `" << s.name << "` | " << (std::strcmp(s.sign_rule, "1") == 0 ? "flips" : "same")
+        << " | " << s.kind << " | " << s.owner << " | " << s.meaning << " |\n";
+  }
+  return out.str();
+}
+
+TEST(HistoryTable, NamesUniqueAndRoundTrip)
+{
+  std::set<std::string> names;
+  for (int k = 0; k < hs::COUNT; k++) {
+    const hs::SlotInfo &s = hs::slot_info(k);
+    EXPECT_TRUE(names.insert(s.name).second) << "duplicate name " << s.name;
+    EXPECT_EQ(hs::slot_of(s.name), k);
+    EXPECT_TRUE(std::strcmp(s.sign_rule, "0") == 0 || std::strcmp(s.sign_rule, "1") == 0) << s.name;
+    EXPECT_TRUE(std::strcmp(s.kind, "state") == 0 || std::strcmp(s.kind, "diagnostic") == 0) << s.name;
+  }
+  EXPECT_EQ(hs::slot_of("no_such_slot"), -1);
+  EXPECT_EQ(hs::slot_of("shear"), -1);       /* prefixes do not match */
+  EXPECT_EQ(hs::slot_of("shearxx"), -1);
+}
+
+TEST(HistoryTable, RestartLayout)
+{
+  /* the layout of restart version 2 (docs/pair_gran_meltable.md); a change
+   * here needs a new version in write_restart_settings */
+  EXPECT_EQ(hs::COUNT, 18);
+  EXPECT_EQ(hs::SHEAR, 0);
+  EXPECT_EQ(hs::DELTA_B, 3);
+  EXPECT_EQ(hs::CONTACT_RADIUS, 4);
+  EXPECT_EQ(hs::TANGENTIAL_STIFFNESS, 8);
+  EXPECT_EQ(hs::BOND_SHEAR, 9);
+  EXPECT_EQ(hs::BOND_ROLL, 12);
+  EXPECT_EQ(hs::BOND_TWIST, 15);
+  EXPECT_EQ(hs::BOND_ENERGY, 17);
+  EXPECT_EQ(hs::kConductionRadius, hs::CONTACT_RADIUS);
+  /* vectors from j to i flip sign when i and j swap; scalars do not */
+  for (int k = hs::SHEAR_X; k <= hs::SHEAR_Z; k++) EXPECT_STREQ(hs::slot_info(k).sign_rule, "1");
+  for (int k = hs::BOND_SHEAR_X; k <= hs::BOND_ROLL_Z; k++) EXPECT_STREQ(hs::slot_info(k).sign_rule, "1");
+  EXPECT_STREQ(hs::slot_info(hs::DELTA_B).sign_rule, "0");
+  EXPECT_STREQ(hs::slot_info(hs::BOND_TWIST).sign_rule, "0");
+}
+
+TEST(HistoryTable, DocsShowTheTable)
+{
+  const std::string path = std::string(MELTABLE_SOURCE_DIR) + "/docs/pair_gran_meltable.md";
+  std::ifstream in(path);
+  ASSERT_TRUE(in.good()) << path;
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string doc = buf.str();
+  const std::string begin = "<!-- history-table begin -->\n", end = "<!-- history-table end -->";
+  const size_t b = doc.find(begin), e = doc.find(end);
+  ASSERT_NE(b, std::string::npos) << "no history-table markers in " << path;
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), expected_docs_rows())
+      << "docs/pair_gran_meltable.md's history table must be:\n" << expected_docs_rows();
+}
