@@ -1,4 +1,5 @@
-"""Rank-independent initial states written as LIGGGHTS data files.
+"""Rank-independent initial states written as LIGGGHTS data files (and
+read back: read_atoms).
 
 `random()` in a LIGGGHTS atom variable draws per MPI rank, so decks that must
 give the same result on 1 and N ranks read their grains from a data file
@@ -43,6 +44,20 @@ def write_data(path: str, grains: list[Grain], box: tuple[tuple[float, float], .
             fh.write("\nVelocities\n\n")
             for k, row in enumerate(velocities, start=1):
                 fh.write(f"{k} " + " ".join(repr(float(v)) for v in row) + "\n")
+
+
+def read_atoms(path: str) -> dict:
+    """The Atoms section of a data file (as write_data writes it, or
+    LIGGGHTS's write_data): {id: row of id type diameter density x y z}."""
+    lines = open(path).read().splitlines()
+    start = next(k for k, l in enumerate(lines) if l.startswith("Atoms")) + 2
+    rows = []
+    for l in lines[start:]:
+        if not l.strip():
+            break
+        rows.append([float(w) for w in l.split()[:7]])
+    a = np.array(rows)
+    return {int(r[0]): r for r in a}
 
 
 def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: float = 1.0,
