@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 
 
 def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, vd: float = 0.1,
@@ -76,6 +77,17 @@ def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: i
     lines += [f"variable nsteps        equal {nsteps}", f"variable thermo_every  equal {thermo_every}",
               f"variable dump_every    equal {dump_every}"]
     return "\n".join(lines) + "\n"
+
+
+def read_params(path) -> dict:
+    """The numeric `variable NAME equal VALUE` lines of a parameter file
+    written by deck_variables: {NAME: float(VALUE)}."""
+    out = {}
+    for line in open(path):
+        m = re.match(r"\s*variable\s+(\w+)\s+equal\s+(\S+)", line)
+        if m:
+            out[m.group(1)] = float(m.group(2))
+    return out
 
 
 def main(argv=None):

@@ -10,15 +10,14 @@ first 700,000 steps, melt during the slips (the melt fraction exceeds 1 %)
 and re-freezing with welding between them (the melt fraction returns to 0
 and bonds are present before the second slip).
 """
-import os
 import subprocess
 
-import numpy as np
 import pytest
 
-from lmprun import REPO, lmp_executable, mpi_env, workdir
-from meltable_post.events import find_events
-from meltable_post.plot_cell import read_params, series
+from lmprun import workdir
+from meltable_post.params import read_params
+from meltable_post.plot_cell import HEAT, series, slip_events
+from meltable_post.run import REPO, lmp_executable, mpi_env
 
 NSTEPS = 700000
 
@@ -33,8 +32,7 @@ def run(request):
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     p = read_params(wd / "params.in")
     s = series(wd / "log.cell")
-    events, noise = find_events(s["Time"], s["wall[1]"], s["wall[2]"], s["wall[3]"], s["wall[5]"],
-                                p["kd"], p["vd"])
+    events, noise = slip_events(s, p)
     assert (wd / "quick.png").stat().st_size > 10000
     return s, p, events, noise
 
@@ -52,7 +50,7 @@ def test_two_slip_events_above_noise(run):
 def test_melting_in_slips_and_welding_between(run):
     s, _, events, _ = run
     first, second = events[0], events[1]
-    melt, bonds = s["heat[3]"], s["heat[9]"]
+    melt, bonds = s[HEAT("melt_fraction")], s[HEAT("bonds")]
     assert melt[first.start:first.end + 1].max() > 0.01          # the first slip melts grains
     between = slice(first.end, second.start)
     assert melt[between].min() == 0.0                            # the melt froze back

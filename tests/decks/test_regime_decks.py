@@ -6,8 +6,10 @@ import subprocess
 
 import pytest
 
-from lmprun import REPO, lmp_executable, mpi_env, workdir
-from meltable_post.plot_cell import read_params, series
+from lmprun import workdir
+from meltable_post.params import read_params
+from meltable_post.plot_cell import series
+from meltable_post.run import REPO, lmp_executable, mpi_env
 
 TARGETS = {"cyclic": (1, 0.8), "fully_melting": (10, 0.8), "non_melting": (1, 0.1)}
 
