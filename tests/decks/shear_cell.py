@@ -2,20 +2,17 @@
 parameter file, run examples/shear_cell/in.shear_cell."""
 from pathlib import Path
 
-from lmprun import REPO, run_deck, workdir
-from meltable_post.packing import shear_cell
+from lmprun import workdir
 from meltable_post.params import deck_variables, shear_cell_params
+from meltable_post.plot_cell import HEAT, WALL  # noqa: F401  (the outputs of the deck's fixes)
+from meltable_post.run import REPO, prepare_shear_cell, run_deck
 
-STOCK = REPO / "examples" / "stock_shear"
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
 
 
 def prepare(name, seed=3, **geometry):
     wd = workdir(name)
-    geo = shear_cell(str(wd / "shear.data"), seed=seed, **geometry)
-    run_deck(STOCK / "in.prepare", 1, wd, {"deckdir": STOCK, "area": geo["area"], "ntop": geo["n_wall"],
-                                           "data": "shear.data", "prepared": "prepared.data"},
-             log="log.prepare")
+    geo, _ = prepare_shear_cell(wd, seed, **geometry)
     return wd, geo
 
 

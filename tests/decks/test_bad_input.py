@@ -3,7 +3,7 @@ that names the command, the keyword and what is allowed; never a crash,
 a hang or a silently ignored argument."""
 import pytest
 
-from lmprun import expect_error, run_deck, workdir
+from lmprun import expect_error, expect_good_deck_runs
 
 BASE = """
 units lj
@@ -80,8 +80,4 @@ def test_error(name):
 
 
 def test_good_deck_runs():
-    wd = workdir("bad_input/good")
-    deck = wd / "in.deck"
-    deck.write_text(BASE.format(**GOOD))
-    blocks, text, proc = run_deck(deck, 1, wd, timeout=120)
-    assert proc.returncode == 0 and blocks[-1]["Step"][-1] == 10
+    expect_good_deck_runs("bad_input/good", BASE.format(**GOOD), 10)

@@ -32,11 +32,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
+from lmprun import workdir
+from meltable_post.dump import read_steps
+from meltable_post.outputs import MELT_LAYER
 from meltable_post.packing import Grain, write_data
-from thermal import read_dumps
+from meltable_post.run import REPO, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.bond"
+HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.bond
 R, DELTA, D0 = 0.5, 0.03, 0.005
 E, NU, MU, SIGMA_U = 1.0e4, 0.3, 0.5, 100.0
 Y_EFF = E / (2 * (1 - NU**2))
@@ -65,17 +68,6 @@ def eq3(ds, db=DB, rs=RS):
 F_REST = eq3(DELTA)        # compression of the fresh bond
 
 
-def read_local_dumps(path):
-    """dump local snapshots: {step: array}."""
-    out, lines, k = {}, open(path).read().splitlines(), 0
-    while k < len(lines):
-        step, n = int(lines[k + 1]), int(lines[k + 3])
-        rows = [[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]]
-        out[step] = np.array(rows) if n else np.zeros((0, 15))
-        k += 9 + n
-    return out
-
-
 def read_events(path):
     rows = []
     for line in open(path):
@@ -94,8 +86,10 @@ def run_bond(name, grains, load, nload, nranks, strength, rest=1.0, every=1, box
              s11=strength[0], s12=strength[1], s21=strength[2], s22=strength[3], rest=rest, mu=MU, load="load.in",
              state="state", contacts="contacts", events="events")
     blocks, text, _ = run_deck(DECK, nranks, wd, v)
-    return dict(dir=wd, blocks=blocks, state=dict(read_dumps(wd / "state")),
-                contacts=read_local_dumps(wd / "contacts"), events=read_events(wd / "events"))
+    # contacts: {step: array} of the dump local columns of in.bond
+    contacts = {step: snap.data for step, snap in read_steps(wd / "contacts").items()}
+    return dict(dir=wd, blocks=blocks, state=read_steps(wd / "state"), contacts=contacts,
+                events=read_events(wd / "events"))
 
 
 def pair_grains():
@@ -158,8 +152,8 @@ def predicted_break(case, nload):
 
 def normal_force(c, s):
     """Signed normal force of a contact row (> 0 repulsive) from its force_normal vector."""
-    first, second = s[int(c[0]) - 1], s[int(c[1]) - 1]
-    d = first[1:4] - second[1:4]
+    x = s.cols("x", "y", "z")                    # rows sorted by id
+    d = x[int(c[0]) - 1] - x[int(c[1]) - 1]
     return float(np.dot(c[2:5], d / np.linalg.norm(d)))
 
 
@@ -186,9 +180,9 @@ def test_breaks_within_one_step_of_closed_form(run):
     assert abs((step - NFREEZE) - k_pred) <= 1, (step - NFREEZE, k_pred)
     # the counters of fix melt/layer
     last = r["blocks"][-1]
-    broken = (last["heat[14]"][-1], last["heat[15]"][-1])
+    broken = (last[HEAT("bonds_broken_tension")][-1], last[HEAT("bonds_broken_shear")][-1])
     assert broken == ((1, 0) if mode == "tension" else (0, 1))
-    assert last["heat[9]"][-1] == 0                           # no bond left
+    assert last[HEAT("bonds")][-1] == 0                           # no bond left
     if case == "tension_apart":      # apart: not listed by compute pair/gran/local
         assert len(r["contacts"][step + 1]) == 0
         return
@@ -217,13 +211,13 @@ def test_loads_follow_closed_form_until_break(run):
             theta = OMEGA * k * DT
             assert np.linalg.norm(c[10:13]) == pytest.approx(theta, rel=1e-9)
             # moment on grain 1 about z: the bending spring alone (no shear: vtr = 0)
-            assert abs(s[0, 9]) == pytest.approx(K_BEND * theta, rel=1e-9)
-            assert abs(s[0, 7]) < 1e-9 * K_BEND * theta and abs(s[0, 8]) < 1e-9 * K_BEND * theta
+            assert abs(s["tqz"][0]) == pytest.approx(K_BEND * theta, rel=1e-9)
+            assert abs(s["tqx"][0]) < 1e-9 * K_BEND * theta and abs(s["tqy"][0]) < 1e-9 * K_BEND * theta
         if case == "twisting":
             theta = OMEGA * k * DT
             assert abs(c[13]) == pytest.approx(theta, rel=1e-9)
-            assert abs(s[0, 7]) == pytest.approx(K_TWIST * theta, rel=1e-9)
-            assert abs(s[1, 7]) == pytest.approx(K_TWIST * theta, rel=1e-9)
+            assert abs(s["tqx"][0]) == pytest.approx(K_TWIST * theta, rel=1e-9)
+            assert abs(s["tqx"][1]) == pytest.approx(K_TWIST * theta, rel=1e-9)
 
 
 def test_bond_holds_beyond_touching_through_rebuilds(run):
@@ -238,7 +232,7 @@ def test_bond_holds_beyond_touching_through_rebuilds(run):
         # the pair is not in compute pair/gran/local beyond touching; the
         # forces on the grains are the bond's tension (Eq. 3, tension branch)
         s = r["state"][step]
-        fx_on_2 = s[1, 4]
+        fx_on_2 = s["fx"][1]
         assert fx_on_2 == pytest.approx(eq3(DELTA - SPEED * (step - NFREEZE) * DT), rel=1e-9)
 
 
@@ -321,7 +315,7 @@ def test_chain_breaks_at_same_step_on_1_and_2_ranks(chains):
     # the trajectories agree to round-off (forces summed in another order)
     s1, s2 = chains[1]["state"], chains[2]["state"]
     for step in sorted(s1)[::200]:
-        assert np.allclose(s1[step][:, 1:4], s2[step][:, 1:4], rtol=0, atol=1e-9)
+        assert np.allclose(s1[step].cols("x", "y", "z"), s2[step].cols("x", "y", "z"), rtol=0, atol=1e-9)
 
 
 def test_chain_force_continuous_at_crossover(chains):
@@ -330,7 +324,7 @@ def test_chain_force_continuous_at_crossover(chains):
     r = chains[1]
     step_break = [e for e in r["events"] if e[3] == "tension"][0][0]
     steps = [s for s in sorted(r["state"]) if NFREEZE < s < step_break]
-    fx = np.array([r["state"][s][CHAIN - 1, 4] for s in steps])      # on the right end grain
+    fx = np.array([r["state"][s]["fx"][CHAIN - 1] for s in steps])      # on the right end grain
     assert fx[0] < 0 < fx[-1] or fx[0] > 0 > fx[-1]
     # compression pushes the right end to +x at the start, tension pulls it back at the end
     assert fx[0] > 0 and fx[-1] < 0

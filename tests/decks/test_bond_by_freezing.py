@@ -12,15 +12,17 @@ rank boundary on 2).
 """
 import math
 
-import numpy as np
 import pytest
 
 from lmprun import workdir
+from meltable_post.dump import read_last
+from meltable_post.outputs import MELT_LAYER
 from meltable_post.packing import Grain
-from thermal import read_dumps, run_thermal
+from thermal import run_thermal
 
 R, DELTA, D0, E, NU = 0.5, 0.03, 0.02, 1.0e4, 0.3
 E_STAR = 4 / 3 * E / (2 * (1 - NU**2))
+HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.thermal
 PULLS = [0.005, 0.010, 0.015, 0.020, 0.025, 0.029]
 
 
@@ -49,18 +51,17 @@ def result(request):
         nsteps=20000, every=20000)
     pulls = []
     for k in range(len(PULLS)):
-        txt = (wd / f"pull.{k}").read_text().splitlines()
-        pulls.append(np.array([float(w) for w in txt[9].split()]))
+        pulls.append(read_last(wd / f"pull.{k}").data[0])    # the one contact
     return blocks, dumps, pulls
 
 
 def test_melt_froze_and_bond_formed(result):
     blocks, dumps, _ = result
-    step, a = dumps[-1]
-    assert a[0, 11] == 0.0 and a[1, 11] == 0.0           # all melt frozen
-    assert a[0, 10] < 1.0 and a[1, 10] < 1.0             # both below theta_m
-    b = blocks[0] if len(blocks) == 1 else [x for x in blocks if "heat[9]" in x][0]
-    assert b["heat[9]"][-1] == 1 and b["heat[10]"][-1] == 1 and b["heat[11]"][-1] == 0
+    a = dumps[-1]
+    assert a["f_meltThickness"][0] == 0.0 and a["f_meltThickness"][1] == 0.0   # all melt frozen
+    assert a["f_Temp"][0] < 1.0 and a["f_Temp"][1] < 1.0                       # both below theta_m
+    b = blocks[0] if len(blocks) == 1 else [x for x in blocks if HEAT("bonds") in x][0]
+    assert b[HEAT("bonds")][-1] == 1 and b[HEAT("bonds_formed")][-1] == 1 and b[HEAT("bonds_melted")][-1] == 0
 
 
 def test_bond_overlap_is_eq5(result):

@@ -7,10 +7,11 @@ every grain's cluster id equals the smallest atom ID of its component, and
 the global outputs (number of clusters, largest size, grains in clusters,
 octave histogram) equal those of the networkx components."""
 import networkx as nx
-import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
+from lmprun import workdir
+from meltable_post.dump import read_last
+from meltable_post.run import REPO, run_deck
 from test_restart_continuity import prepared  # noqa: F401  (fixture)
 
 HERE = REPO / "tests" / "decks"
@@ -21,16 +22,16 @@ def test_clusters_are_connected_components(prepared, nranks):
     wd = workdir(f"clusters.{nranks}")
     blocks, _, _ = run_deck(HERE / "in.clusters", nranks, wd, {"deckdir": HERE, "data": prepared, "n1": 4000})
     th = blocks[-1]
-    bonds = np.atleast_2d(np.loadtxt(wd / "bonds.local", skiprows=9))
-    grains = np.loadtxt(wd / "grains.dump", skiprows=9)
-    gouge = {int(r[0]) for r in grains if r[1] == 1}
+    bonds = read_last(wd / "bonds.local").cols("c_contacts[1]", "c_contacts[2]", "c_contacts[7]")  # tags, delta_b
+    grains = read_last(wd / "grains.dump")
+    gouge = {int(t) for t, typ in grains.cols("id", "type") if typ == 1}
     g = nx.Graph()
     g.add_nodes_from(gouge)
     g.add_edges_from((int(a), int(b)) for a, b, db in bonds
                      if db > 0 and int(a) in gouge and int(b) in gouge)
     comps = [c for c in nx.connected_components(g)]
     expected = {t: min(c) for c in comps for t in c}
-    got = {int(r[0]): int(r[2]) for r in grains if r[1] == 1}
+    got = {int(t): int(c) for t, typ, c in grains.cols("id", "type", "c_cl") if typ == 1}
     assert got == expected
     sizes = [len(c) for c in comps if len(c) >= 2]
     assert len(sizes) > 3 and max(sizes) > 3                 # a deck with real clusters

@@ -24,66 +24,21 @@ dt = 5e-4, 2.5e-4, 1.25e-4.  So the test asks (a) 2 % at dt = 5e-4, (b) the
 mismatch halves when dt halves (first order, ratio in [1.6, 2.5]), and (c)
 the Richardson extrapolation to dt = 0 closes to 0.2 %.
 """
-import math
-
-import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
-from meltable_post.packing import shear_cell
+from contact_energy import elastic_energy
+from lmprun import workdir
+from meltable_post.dump import read_dump
+from meltable_post.packing import read_atoms
+from meltable_post.run import REPO, prepare_shear_cell, run_deck
 
-DECKS = REPO / "examples" / "stock_shear"
 DECK = REPO / "tests" / "decks" / "in.closure"
-E, NU, D_MELT, TIME = 1.0e4, 0.3, 0.02, 1.0
-E_STAR = 4 / 3 * E / (2 * (1 - NU**2))
-G_EFF = E / (4 * (2 - NU) * (1 + NU))
-
-
-def read_atoms(path):
-    lines = open(path).read().splitlines()
-    start = next(k for k, l in enumerate(lines) if l.startswith("Atoms")) + 2
-    rows = []
-    for l in lines[start:]:
-        if not l.strip():
-            break
-        rows.append([float(w) for w in l.split()[:7]])
-    a = np.array(rows)
-    return {int(r[0]): r for r in a}
-
-
-def read_local(path):
-    """Blocks of a dump local file: list of (step, array)."""
-    out, lines, k = [], open(path).read().splitlines(), 0
-    while k < len(lines):
-        step = int(lines[k + 1])
-        n = int(lines[k + 3])
-        rows = [[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]]
-        out.append((step, np.array(rows).reshape(n, -1)))
-        k += 9 + n
-    return out
-
-
-def elastic_energy(contacts, radius, melt):
-    if len(contacts) == 0:
-        return 0.0
-    ti, tj = contacts[:, 0].astype(int), contacts[:, 1].astype(int)
-    ri = np.array([radius[t] for t in ti]) - np.array([melt.get(t, 0.0) for t in ti])
-    rj = np.array([radius[t] for t in tj]) - np.array([melt.get(t, 0.0) for t in tj])
-    rs = ri * rj / (ri + rj)
-    shear = contacts[:, 2:5]
-    delta_s = contacts[:, 7]
-    normal = np.where(delta_s > 0, 0.4 * E_STAR * np.sqrt(rs) * np.clip(delta_s, 0, None) ** 2.5, 0.0)
-    a_s = np.sqrt(rs * np.clip(delta_s, 0, None))
-    kt = 8 * G_EFF * a_s
-    return float(normal.sum() + 0.5 * (kt * (shear**2).sum(axis=1)).sum())
+D_MELT, TIME = 0.02, 1.0
 
 
 def closure(dt):
     wd = workdir(f"closure.{dt:g}")
-    geo = shear_cell(str(wd / "shear.data"), seed=3)
-    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
-    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data", prepared="prepared.data"),
-             log="log.prepare")
+    geo, common = prepare_shear_cell(wd, seed=3)
     atoms = read_atoms(wd / "prepared.data")
     radius = {t: 0.5 * r[2] for t, r in atoms.items()}
     melt = {t: D_MELT for t, r in atoms.items() if r[1] == 1 and t % 4 == 0}
@@ -99,8 +54,9 @@ def closure(dt):
     # trapezoid over steps; the sample at step 0 is the setup pass (no heat), skip it
     w_in = dt * (0.5 * p_in[1] + p_in[2:-1].sum() + 0.5 * p_in[-1])
     heat = dt * (0.5 * power[1] + power[2:-1].sum() + 0.5 * power[-1])
-    (s0, c0), (s1, c1) = read_local(wd / "contacts")
-    u0, u1 = elastic_energy(c0, radius, melt), elastic_energy(c1, radius, melt)
+    c0, c1 = (snap.data for snap in read_dump(wd / "contacts"))
+    grains = {t: (radius[t], melt.get(t, 0.0)) for t in radius}     # no melt/layer: D stays
+    u0, u1 = elastic_energy(c0, grains), elastic_energy(c1, grains)
     removed = w_in - (ke[-1] - ke[1]) - (u1 - u0)
     melt_contacts = int((c1[:, 8] > 0).sum())
     return {"heat": heat, "removed": removed, "w_in": w_in, "melt_contacts": melt_contacts,

@@ -33,62 +33,26 @@ Two checks:
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
-from meltable_post.packing import shear_cell
-from test_dissipation_closure import E_STAR, G_EFF, read_local
+from contact_energy import elastic_energy
+from lmprun import workdir
+from meltable_post.dump import read_steps
+from meltable_post.outputs import MELT_LAYER
+from meltable_post.run import REPO, prepare_shear_cell, run_deck
 
-DECKS = REPO / "examples" / "stock_shear"
 DECK = REPO / "tests" / "decks" / "in.ledger"
+HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.ledger
 TIME1, TIME2 = 1.5, 4.5
 PARAMS = dict(cp=0.03, k=0.3, theta_m=1.0, latent=0.3, eta=0.05)
 
 
-def read_atom_dumps(path):
-    out, lines, k = {}, open(path).read().splitlines(), 0
-    while k < len(lines):
-        step, n = int(lines[k + 1]), int(lines[k + 3])
-        rows = np.array([[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]])
-        out[step] = {int(r[0]): (r[1], r[2]) for r in rows}
-        k += 9 + n
-    return out
-
-
-def elastic_energy(c, atoms):
-    if len(c) == 0:
-        return 0.0
-    rs_i = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c[:, 0]])
-    rs_j = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c[:, 1]])
-    rs = np.where(rs_i + rs_j > 0, rs_i * rs_j / np.maximum(rs_i + rs_j, 1e-300), 0.0)
-    ds, db = c[:, 7], c[:, 5]
-    u = np.zeros(len(c))
-    for m in range(len(c)):
-        s, b, r = ds[m], db[m], rs[m]
-        if b > 0 and s <= b:
-            u[m] = 0.75 * E_STAR * np.sqrt(r * b) * (s - b) ** 2
-        elif s > 0:
-            bb = max(b, 0.0)
-            u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - bb**2.5) - bb**1.5 * (s - bb))
-    a_s = np.sqrt(rs * np.clip(ds, 0, None))
-    u_t = 0.5 * 8 * G_EFF * a_s * (c[:, 2:5] ** 2).sum(axis=1)
-    # bond springs over the disc a_b (model section 3): shear K_s = lambda 3/2 E* a_b,
-    # bending K_b = 3/8 E* a_b^3, twisting K_w = lambda 3/4 E* a_b^3, lambda = 4 G_eff / Y_eff
-    if c.shape[1] < 17:                  # dump without the bond springs (no bonds)
-        assert not (db > 0).any()
-        return float(u.sum() + u_t.sum())
-    lam = 4 * G_EFF / (0.75 * E_STAR)
-    a_b = np.sqrt(rs * np.clip(db, 0, None))
-    u_b = 0.5 * (lam * 1.5 * E_STAR * a_b * (c[:, 10:13] ** 2).sum(axis=1)
-                 + 3 / 8 * E_STAR * a_b**3 * (c[:, 13:16] ** 2).sum(axis=1)
-                 + lam * 3 / 4 * E_STAR * a_b**3 * c[:, 16] ** 2)
-    return float(u.sum() + u_t.sum() + u_b.sum())
+def grain_sizes(snap):
+    """{id: (radius, melt thickness)} of a dump snapshot."""
+    return {int(t): (r, d) for t, r, d in snap.cols("id", "radius", "f_meltThickness")}
 
 
 def ledger(dt, nranks=1, keep=None):
     wd = workdir(f"ledger.{dt:g}.{nranks}")
-    geo = shear_cell(str(wd / "shear.data"), seed=3)
-    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
-    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data", prepared="prepared.data"),
-             log="log.prepare")
+    geo, common = prepare_shear_cell(wd, seed=3)
     n1, n2 = int(round(TIME1 / dt)), int(round(TIME2 / dt))
     blocks, _, _ = run_deck(DECK, nranks, wd, dict(common, data="prepared.data", nshear=n1, nrest=n2,
                                                    contacts="contacts", dt=dt, **PARAMS),
@@ -100,19 +64,22 @@ def ledger(dt, nranks=1, keep=None):
     work = dt * (0.5 * p[1] + p[2:-1].sum() + 0.5 * p[-1])      # step 0 is the setup pass
     ke0 = s1["ke_gouge"][1] + s1["erot"][1]
     ke1 = s2["ke_gouge"][-1] + s2["erot"][-1]
-    heat0 = s1["heat[5]"][1] + s1["heat[4]"][1] - s1["heat[6]"][1]   # content before any generation
-    heat1 = s2["heat[5]"][-1] + s2["heat[4]"][-1]
-    local = dict(read_local(wd / "contacts"))
-    atoms = read_atom_dumps(wd / "contacts.atoms")
+    sensible, latent, generated = HEAT("sensible"), HEAT("latent"), HEAT("heat_generated")
+    heat0 = s1[sensible][1] + s1[latent][1] - s1[generated][1]   # content before any generation
+    heat1 = s2[sensible][-1] + s2[latent][-1]
+    local = read_steps(wd / "contacts")
+    atoms = read_steps(wd / "contacts.atoms")
     first, last = min(local), max(local)
     assert last == n1 + n2
-    u0, u1 = elastic_energy(local[first], atoms[first]), elastic_energy(local[last], atoms[last])
-    melt = np.concatenate([s1["heat[3]"], s2["heat[3]"]])
+    u0 = elastic_energy(local[first].data, grain_sizes(atoms[first]))
+    u1 = elastic_energy(local[last].data, grain_sizes(atoms[last]))
+    melt = np.concatenate([s1[HEAT("melt_fraction")], s2[HEAT("melt_fraction")]])
     return {"work": work, "dke": ke1 - ke0, "du": u1 - u0, "dheat": heat1 - heat0,
-            "generated": s2["heat[6]"][-1], "heat_content": heat1, "melt": melt,
-            "bonds_formed": s2["heat[10]"][-1], "bonds": s2["heat[9]"][-1],
-            "bonds_broken": s2["heat[14]"][-1] + s2["heat[15]"][-1], "melt_release": s2["heat[16]"][-1],
-            "break_release": s2["heat[17]"][-1]}
+            "generated": s2[generated][-1], "heat_content": heat1, "melt": melt,
+            "bonds_formed": s2[HEAT("bonds_formed")][-1], "bonds": s2[HEAT("bonds")][-1],
+            "bonds_broken": s2[HEAT("bonds_broken_tension")][-1] + s2[HEAT("bonds_broken_shear")][-1],
+            "melt_release": s2[HEAT("melt_elastic_release")][-1],
+            "break_release": s2[HEAT("break_elastic_release")][-1]}
 
 
 @pytest.fixture(scope="module")
@@ -152,8 +119,8 @@ def test_same_on_two_ranks(results):
     one, two = {}, {}
     r1, r2 = ledger(5e-4, 1, keep=one), ledger(5e-4, 2, keep=two)
     a, b = one["stage1"], two["stage1"]
-    assert (a["heat[3]"] > 0).any()                      # melting happens in stage 1
-    for col in ("heat[3]", "heat[4]", "heat[6]", "ke_gouge", "p_in"):
+    assert (a[HEAT("melt_fraction")] > 0).any()          # melting happens in stage 1
+    for col in (HEAT("melt_fraction"), HEAT("latent"), HEAT("heat_generated"), "ke_gouge", "p_in"):
         scale = np.abs(a[col]).max()
         assert np.abs(a[col] - b[col]).max() <= 1e-9 * scale, col
     assert mismatch(r2) == pytest.approx(mismatch(r1), abs=1e-3)

@@ -11,12 +11,13 @@ rank boundary on 2).
 """
 import math
 
-import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.packing import Grain
-from thermal import run_thermal
+from meltable_post.dump import read_last
+from meltable_post.packing import Grain, write_data
+from meltable_post.run import run_deck
+from thermal import DECK, run_thermal
 
 R1, R2, DELTA, RHO = 0.5, 0.4, 0.02, 1.0
 K, CP = 0.3, 2.0
@@ -43,18 +44,18 @@ def result(request):
 def test_exponential_decay(result):
     dumps, tau, dt, _ = result
     assert len(dumps) == 11
-    for step, a in dumps:
-        diff = a[0, 10] - a[1, 10]
-        expected = math.exp(-step * dt / tau)
-        assert diff == pytest.approx(expected, rel=1e-6), step
-    assert dumps[-1][1][0, 10] - dumps[-1][1][1, 10] < 0.85       # it did decay (t = 0.2 tau)
+    for a in dumps:
+        diff = a["f_Temp"][0] - a["f_Temp"][1]
+        expected = math.exp(-a.step * dt / tau)
+        assert diff == pytest.approx(expected, rel=1e-6), a.step
+    assert dumps[-1]["f_Temp"][0] - dumps[-1]["f_Temp"][1] < 0.85       # it did decay (t = 0.2 tau)
 
 
 def test_energy_conserved(result):
     dumps, _, _, (c1, c2) = result
     e0 = c1 * 1.0
-    for _, a in dumps:
-        assert c1 * a[0, 10] + c2 * a[1, 10] == pytest.approx(e0, rel=1e-13)
+    for a in dumps:
+        assert c1 * a["f_Temp"][0] + c2 * a["f_Temp"][1] == pytest.approx(e0, rel=1e-13)
 
 
 def test_harmonic_mean_of_two_conductivities(tmp_path):
@@ -66,9 +67,6 @@ def test_harmonic_mean_of_two_conductivities(tmp_path):
     a = math.sqrt(R1 * R2 / (R1 + R2) * DELTA)
     tau = 1 / (2 * a * kh * (1 / (m1 * CP) + 1 / (m2 * CP)))
     dt, nsteps = 2.5e-6 * tau, 8000
-    from lmprun import run_deck
-    from meltable_post.packing import write_data
-    from thermal import DECK, read_dumps
     wd = workdir("conduction.twotypes")
     write_data(str(wd / "grains.data"), grains, ((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5)), ntypes=2)
     (wd / "init.in").write_text("set atom 1 property/atom Temp 1.0\nset atom 2 property/atom Temp 0.0\n")
@@ -86,5 +84,5 @@ def test_harmonic_mean_of_two_conductivities(tmp_path):
     run_deck(wd / "in.deck", 1, wd, dict(data="grains.data", init="init.in", props="props.in", state="state",
                                          stage2="stage2.in",
                                          cp=CP, theta_m=10.0, theta0=0.0, dt=dt, nsteps=nsteps, every=nsteps))
-    step, a = read_dumps(wd / "state")[-1]
-    assert a[0, 10] - a[1, 10] == pytest.approx(math.exp(-step * dt / tau), rel=1e-7)
+    a = read_last(wd / "state")
+    assert a["f_Temp"][0] - a["f_Temp"][1] == pytest.approx(math.exp(-a.step * dt / tau), rel=1e-7)

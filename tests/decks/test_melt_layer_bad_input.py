@@ -2,7 +2,7 @@
 keyword or property, and what is allowed."""
 import pytest
 
-from lmprun import expect_error, run_deck, workdir
+from lmprun import expect_error, expect_good_deck_runs
 
 BASE = """
 units lj
@@ -72,8 +72,4 @@ def test_error(name):
 
 
 def test_good_deck_runs():
-    wd = workdir("melt_layer_bad_input/good")
-    deck = wd / "in.deck"
-    deck.write_text(BASE.format(**GOOD))
-    blocks, _, proc = run_deck(deck, 1, wd, timeout=120)
-    assert proc.returncode == 0 and blocks[-1]["Step"][-1] == 10
+    expect_good_deck_runs("melt_layer_bad_input/good", BASE.format(**GOOD), 10)

@@ -10,38 +10,28 @@ count compared with stock on 1 rank).  The deck has > 500 grains, runs
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
-from meltable_post.packing import shear_cell
+from lmprun import workdir
+from meltable_post.dump import read_last
+from meltable_post.run import REPO, STOCK_SHEAR, prepare_shear_cell, run_deck
 
-DECKS = REPO / "examples" / "stock_shear"
 FINAL = REPO / "tests" / "decks" / "in.final_state"
 NSHEAR = 4000
 MU = 0.5
 
 
-def load_state(path):
-    return np.loadtxt(path, skiprows=9)
-
-
-def load_contacts(path):
-    return np.atleast_2d(np.loadtxt(path, skiprows=9))
-
-
 @pytest.fixture(scope="module")
 def runs():
     wd = workdir("meltable_vs_stock")
-    geo = shear_cell(str(wd / "shear.data"), seed=7)
-    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
-    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data", prepared="prepared.data"),
-             log="log.prepare")
+    geo, common = prepare_shear_cell(wd, seed=7)
     out = {}
     for model, nranks in (("hertz", 1), ("meltable", 1), ("meltable", 2)):
         tag = f"{model}.{nranks}"
-        run_deck(FINAL, nranks, wd, dict(common, deck=DECKS / "in.shear", data="prepared.data",
+        run_deck(FINAL, nranks, wd, dict(common, deck=STOCK_SHEAR / "in.shear", data="prepared.data",
                                          model=model, nshear=NSHEAR, thermo_every=500,
                                          state=f"state.{tag}", contacts=f"contacts.{tag}"),
                  log=f"log.{tag}")
-        out[tag] = (load_state(wd / f"state.{tag}"), load_contacts(wd / f"contacts.{tag}"))
+        # state: in.final_state's per-atom dump; contacts: its dump local columns (tags, forces)
+        out[tag] = (read_last(wd / f"state.{tag}"), read_last(wd / f"contacts.{tag}").data)
     out["geo"] = geo
     return out
 
@@ -54,20 +44,20 @@ def test_deck_is_dense_sheared_and_sliding(runs):
     at_limit = np.abs(ft - MU * fn) <= 1e-9 * fn
     assert len(contacts) > runs["geo"]["n_atoms"]        # dense: > 1 contact per grain
     assert at_limit.sum() >= 50, f"only {at_limit.sum()} sliding contacts"
-    gouge = state[state[:, 1] == 1]
-    assert np.abs(gouge[:, 6]).max() > 0.05               # it moves
+    assert np.abs(state["vx"][state["type"] == 1]).max() > 0.05               # it moves
 
 
 @pytest.mark.parametrize("tag", ["meltable.1", "meltable.2"])
 def test_same_trajectories_as_stock(runs, tag):
     ref, _ = runs["hertz.1"]
     got, _ = runs[tag]
-    np.testing.assert_array_equal(ref[:, 0], got[:, 0])
-    mean_d = 2 * ref[ref[:, 1] == 1, 2].mean()
-    dx = np.abs(ref[:, 3:6] - got[:, 3:6]).max()
+    np.testing.assert_array_equal(ref["id"], got["id"])
+    mean_d = 2 * ref["radius"][ref["type"] == 1].mean()
+    dx = np.abs(ref.cols("x", "y", "z") - got.cols("x", "y", "z")).max()
     assert dx <= 1e-9 * mean_d, f"{tag}: largest position difference {dx:g} = {dx / mean_d:g} d"
-    dv = np.abs(ref[:, 6:9] - got[:, 6:9]).max()
-    assert dv <= 1e-7 * np.abs(ref[:, 6:9]).max()
+    v_ref = ref.cols("vx", "vy", "vz")
+    dv = np.abs(v_ref - got.cols("vx", "vy", "vz")).max()
+    assert dv <= 1e-7 * np.abs(v_ref).max()
 
 
 def test_same_contact_forces_as_stock(runs):

@@ -18,9 +18,13 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.packing import Grain
+from meltable_post.dump import read_dump
+from meltable_post.outputs import MELT_LAYER
+from meltable_post.packing import Grain, write_data
+from meltable_post.run import run_deck
 from thermal import DECK as REPO_DECK, run_thermal
 
+HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.thermal
 R, RHO, CP, THETA0, THETA_M, P, DT = 0.5, 1.0, 2.0, 0.3, 1.3, 0.9, 1.0e-3
 N1, N2 = 3600, 4400
 EVERY = 40
@@ -77,14 +81,15 @@ def test_heating_then_cooling(result):
     _, dumps = result
     theta_end = heating(N1 * DT)[0]
     seen = set()
-    for step, a in dumps:
+    for a in dumps:
+        step = a.step
         t = step * DT
         theta, vm = heating(t) if step <= N1 else cooling(t - N1 * DT, theta_end)
-        assert a[0, 10] == pytest.approx(theta, rel=1e-10, abs=1e-10), step
-        assert a[0, 12] == pytest.approx(vm, rel=1e-10, abs=1e-10 * V), step
-        assert a[0, 11] == pytest.approx(thickness(vm), rel=1e-9, abs=1e-12), step
+        assert a["f_Temp"][0] == pytest.approx(theta, rel=1e-10, abs=1e-10), step
+        assert a["f_meltVolume"][0] == pytest.approx(vm, rel=1e-10, abs=1e-10 * V), step
+        assert a["f_meltThickness"][0] == pytest.approx(thickness(vm), rel=1e-9, abs=1e-12), step
         if 0 < vm < V:
-            assert a[0, 10] == THETA_M               # exactly at the melting point
+            assert a["f_Temp"][0] == THETA_M               # exactly at the melting point
             seen.add("melting" if step <= N1 else "freezing")
         elif vm == V:
             seen.add("superheat")
@@ -97,12 +102,12 @@ def test_ledger(result):
     blocks, dumps = result
     heat_block, cool_block = blocks[-2], blocks[-1]
     t_end = N1 * DT
-    assert heat_block["heat[8]"][-1] == pytest.approx(P * t_end, rel=1e-12)   # heat added
-    assert cool_block["heat[7]"][-1] == pytest.approx(P * N2 * DT, rel=1e-12) # heat removed
+    assert heat_block[HEAT("heat_added")][-1] == pytest.approx(P * t_end, rel=1e-12)
+    assert cool_block[HEAT("heat_removed")][-1] == pytest.approx(P * N2 * DT, rel=1e-12)
     # sensible + latent = initial + added - removed
     for b in (heat_block, cool_block):
-        total = b["heat[5]"] + b["heat[4]"]
-        np.testing.assert_allclose(total, C * THETA0 + b["heat[8]"] - b["heat[7]"], rtol=1e-12,
+        total = b[HEAT("sensible")] + b[HEAT("latent")]
+        np.testing.assert_allclose(total, C * THETA0 + b[HEAT("heat_added")] - b[HEAT("heat_removed")], rtol=1e-12,
                                    atol=1e-12 * P * (N1 + N2) * DT)
 
 
@@ -117,9 +122,6 @@ def test_max_melt_depth_limits_the_melt_to_a_shell():
     deck = (REPO_DECK.read_text().replace("fix heat all melt/layer theta0 ${theta0}",
                                           "fix heat all melt/layer theta0 ${theta0} max_melt_depth 0.5"))
     (wd / "in.deck").write_text(deck)
-    from lmprun import run_deck
-    from meltable_post.packing import write_data
-    from thermal import read_dumps
     write_data(str(wd / "grains.data"), [Grain(1, 2 * R, RHO, 0.0, 0.0, 0.0)],
                ((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5)), ntypes=1)
     (wd / "init.in").write_text(f"set atom 1 property/atom heatSource {P!r}\n")
@@ -129,7 +131,8 @@ def test_max_melt_depth_limits_the_melt_to_a_shell():
     run_deck(wd / "in.deck", 1, wd, dict(data="grains.data", init="init.in", props="props.in", state="state",
                                          stage2="stage2.in", k=0.1, cp=CP, theta_m=THETA_M, theta0=THETA0,
                                          dt=DT, nsteps=n, every=EVERY))
-    for step, a in read_dumps(wd / "state"):
+    for a in read_dump(wd / "state"):
+        step = a.step
         if step > n:
             continue
         t = step * DT
@@ -139,6 +142,6 @@ def test_max_melt_depth_limits_the_melt_to_a_shell():
             exp_theta, exp_vm = THETA_M, P * (t - T1) / RHO_L
         else:
             exp_theta, exp_vm = THETA_M + P * (t - t2) / C, v_shell
-        assert a[0, 10] == pytest.approx(exp_theta, rel=1e-10, abs=1e-10), step
-        assert a[0, 12] == pytest.approx(exp_vm, rel=1e-10, abs=1e-12), step
-    assert a[0, 11] == pytest.approx(f * R, rel=1e-12)          # D = f R at the end
+        assert a["f_Temp"][0] == pytest.approx(exp_theta, rel=1e-10, abs=1e-10), step
+        assert a["f_meltVolume"][0] == pytest.approx(exp_vm, rel=1e-10, abs=1e-12), step
+    assert a["f_meltThickness"][0] == pytest.approx(f * R, rel=1e-12)          # D = f R at the end

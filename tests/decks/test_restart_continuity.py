@@ -18,20 +18,20 @@ at about 480 steps, with the same counts of bonds and breaks; so n2 = 250."""
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
-from meltable_post.packing import shear_cell
+from lmprun import workdir
+from meltable_post.dump import read_last
+from meltable_post.outputs import MELT_LAYER
+from meltable_post.run import REPO, prepare_shear_cell, run_deck
 
-DECKS = REPO / "examples" / "stock_shear"
 HERE = REPO / "tests" / "decks"
+HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.restart_setup
 N1, N2 = 3000, 250
 
 
 @pytest.fixture(scope="module")
 def prepared():
     wd = workdir("restart.prepare")
-    geo = shear_cell(str(wd / "shear.data"), seed=3)
-    run_deck(DECKS / "in.prepare", 1, wd, {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"],
-                                           "data": "shear.data", "prepared": "prepared.data"})
+    prepare_shear_cell(wd, seed=3)
     return wd / "prepared.data"
 
 
@@ -43,19 +43,20 @@ def test_restart_continues_exactly(prepared, nranks):
                          "state": "stateA"}, log="log.A")
     bb, _, _ = run_deck(HERE / "in.restart_read", nranks, wd,
                         {"deckdir": HERE, "n2": N2, "restart": "r.restart", "state": "stateB"}, log="log.B")
-    a = np.loadtxt(wd / "stateA", skiprows=9)
-    b = np.loadtxt(wd / "stateB", skiprows=9)
+    sa, sb = read_last(wd / "stateA"), read_last(wd / "stateB")
+    assert sa.columns == sb.columns
+    a, b = sa.data, sb.data
     at_restart = ba[-2]
-    assert at_restart["heat[9]"][-1] > 0 and at_restart["heat[3]"][-1] > 0   # bonds and melt exist
+    assert at_restart[HEAT("bonds")][-1] > 0 and at_restart[HEAT("melt_fraction")][-1] > 0   # bonds and melt exist
     if nranks == 1:
         np.testing.assert_array_equal(a, b)
-        for col in ("heat[1]", "heat[3]", "heat[6]", "heat[9]", "heat[10]"):
+        for col in map(HEAT, ("mean_temp", "melt_fraction", "heat_generated", "bonds", "bonds_formed")):
             np.testing.assert_array_equal(ba[-1][col], bb[-1][col])
     else:
-        np.testing.assert_array_equal(a[:, 0], b[:, 0])
+        np.testing.assert_array_equal(sa["id"], sb["id"])
         scale = np.abs(a).max(axis=0) + 1e-300
         assert (np.abs(a - b).max(axis=0) <= 1e-9 * scale).all(), np.abs(a - b).max(axis=0) / scale
-        for col in ("heat[1]", "heat[3]", "heat[6]"):
+        for col in map(HEAT, ("mean_temp", "melt_fraction", "heat_generated")):
             np.testing.assert_allclose(ba[-1][col], bb[-1][col], rtol=1e-9)
-        for col in ("heat[9]", "heat[10]"):     # counts: at most a bond that formed a step apart
+        for col in map(HEAT, ("bonds", "bonds_formed")):     # counts: at most a bond that formed a step apart
             assert np.abs(ba[-1][col] - bb[-1][col]).max() <= 1

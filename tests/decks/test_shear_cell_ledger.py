@@ -18,12 +18,13 @@ the two mismatches in [1.6, 2.5], and the Richardson extrapolation within
 """
 import math
 
-import numpy as np
 import pytest
 
-from shear_cell import DECK, prepare, run_cell, write_params
-from test_dissipation_closure import read_atoms, read_local
-from test_energy_ledger import elastic_energy, read_atom_dumps
+from contact_energy import elastic_energy
+from meltable_post.dump import read_steps
+from meltable_post.packing import read_atoms
+from shear_cell import DECK, HEAT, WALL, prepare, run_cell, write_params
+from test_energy_ledger import grain_sizes
 
 TIME = 15.0
 
@@ -43,7 +44,9 @@ def ledger(dt):
                      "dump_modify contacts format \"%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"\n"
                      "dump melt all custom ${nsteps} cell.contacts.atoms id radius f_meltThickness\n"
                      "dump_modify melt sort id format \"%d %.17g %.17g\"")
-            .replace("c_ke_gouge f_wall[9]", "c_ke_gouge c_erot f_wall[14] f_wall[12] f_wall[10] f_heat[13] f_wall[9]"))
+            .replace(f"c_ke_gouge {WALL.ref('driver_work')}",
+                     f"c_ke_gouge c_erot {WALL.refs('dashpot_heat', 'load_work', 'wall_vy')} "
+                     f"{HEAT.ref('heat_outside')} {WALL.ref('driver_work')}"))
     (wd / "in.ledger").write_text(deck)
     # the compute must exist before the first run: it is defined before `run` above
     blocks, _, _ = run_cell(wd, 1, deck=wd / "in.ledger")
@@ -54,21 +57,23 @@ def ledger(dt):
 
     def mech(k):
         ke = th["ke_gouge"][k] + th["erot"][k]
-        ke_wall = 0.5 * m_wall * (th["wall[3]"][k] ** 2 + th["wall[10]"][k] ** 2)
-        spring = 0.5 * area * p["kd"] * (th["wall[1]"][k] - th["wall[2]"][k]) ** 2
+        ke_wall = 0.5 * m_wall * (th[WALL("wall_vx")][k] ** 2 + th[WALL("wall_vy")][k] ** 2)
+        spring = 0.5 * area * p["kd"] * (th[WALL("driver_x")][k] - th[WALL("wall_x")][k]) ** 2
         return ke + ke_wall + spring
 
-    local = dict(read_local(wd / "cell.contacts"))
-    melt = read_atom_dumps(wd / "cell.contacts.atoms")
-    du = elastic_energy(local[n], melt[n]) - elastic_energy(local[0], melt[0])
-    work = th["wall[9]"][-1] + th["wall[12]"][-1] - th["wall[12]"][0]
-    heat = th["heat[4]"] + th["heat[5]"]
-    out = {"work": work, "dmech": mech(-1) - mech(0), "du": du, "dash": th["wall[14]"][-1],
-           "dheat": heat[-1] - heat[0], "lost": th["wall[13]"][-1], "generated": th["heat[6]"][-1],
-           "walls": th["heat[13]"][-1]}
+    local = read_steps(wd / "cell.contacts")
+    melt = read_steps(wd / "cell.contacts.atoms")
+    du = (elastic_energy(local[n].data, grain_sizes(melt[n]))
+          - elastic_energy(local[0].data, grain_sizes(melt[0])))
+    driver_work, load_work = th[WALL("driver_work")], th[WALL("load_work")]
+    work = driver_work[-1] + load_work[-1] - load_work[0]
+    heat = th[HEAT("latent")] + th[HEAT("sensible")]
+    out = {"work": work, "dmech": mech(-1) - mech(0), "du": du, "dash": th[WALL("dashpot_heat")][-1],
+           "dheat": heat[-1] - heat[0], "lost": th[WALL("heat_lost")][-1],
+           "generated": th[HEAT("heat_generated")][-1], "walls": th[HEAT("heat_outside")][-1]}
     out["mismatch"] = (out["work"] - out["dmech"] - out["du"] - out["dash"] - out["dheat"] - out["lost"]
                        - out["walls"]) \
-        / th["wall[9]"][-1]
+        / driver_work[-1]
     return out
 
 

@@ -5,10 +5,10 @@ heat state survive a restart.  Run A: n1 steps, write_restart, n2 steps.
 Run B: read_restart, the same deck body, n2 steps.  Final per-atom state
 and the wall's outputs must agree bit for bit on 1 rank."""
 import numpy as np
-import pytest
 
-from lmprun import run_deck
-from shear_cell import DECK, prepare, write_params
+from meltable_post.dump import read_last
+from meltable_post.run import run_deck
+from shear_cell import DECK, HEAT, WALL, prepare, write_params
 
 N1, N2 = 3000, 2000
 
@@ -37,10 +37,11 @@ def test_restart_continues_exactly():
     ba, _, _ = run_deck(wd / "in.A", 1, wd, {"data": "prepared.data", "params": "params.in", "out": "A"},
                         log="log.A")
     bb, _, _ = run_deck(wd / "in.B", 1, wd, {"params": "params.in", "out": "B"}, log="log.B")
-    a = np.loadtxt(wd / "stateA", skiprows=9)
-    b = np.loadtxt(wd / "stateB", skiprows=9)
-    np.testing.assert_array_equal(a, b)
+    a, b = read_last(wd / "stateA"), read_last(wd / "stateB")
+    assert a.columns == b.columns
+    np.testing.assert_array_equal(a.data, b.data)
     ta, tb = ba[-1], bb[-1]
-    assert ta["wall[2]"][-1] != 0.0                    # the wall moved before the restart
-    for col in ("wall[1]", "wall[2]", "wall[3]", "wall[9]", "wall[13]", "heat[6]", "theta_ha"):
+    assert ta[WALL("wall_x")][-1] != 0.0               # the wall moved before the restart
+    for col in (*map(WALL, ("driver_x", "wall_x", "wall_vx", "driver_work", "heat_lost")),
+                HEAT("heat_generated"), "theta_ha"):
         np.testing.assert_array_equal(ta[col], tb[col], err_msg=col)

@@ -13,7 +13,7 @@
 import numpy as np
 import pytest
 
-from shear_cell import prepare, run_cell, write_params
+from shear_cell import WALL, prepare, run_cell, write_params
 
 NSTEPS = 20000
 
@@ -34,16 +34,17 @@ def test_slides_at_driver_velocity(runs):
     out, p, _ = runs
     th = out[1]
     half = th.nrows // 2
-    assert th["wall[3]"][half:].mean() == pytest.approx(p["vd"], rel=0.05)
+    assert th[WALL("wall_vx")][half:].mean() == pytest.approx(p["vd"], rel=0.05)
 
 
 def test_drive_stress_equals_grain_shear_stress(runs):
     out, p, geo = runs
     th = out[1]
     skip = th.nrows // 10
-    tau = th["wall[5]"][skip:]
+    tau = th[WALL("tau")][skip:]
     # drive stress from the driver and wall state: K_D (x_D - x_w) - eta_D (v_x - v_D)
-    drive = p["kd"] * (th["wall[1]"][skip:] - th["wall[2]"][skip:]) - p["etad"] * (th["wall[3]"][skip:] - p["vd"])
+    xd, xw, vx = (th[WALL(name)][skip:] for name in ("driver_x", "wall_x", "wall_vx"))
+    drive = p["kd"] * (xd - xw) - p["etad"] * (vx - p["vd"])
     diff = drive - tau
     blocks = np.array_split(diff, 10)
     se = np.std([b.mean() for b in blocks], ddof=1) / np.sqrt(10)
@@ -54,7 +55,7 @@ def test_drive_stress_equals_grain_shear_stress(runs):
 def test_normal_stress_holds_sigma(runs):
     out, p, _ = runs
     th = out[1]
-    sig = th["wall[7]"][th.nrows // 10:]
+    sig = th[WALL("sigma_yy")][th.nrows // 10:]
     assert sig.mean() == pytest.approx(p["sigma"], rel=0.01)
 
 
@@ -62,6 +63,6 @@ def test_same_on_two_ranks(runs):
     out, _, _ = runs
     a, b = out[1], out[2]
     early = a["Step"] <= 2000
-    for col in ("wall[2]", "wall[3]", "wall[5]", "wall[7]"):
+    for col in map(WALL, ("wall_x", "wall_vx", "tau", "sigma_yy")):
         scale = np.abs(a[col][early]).max()
         assert np.abs(a[col][early] - b[col][early]).max() <= 1e-9 * scale, col

@@ -11,15 +11,13 @@ Oracles:
 - the load control works: the mean normal stress on the top wall is sigma
   within 2 %, and the sheared gouge shows a frictional shear stress.
 """
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
-from meltable_post.packing import shear_cell
+from lmprun import workdir
+from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck
 
-DECKS = REPO / "examples" / "stock_shear"
 SIGMA = 1.0
 NSHEAR = 20000
 THERMO_EVERY = 100
@@ -28,13 +26,10 @@ THERMO_EVERY = 100
 @pytest.fixture(scope="module")
 def runs():
     wd = workdir("stock_shear")
-    geo = shear_cell(str(wd / "shear.data"), seed=1)
-    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"], "sigma": SIGMA}
-    run_deck(DECKS / "in.prepare", 1, wd, dict(common, data="shear.data",
-                                               prepared="prepared.data"), log="log.prepare")
+    geo, common = prepare_shear_cell(wd, seed=1, variables={"sigma": SIGMA})
     out = {}
     for n in (1, 2):
-        blocks, _, _ = run_deck(DECKS / "in.shear", n, wd,
+        blocks, _, _ = run_deck(STOCK_SHEAR / "in.shear", n, wd,
                                 dict(common, data="prepared.data", nshear=NSHEAR,
                                      thermo_every=THERMO_EVERY), log=f"log.shear.{n}")
         out[n] = blocks[-1]

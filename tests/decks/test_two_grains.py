@@ -18,8 +18,10 @@ import math
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
+from lmprun import workdir
+from meltable_post.dump import read_last
 from meltable_post.packing import Grain, write_data
+from meltable_post.run import REPO, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.pairs"
 E, NU, REST, MU, ETA, DT, RHO = 1.0e4, 0.3, 0.5, 0.5, 0.7, 1.0e-4, 1.0
@@ -91,8 +93,7 @@ def run(request):
     (wd / "extra.in").write_text("")
     run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
                            "contacts": "contacts", "extra": "extra.in"})
-    contacts = np.atleast_2d(np.loadtxt(wd / "contacts", skiprows=9))
-    return np.loadtxt(wd / "state", skiprows=9), contacts
+    return read_last(wd / "state"), read_last(wd / "contacts").data
 
 
 @pytest.fixture(scope="module")
@@ -103,16 +104,18 @@ def state(run):
 @pytest.mark.parametrize("k", range(len(PAIRS)))
 def test_pair(state, k):
     fx, fy, tz, p = expected(*PAIRS[k])
-    g1, g2 = state[2 * k], state[2 * k + 1]
+    g1, g2 = 2 * k, 2 * k + 1                                  # rows (sorted by id)
+    f, tqz = state.cols("fx", "fy", "fz"), state["tqz"]
+    power, melt = state["f_dissipatedPower"], state["f_meltThickness"]
     tol = 1e-12 * max(1.0, abs(fx), abs(fy))
-    assert g1[7] == pytest.approx(fx, abs=tol, rel=1e-12)      # normal, Eq. 3
-    assert g1[8] == pytest.approx(fy, abs=tol, rel=1e-12)      # tangential
-    assert abs(g1[9]) <= tol                                   # nothing out of plane
-    assert g1[12] == pytest.approx(tz, abs=tol, rel=1e-12)     # torque on grain 1
-    np.testing.assert_allclose(g2[7:10], -g1[7:10], rtol=0, atol=tol)  # Newton 3
-    assert g1[13] == pytest.approx(p, abs=1e-14, rel=1e-12)    # half the power each
-    assert g2[13] == pytest.approx(p, abs=1e-14, rel=1e-12)
-    assert g1[14] == PAIRS[k][2] and g2[14] == PAIRS[k][3]     # melt thickness as set
+    assert f[g1, 0] == pytest.approx(fx, abs=tol, rel=1e-12)   # normal, Eq. 3
+    assert f[g1, 1] == pytest.approx(fy, abs=tol, rel=1e-12)   # tangential
+    assert abs(f[g1, 2]) <= tol                                # nothing out of plane
+    assert tqz[g1] == pytest.approx(tz, abs=tol, rel=1e-12)    # torque on grain 1
+    np.testing.assert_allclose(f[g2], -f[g1], rtol=0, atol=tol)  # Newton 3
+    assert power[g1] == pytest.approx(p, abs=1e-14, rel=1e-12)  # half the power each
+    assert power[g2] == pytest.approx(p, abs=1e-14, rel=1e-12)
+    assert melt[g1] == PAIRS[k][2] and melt[g2] == PAIRS[k][3]  # melt thickness as set
 
 
 def test_melt_pair_has_no_coulomb_force(state):
@@ -121,7 +124,7 @@ def test_melt_pair_has_no_coulomb_force(state):
     k = 5
     fx, fy, _, _ = expected(*PAIRS[k])
     assert abs(fy) > MU * abs(fx)
-    assert state[2 * k][8] == pytest.approx(fy, rel=1e-12)
+    assert state["fy"][2 * k] == pytest.approx(fy, rel=1e-12)
 
 
 def test_per_contact_output(run):
@@ -155,11 +158,11 @@ def test_arrhenius_viscosity():
         "fix Temp all property/atom Temp scalar yes yes no 1.0\n")
     run_deck(DECK, 1, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
                            "contacts": "contacts", "extra": "extra.in", "law": "arrhenius"})
-    st = np.loadtxt(wd / "state", skiprows=9)
+    st = read_last(wd / "state")
     for k in (5, 7):                                   # the melt pairs that slide
         R1, R2, D1, D2, delta, vt = PAIRS[k]
         molten = [t for t, D in zip(temps[k], (D1, D2)) if D > 0]   # the melt's own temperatures
         eta = np.mean([ETA * math.exp(t_a * (1 / t - 1 / theta_ref)) for t in molten])
         zeta = 6 * math.pi * eta * R1 * R2 / (R1 + R2)
-        assert st[2 * k][8] == pytest.approx(zeta * vt, rel=1e-12)
-        assert st[2 * k][8] != pytest.approx(6 * math.pi * ETA * R1 * R2 / (R1 + R2) * vt, rel=1e-3)
+        assert st["fy"][2 * k] == pytest.approx(zeta * vt, rel=1e-12)
+        assert st["fy"][2 * k] != pytest.approx(6 * math.pi * ETA * R1 * R2 / (R1 + R2) * vt, rel=1e-3)

@@ -20,8 +20,9 @@ import math
 import numpy as np
 import pytest
 
-from shear_cell import DECK, prepare, run_cell, write_params
-from test_dissipation_closure import read_atoms
+from meltable_post.dump import read_last
+from meltable_post.packing import read_atoms
+from shear_cell import DECK, HEAT, WALL, prepare, run_cell, write_params
 
 THETA1, KS, NSTEPS = 0.8, 0.5, 2000
 
@@ -42,15 +43,6 @@ def result(request):
     (wd / "prepared.data").write_text(text[:text.index("Velocities")] if "Velocities" in text else text)
     blocks, _, _ = run_cell(wd, request.param, deck=wd / "in.static")
     return wd, geo, p, blocks[-1]
-
-
-def last_snapshot(path):
-    lines = open(path).read().splitlines()
-    starts = [k for k, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
-    k = starts[-1]
-    n = int(lines[k + 3])
-    a = np.array([[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]])
-    return a[np.argsort(a[:, 0])]
 
 
 def test_loss_matches_closed_form(result):
@@ -74,8 +66,8 @@ def test_loss_matches_closed_form(result):
     h = pos[typ == 3, 1].mean() - pos[typ == 2, 1].mean()
     area = geo["area"]
     dt = p["dt"]
-    snap = last_snapshot(wd / "cell.grains")      # id type x y z vx vy vz radius Temp D
-    temp = dict(zip(snap[:, 0].astype(int), snap[:, 9]))
+    snap = read_last(wd / "cell.grains")
+    temp = dict(zip(snap["id"].astype(int), snap["f_Temp"]))
     lost = 0.0
     for g in gouge:
         tid = int(ids[g])
@@ -84,6 +76,6 @@ def test_loss_matches_closed_form(result):
         expected = THETA1 * (1 - rate * dt) ** NSTEPS        # theta_0 = 0
         assert temp[tid] == pytest.approx(expected, rel=1e-10), tid
         lost += c * (THETA1 - expected)
-    assert th["heat[6]"][-1] < 1e-20                 # nothing generated
-    assert th["wall[13]"][-1] == pytest.approx(lost, rel=1e-10)
-    assert th["heat[5]"][-1] == pytest.approx(sum(mass[gouge]) * p["cp"] * THETA1 - lost, rel=1e-10)
+    assert th[HEAT("heat_generated")][-1] < 1e-20                 # nothing generated
+    assert th[WALL("heat_lost")][-1] == pytest.approx(lost, rel=1e-10)
+    assert th[HEAT("sensible")][-1] == pytest.approx(sum(mass[gouge]) * p["cp"] * THETA1 - lost, rel=1e-10)

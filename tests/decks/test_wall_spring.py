@@ -17,10 +17,13 @@ import math
 import numpy as np
 import pytest
 
-from lmprun import REPO, run_deck, workdir
+from lmprun import workdir
+from meltable_post.outputs import WALL_SHEAR_SPRING
 from meltable_post.packing import Grain, write_data
+from meltable_post.run import REPO, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.wall_spring"
+WALL = WALL_SHEAR_SPRING.of("wall")  # the fix of in.wall_spring
 NX, NZ, AREA = 10, 5, 50.0
 MASS, KD, V0 = 2.0, 0.04, 0.01        # w0^2 = K A / M = 1
 DT = 5e-4
@@ -61,7 +64,7 @@ def zero_crossings(t, x):
 def test_damped_oscillation(etad, nranks):
     th = run(etad, nranks)
     t = th["Step"] * DT
-    x = th["wall[2]"]
+    x = th[WALL("wall_x")]
     xe, g, wd = exact(t, etad)
     amp = V0 / wd
     assert np.abs(x - xe).max() <= 1e-6 * amp
@@ -73,9 +76,10 @@ def test_damped_oscillation(etad, nranks):
         # decay per period exp(-g T): from the velocity at the crossings
         # (there x = 0, v = v0 e^{-g t} * cos part = extreme of the envelope)
         k = np.searchsorted(t, tc)
-        ratio = th["wall[3]"][k[1]] / th["wall[3]"][k[0]]
+        vx = th[WALL("wall_vx")]
+        ratio = vx[k[1]] / vx[k[0]]
         assert ratio == pytest.approx(math.exp(-g * 2 * math.pi / wd), rel=1e-4)
         # energy: dashpot heat = initial KE - (KE + spring energy) now
-        e_now = 0.5 * MASS * th["wall[3]"][-1] ** 2 + 0.5 * KD * AREA * x[-1] ** 2
-        assert th["wall[14]"][-1] == pytest.approx(0.5 * MASS * V0**2 - e_now, rel=1e-5)
-    assert np.abs(th["wall[9]"]).max() == 0.0               # driver at rest does no work
+        e_now = 0.5 * MASS * vx[-1] ** 2 + 0.5 * KD * AREA * x[-1] ** 2
+        assert th[WALL("dashpot_heat")][-1] == pytest.approx(0.5 * MASS * V0**2 - e_now, rel=1e-5)
+    assert np.abs(th[WALL("driver_work")]).max() == 0.0               # driver at rest does no work
