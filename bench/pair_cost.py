@@ -10,30 +10,15 @@ meltable/stock ratios (median over repeats).
 from __future__ import annotations
 
 import argparse
-import os
 import re
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "post"))
-from meltable_post.packing import shear_cell  # noqa: E402
-
-DECKS = REPO / "examples" / "stock_shear"
-
-
-def run(lmp, np_, deck, wd, variables, log):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    cmd = ["mpirun", "--oversubscribe", "-np", str(np_), lmp, "-in", str(deck), "-log", log,
-           "-screen", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    subprocess.run(cmd, cwd=wd, env=env, check=True)
-    return (Path(wd) / log).read_text()
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
+from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, run_deck  # noqa: E402
 
 
 def timings(text):
@@ -52,19 +37,18 @@ def main():
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--lmp", default=str(REPO / "build" / "lmp_meltable"))
+    ap.add_argument("--lmp", default=None, help="lmp_meltable (default: $MELTABLE_LMP, else build/lmp_meltable)")
     a = ap.parse_args()
+    lmp = a.lmp or lmp_executable()
     wd = tempfile.mkdtemp(prefix="meltable-bench-")
-    geo = shear_cell(str(Path(wd) / "shear.data"), nx=a.nx, nz=a.nz, layers=a.layers, seed=1)
-    common = {"deckdir": DECKS, "area": geo["area"], "ntop": geo["n_wall"]}
-    run(a.lmp, a.np, DECKS / "in.prepare", wd, dict(common, data="shear.data"), "log.prepare")
+    geo, common = prepare_shear_cell(wd, seed=1, nranks=a.np, lmp=lmp, nx=a.nx, nz=a.nz, layers=a.layers)
     res = {"hertz": [], "meltable": []}
     for _ in range(a.repeats):
         for model in res:
-            text = run(a.lmp, a.np, DECKS / "in.shear", wd,
-                       dict(common, data="prepared.data", model=model, nshear=a.steps,
-                            thermo_every=a.steps), f"log.{model}")
-            loop, pair, atoms, steps = timings(text)
+            run_deck(STOCK_SHEAR / "in.shear", a.np, wd,
+                     dict(common, data="prepared.data", model=model, nshear=a.steps, thermo_every=a.steps),
+                     log=f"log.{model}", lmp=lmp)
+            loop, pair, atoms, steps = timings((Path(wd) / f"log.{model}").read_text())
             res[model].append((loop / (atoms * steps), pair / (atoms * steps)))
     print(f"shear cell: {geo['n_atoms']} atoms, {a.steps} steps, {a.np} rank(s), {a.repeats} repeats")
     med = {m: (statistics.median(r[0] for r in v), statistics.median(r[1] for r in v)) for m, v in res.items()}
