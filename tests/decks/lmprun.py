@@ -9,6 +9,23 @@ from pathlib import Path
 from meltable_post.run import REPO, run_deck
 
 
+# The start of the bad-input decks: two touching unit grains in a bounded
+# box; {newton} is a format field (the deck's newton line).
+TWO_GRAINS = """
+units lj
+atom_style granular
+atom_modify map array
+boundary f f f
+{newton}
+communicate single vel yes
+region box block -2 2 -2 2 -2 2 units box
+create_box 1 box
+create_atoms 1 single -0.45 0 0 units box
+create_atoms 1 single 0.45 0 0 units box
+set group all density 1.0 diameter 1.0
+"""
+
+
 def workdir(name: str) -> Path:
     """An empty folder MELTABLE_WORKDIR/name (default build/tests/deck-runs/name)."""
     base = Path(os.environ.get("MELTABLE_WORKDIR") or (REPO / "build" / "tests" / "deck-runs"))

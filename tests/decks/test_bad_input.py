@@ -3,21 +3,9 @@ that names the command, the keyword and what is allowed; never a crash,
 a hang or a silently ignored argument."""
 import pytest
 
-from lmprun import expect_error, expect_good_deck_runs
+from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs
 
-BASE = """
-units lj
-atom_style granular
-atom_modify map array
-boundary f f f
-{newton}
-communicate single vel yes
-region box block -2 2 -2 2 -2 2 units box
-create_box 1 box
-create_atoms 1 single -0.45 0 0 units box
-create_atoms 1 single 0.45 0 0 units box
-set group all density 1.0 diameter 1.0
-fix m1 all property/global youngsModulus peratomtype {E}
+BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype {E}
 fix m2 all property/global poissonsRatio peratomtype 0.3
 fix m3 all property/global coefficientRestitution peratomtypepair 1 {e}
 fix m4 all property/global coefficientFriction peratomtypepair 1 0.5

@@ -2,21 +2,9 @@
 keyword or property, and what is allowed."""
 import pytest
 
-from lmprun import expect_error, expect_good_deck_runs
+from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs
 
-BASE = """
-units lj
-atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-region box block -2 2 -2 2 -2 2 units box
-create_box 1 box
-create_atoms 1 single -0.45 0 0 units box
-create_atoms 1 single 0.45 0 0 units box
-set group all density 1.0 diameter 1.0
-fix m1 all property/global youngsModulus peratomtype 1.0e4
+BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype 1.0e4
 fix m2 all property/global poissonsRatio peratomtype 0.3
 fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
 fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
@@ -36,7 +24,7 @@ run 10
 GOOD = dict(k="fix t1 all property/global thermalConductivity peratomtype 1.0",
             cp="fix t2 all property/global thermalCapacity peratomtype 1.0",
             tm="fix t3 all property/global meltingTemperature peratomtype 2.0",
-            latent="", model="meltable", fixargs="theta0 1.0")
+            latent="", model="meltable", fixargs="theta0 1.0", newton="newton off")
 
 CASES = {
     "melting_below_theta0": (dict(tm="fix t3 all property/global meltingTemperature peratomtype 0.5"),
