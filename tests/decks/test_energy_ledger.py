@@ -10,9 +10,9 @@ and bonds form.  KE (gouge, translation + rotation) and the driver work come
 from every-step thermo, U_elastic from the dumped contacts (Eq. 3 integrated,
 the tangential springs and the bond springs, with each grain's melt
 thickness), sensible and latent heat from the fix's outputs, and U_melt
-(fix melt/layer output 16) is the elastic energy of Eq. 3 that melt changes
+(fix melt/layer output 16, melt_elastic_release) is the elastic energy of Eq. 3 that melt changes
 free without work (the model does not make it heat; docs/fix_melt_layer.md),
-U_break (output 17) the jump of Eq. 3's energy at bond breaks (the force
+U_break (output 17, break_elastic_release) the jump of Eq. 3's energy at bond breaks (the force
 jumps to the Hertz law; negative for compressed bonds).
 
 Two checks:
