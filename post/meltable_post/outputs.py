@@ -109,8 +109,8 @@ def style_of(name: str) -> FixOutputs:
     found = [s for s in FIX_STYLES if name in s.names]
     if len(found) != 1:
         allowed = ", ".join(n for s in FIX_STYLES for n in s.names)
-        raise KeyError(f"no fix output '{name}'" if not found else f"output '{name}' is ambiguous"
-                       + f" (allowed: {allowed})")
+        what = f"no fix output '{name}'" if not found else f"fix output '{name}' is ambiguous"
+        raise KeyError(f"{what} (allowed: {allowed})")
     return found[0]
 
 

@@ -71,5 +71,5 @@ def test_lookups():
     assert WALL_SHEAR_SPRING.of("w").refs("driver_x", "wall_x") == "f_w[1] f_w[2]"
     with pytest.raises(KeyError, match="allowed"):
         MELT_LAYER.index("tau")
-    with pytest.raises(KeyError, match="no fix output 'colour'"):
+    with pytest.raises(KeyError, match="no fix output 'colour' .allowed: mean_temp, "):
         outputs.key("heat", "colour")
