@@ -1,5 +1,5 @@
 /* meltable: fix melt/layer -- per-grain temperature, melt layer and bonding
- * by solidification (model sections 4-6).  Physics in meltable_heat_kernel.h;
+ * by solidification (docs/model.md sections 4-6).  Physics in meltable_heat_kernel.h;
  * docs/fix_melt_layer.md.
  *
  *   fix ID group melt/layer theta0 <value> [max_melt_depth f] [bond_events file]

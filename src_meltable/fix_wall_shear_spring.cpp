@@ -229,7 +229,7 @@ void FixWallShearSpring::final_integrate()
     }
 }
 
-/* Wall heat loss (model section 4): each wall face removes
+/* Wall heat loss (docs/model.md section 4): each wall face removes
  * q_b A = k_s (theta_face - theta_0)/h A, taken equally from the gouge grains
  * touching that wall, each contributing k_s,i (theta_i - theta_0)/h A/n_face
  * (so theta_face is their mean), never below theta_0; h = the gap. */

@@ -1,5 +1,5 @@
 /* meltable: fix wall/shear/spring -- the spring-driven top wall of the fault
- * shear cell (model section 7) and the wall heat loss (section 4).
+ * shear cell (docs/model.md section 7) and the wall heat loss (section 4).
  * docs/fix_wall_shear_spring.md.
  *
  *   fix ID topwall wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP

@@ -16,7 +16,7 @@
  * Mindlin's, lambda = 4 G_eff / Y_eff, so that K_shear = 8 G_eff a_b is the
  * Mindlin stiffness at the bond radius).
  *
- * Breakage (model section 3), a Mohr-Coulomb criterion with one strength
+ * Breakage (docs/model.md section 3), a Mohr-Coulomb criterion with one strength
  * sigma_U:
  *   sigma = -F_n / A + |M_r| a_b / I      (largest tensile stress on the disc)
  *   tau   = |F_t| / A + |M_w| a_b / J     (largest shear stress)

@@ -248,7 +248,7 @@ double GranularMeltable::effective_modulus(int itype, int jtype) const
   return mc::effective_modulus_from_yeff(yeff_[itype][jtype]);
 }
 
-/* Bond parameters (model section 3; docs/pair_gran_meltable.md "Bonds"):
+/* Bond parameters (docs/model.md section 3; docs/pair_gran_meltable.md "Bonds"):
  *   bondStrength peratomtypepair      sigma_U > 0 (optional: without it bonds never break)
  *   bondShearStiffnessRatio scalar    lambda = k_s / k_n > 0 (optional: Mindlin's 4 G_eff / Y_eff) */
 void GranularMeltable::read_bond_parameters()

@@ -23,7 +23,7 @@ gtest_discover_tests(meltable_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS u
 # under MPI (executable and launcher come through the environment); build/
 # checks the configure's error messages.
 set(MELTABLE_MPIEXEC "${MPIEXEC_EXECUTABLE}")
-foreach(kind_dir deck:decks build:build)
+foreach(kind_dir deck:decks build:build post:post)
   string(REPLACE ":" ";" _kd "${kind_dir}")
   list(GET _kd 0 kind)
   list(GET _kd 1 dir)

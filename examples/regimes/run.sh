@@ -4,7 +4,7 @@
 #
 #   bash examples/regimes/run.sh cyclic|fully_melting|non_melting [N]
 #
-# Points of the phase diagram (model section 8, h/Delta = 0.3):
+# Points of the phase diagram (docs/model.md section 8, h/Delta = 0.3):
 #   cyclic          G = 1,  M = 0.8   (all of C1-C3 hold)
 #   fully_melting   G = 10, M = 0.8   (C3 fails: M/G < h/Delta, the gouge cannot cool)
 #   non_melting     G = 1,  M = 0.1   (C1 fails: M < 2 h/Delta, a slip cannot melt)

@@ -1,4 +1,4 @@
-"""Stick-slip events in a shear-cell time series (model section 8).
+"""Stick-slip events in a shear-cell time series (docs/model.md section 8).
 
 A slip event is a maximal interval in which the wall moves faster than
 `v_factor * v_D`; two such intervals are one event when the drive stress

@@ -1,4 +1,4 @@
-"""Shear-cell parameters from dimensionless targets (model section 8).
+"""Shear-cell parameters from dimensionless targets (docs/model.md section 8).
 
 Reduced units: grain diameter d = 1, grain density rho = 1, normal stress
 sigma = 1.  A user asks for a point of the phase diagram,

@@ -37,7 +37,7 @@ def elastic_energy(c, atoms):
             u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - bb**2.5) - bb**1.5 * (s - bb))
     a_s = np.sqrt(rs * np.clip(ds, 0, None))
     u_t = 0.5 * 8 * G_EFF * a_s * (c[:, 2:5] ** 2).sum(axis=1)
-    # bond springs over the disc a_b (model section 3): shear K_s = lambda 3/2 E* a_b,
+    # bond springs over the disc a_b (docs/model.md section 3): shear K_s = lambda 3/2 E* a_b,
     # bending K_b = 3/8 E* a_b^3, twisting K_w = lambda 3/4 E* a_b^3, lambda = 4 G_eff / Y_eff
     if c.shape[1] < 17:                  # dump without the bond springs (no bonds)
         assert not (db > 0).any()

@@ -1,4 +1,4 @@
-"""Solid bonds (model section 3, docs/pair_gran_meltable.md "Bonds"): the
+"""Solid bonds (docs/model.md section 3, docs/pair_gran_meltable.md "Bonds"): the
 shear, bending and twisting springs of the bond disc and the Mohr-Coulomb
 breakage, against closed forms, on 1 and 2 MPI ranks.
 

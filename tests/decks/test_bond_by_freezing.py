@@ -1,4 +1,4 @@
-"""Bonding by solidification (model section 6, paper Eq. 5) and the bonded
+"""Bonding by solidification (docs/model.md section 6, paper Eq. 5) and the bonded
 branch of the force law (Eq. 3).
 
 Two touching grains at fixed positions: grain 1 carries a melt layer D0

@@ -1,4 +1,4 @@
-"""Dissipation closure of the meltable contact (model section 4: every joule
+"""Dissipation closure of the meltable contact (docs/model.md section 4: every joule
 the contacts remove from mechanical energy becomes heat).
 
 In the sheared shear cell, with a melt layer on a quarter of the gouge

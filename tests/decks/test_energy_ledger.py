@@ -1,5 +1,5 @@
 """Total energy ledger of a sheared, thermally insulated shear cell that
-melts, re-freezes, bonds and breaks bonds (model sections 3-6; fix
+melts, re-freezes, bonds and breaks bonds (docs/model.md sections 3-6; fix
 melt/layer on every grain, no boundary sink, bondStrength 1 % of E):
 
     W_driver = dKE + dU_elastic + d(sensible + latent) + U_melt + U_break

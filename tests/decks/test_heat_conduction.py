@@ -1,4 +1,4 @@
-"""Conduction between two touching grains at fixed overlap (model section 4):
+"""Conduction between two touching grains at fixed overlap (docs/model.md section 4):
 Q = 2 a k_s (theta_j - theta_i), a = sqrt(R* delta).  The temperature
 difference decays as exp(-t/tau), 1/tau = 2 a k (1/C_1 + 1/C_2), C = m c_p.
 

@@ -1,5 +1,5 @@
 """With no melt and no bonds, `pair_style gran model meltable` is the stock
-Hertz/history contact (model section 3): on the same sheared dense deck it
+Hertz/history contact (docs/model.md section 3): on the same sheared dense deck it
 must give the trajectories of stock `gran model hertz tangential history`.
 
 Oracle: stock LIGGGHTS itself, run in the same test.  Tolerance: largest

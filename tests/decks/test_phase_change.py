@@ -1,5 +1,5 @@
 """One grain fed a constant power P (per-atom heatSource), then drained by a
-constant sink -P (model section 5), against the closed forms:
+constant sink -P (docs/model.md section 5), against the closed forms:
 
 heating   theta = theta_0 + P t / C                        until t1 = C dtheta_m / P
           theta = theta_m, V_m = P (t - t1) / (rho L_m)     until t2 = t1 + rho L_m V / P

@@ -1,5 +1,5 @@
 """The quick example (examples/quick, README's main command) shows stick-slip
-with melting (model section 8, cyclic regime), on 1 and 2 ranks.
+with melting (docs/model.md section 8, cyclic regime), on 1 and 2 ranks.
 
 Slip events are detected by meltable_post.events.find_events: maximal
 intervals where the wall moves faster than 3 v_D, counted when the drop of

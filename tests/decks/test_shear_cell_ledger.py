@@ -1,5 +1,5 @@
 """Energy ledger of the spring-driven shear cell with heat and wall loss
-(model sections 4 and 7):
+(docs/model.md sections 4 and 7):
 
     W_driver + W_load = d(KE_gouge + KE_wall) + dU_contacts + dU_spring
                         + E_dashpot + d(sensible + latent) + Q_lost + Q_walls

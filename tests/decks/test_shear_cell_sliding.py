@@ -1,5 +1,5 @@
 """fix wall/shear/spring with a sheared gouge, stiff spring, no melting
-(model section 7): steady sliding at v_D.
+(docs/model.md section 7): steady sliding at v_D.
 
 - the wall slides at v_D on average;
 - the mean drive (spring + dashpot) stress equals the mean shear stress the

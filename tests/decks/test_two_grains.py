@@ -1,4 +1,4 @@
-"""Two-grain decks for the meltable contact (model sections 2-3), each pair
+"""Two-grain decks for the meltable contact (docs/model.md sections 2-3), each pair
 isolated, checked against closed forms written out here with numpy:
 
 - head-on pairs at rest with set melt thicknesses: the normal force is Eq. 3

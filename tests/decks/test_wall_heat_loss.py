@@ -1,4 +1,4 @@
-"""Wall heat loss of fix wall/shear/spring (model section 4): each wall face
+"""Wall heat loss of fix wall/shear/spring (docs/model.md section 4): each wall face
 removes q_b A = k_s (theta_face - theta_0)/h A, taken from the gouge grains
 touching that wall, each contributing k_s (theta_i - theta_0)/h A/n_face.
 

@@ -1,4 +1,4 @@
-"""fix wall/shear/spring with no grain touching the wall (model section 7):
+"""fix wall/shear/spring with no grain touching the wall (docs/model.md section 7):
 a damped oscillator M x'' = -K_D A x - eta_D A x' (driver at rest), started
 with velocity v0:
 
