@@ -101,6 +101,18 @@ def main(argv=None):
                           max_melt_depth=a.max_melt_depth, bond_strength_fraction=a.bond_strength,
                           bond_springs=a.bond_springs)
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
+    print(conditions_comments(p), end="")
+
+
+# --- C1-C3 and the predicted regime of the point (meltable_post.conditions owns the formulas):
+# printed by the CLI as deck comments, the cell's warnings also on stderr.
+def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
+    import sys
+    from .conditions import V_RATIO_PAPER, conditions, describe
+    c = conditions(p["G"], p["M"], p["h_over_delta"], V_RATIO_PAPER if v_ratio is None else v_ratio)
+    for w in c.warnings:
+        print(f"meltable_post.params: warning: {w}", file=sys.stderr)
+    return "".join(f"# {line}\n" for line in describe(c))
 
 
 if __name__ == "__main__":
