@@ -1,0 +1,318 @@
+"""Slip events and the regime of one shear-cell run (model section 8).
+
+Reads the thermo of examples/shear_cell/in.shear_cell (one or more logs of
+the same run in order, e.g. a run and its continuations from restart files)
+by column NAME (`COLUMNS`), finds the slip events with
+meltable_post.events.find_events, describes each one and classifies the run:
+
+- every slip event: start and end (step, time, t/t_gamma), stress drop
+  (drive stress K_D (x_D - x_w), also over sigma), slip, peak wall velocity
+  v* (and v*/v_D), peak melt volume fraction from the slip to the next
+  melting slip, theta_hat = (theta_bar - theta_0)/dtheta_m at the start, at
+  the end, its peak and its minimum before the next melting slip, bonds and
+  (when the deck outputs them) the clusters and largest cluster at the start
+  and the end, and the time to the next event in t_gamma = h0/v_D (h0 the
+  initial gap, as in meltable_post.plot_cell);
+- a slip *melts* when its peak melt fraction exceeds `melt_min`;
+- after each melting slip, the interval up to the next melting slip (or the
+  end of the run) is labelled:
+    not_refrozen     the melt fraction never falls to `refrozen_max`
+    refrozen_hot     it refreezes, but theta_hat stays above `theta_cooled`
+    refrozen_cooled  it refreezes and theta_hat falls to `theta_cooled`
+  The last interval (the run's tail) counts only if it lasts at least
+  `tail_min_t_gamma` or is already refrozen_cooled (a conclusive state).
+- the run's class (model section 8):
+    non_melting    the melt fraction never exceeds `melt_min`
+    fully_melting  most labelled intervals are not_refrozen (or melt persists
+                   over the last `tail_min_t_gamma` of a run without events)
+    intermediate   most are refrozen_hot (t_c ~ t_stick: the melt refreezes
+                   but theta_bar does not return toward theta_0)
+    cyclic         most are refrozen_cooled
+    undetermined   the run melts but no interval after a melting slip can be
+                   judged (e.g. it ended during or just after the slip)
+  A tie goes to the label of the later interval.
+
+The thresholds are the fields of `Thresholds` (CLI options of the same
+names).  Writes DIR/events.csv and DIR/summary.json.
+
+    python -m meltable_post.regime log.cell [log.resume1 ...] --params params.in --out DIR
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from collections import Counter
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+
+from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
+from .events import find_events
+from .logfile import read_thermo
+from .plot_cell import read_params
+
+UNDETERMINED = "undetermined"
+
+# Logical quantity -> thermo header in examples/shear_cell/in.shear_cell (LIGGGHTS
+# prints the first 8 characters of a c_/f_/v_ ID, without the prefix).
+COLUMNS = {
+    "step": "Step",
+    "time": "Time",
+    "x_driver": "wall[1]",        # fix wall/shear/spring output 1
+    "x_wall": "wall[2]",          # output 2
+    "v_wall": "wall[3]",          # output 3
+    "tau": "wall[5]",             # output 5: grains' shear stress on the wall
+    "tau_over_sigma": "wall[6]",  # output 6
+    "gap": "wall[8]",             # output 8
+    "theta_hat": "theta_ha",      # v_theta_hat = (f_heat[1] - theta0)/dtheta_m
+    "theta_max": "heat[2]",       # fix melt/layer output 2
+    "melt_fraction": "heat[3]",   # output 3
+    "bonds": "heat[9]",           # output 9
+}
+# Read when present (compute cluster/bond outputs 1 and 2 under a few likely IDs).
+OPTIONAL_COLUMNS = {
+    "clusters": ("cl[1]", "cluster[1]", "clus[1]", "cb[1]"),
+    "largest_cluster": ("cl[2]", "cluster[2]", "clus[2]", "cb[2]"),
+}
+
+
+@dataclass
+class Thresholds:
+    v_factor: float = 3.0          # a slip: wall faster than v_factor v_D (events.find_events)
+    noise_factor: float = 3.0      # ... with a drop above noise_factor x granular noise
+    melt_min: float = 0.01         # a slip melts: peak melt volume fraction above this
+    refrozen_max: float = 0.01     # refrozen: the melt fraction falls to this or below
+    theta_cooled: float = 0.3      # cooled: (theta_bar - theta_0)/dtheta_m falls to this or below
+    tail_min_t_gamma: float = 3.0  # the run's tail is judged if it lasts at least this long
+
+
+class RegimeError(ValueError):
+    pass
+
+
+def read_series(logs, columns=None) -> dict:
+    """Join the shear-cell thermo blocks of `logs` (in order) into one series
+    keyed by logical name.  A block starting at step s replaces the rows at
+    steps >= s before it (a continuation from a restart written at step s)."""
+    columns = dict(COLUMNS, **(columns or {}))
+    segments = []
+    for log in logs:
+        if not Path(log).is_file():
+            raise RegimeError(f"regime: log file '{log}' not found")
+        for block in read_thermo(str(log)):
+            if columns["tau"] in block and block.nrows:
+                segments.append(block)
+    if not segments:
+        raise RegimeError(f"regime: no thermo block with column '{columns['tau']}' in {', '.join(map(str, logs))}")
+    names = {}
+    for name, header in columns.items():
+        if header not in segments[0]:
+            raise RegimeError(f"regime: thermo column '{header}' ({name}) missing; the log has: "
+                              + " ".join(segments[0].keys()))
+        names[name] = header
+    for name, candidates in OPTIONAL_COLUMNS.items():
+        for header in candidates:
+            if all(header in s for s in segments):
+                names[name] = header
+                break
+    out = {name: np.empty(0) for name in names}
+    for seg in segments:
+        steps = seg[names["step"]]
+        keep = out["step"] < steps[0]
+        for name, header in names.items():
+            if header not in seg:
+                raise RegimeError(f"regime: thermo column '{header}' ({name}) missing in a later block")
+            out[name] = np.concatenate([out[name][keep], seg[header]])
+    return out
+
+
+def _f(x):
+    x = float(x)
+    return None if not math.isfinite(x) else x
+
+
+def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: Thresholds | None = None) -> dict:
+    """Events and class of one run (module doc).  Returns {"events": [...], "summary": {...}}."""
+    th = thresholds or Thresholds()
+    t, step = series["time"], series["step"]
+    n = len(t)
+    if n < 3:
+        raise RegimeError(f"regime: only {n} thermo rows; need at least 3")
+    t_gamma = series["gap"][0] / vd
+    tn = t / t_gamma
+    melt, theta = series["melt_fraction"], series["theta_hat"]
+    events, noise = find_events(t, series["x_driver"], series["x_wall"], series["v_wall"], series["tau"],
+                                kd, vd, v_factor=th.v_factor, noise_factor=th.noise_factor)
+    # peak melt from the slip to the next slip (melting or not: the next event bounds the slip's own melt)
+    peak_melt = []
+    for k, ev in enumerate(events):
+        stop = events[k + 1].start if k + 1 < len(events) else n
+        peak_melt.append(float(melt[ev.start:stop].max()))
+    melts = [pm > th.melt_min for pm in peak_melt]
+    melting_rows = [ev.start for ev, m in zip(events, melts) if m]
+    rows = []
+    labels = []
+    for k, ev in enumerate(events):
+        nxt_any = events[k + 1].start if k + 1 < len(events) else None
+        later_melting = [r for r in melting_rows if r > ev.start]
+        nxt_melt = later_melting[0] if later_melting else None
+        stop = nxt_melt if nxt_melt is not None else n
+        after = slice(ev.end, max(stop, ev.end + 1))
+        row = {
+            "event": k + 1,
+            "start_step": int(step[ev.start]), "end_step": int(step[ev.end]),
+            "t_start": ev.t_start, "t_end": ev.t_end,
+            "t_start_t_gamma": float(tn[ev.start]), "t_end_t_gamma": float(tn[ev.end]),
+            "stress_drop": ev.stress_drop, "stress_drop_over_sigma": ev.stress_drop / sigma,
+            "peak_drive_stress_over_sigma": float(kd * (series["x_driver"][ev.start] - series["x_wall"][ev.start])) / sigma,
+            "slip": ev.slip, "v_star": ev.peak_velocity, "v_star_over_v_D": ev.peak_velocity / vd,
+            "peak_melt_fraction": peak_melt[k], "melts": bool(melts[k]),
+            "theta_hat_before": float(theta[ev.start]), "theta_hat_after": float(theta[ev.end]),
+            "theta_hat_peak": float(theta[ev.start:stop].max()),
+            "theta_hat_min_before_next": float(theta[after].min()),
+            "melt_min_before_next": float(melt[after].min()),
+            "bonds_before": float(series["bonds"][ev.start]), "bonds_after": float(series["bonds"][ev.end]),
+            "clusters_before": None, "clusters_after": None,
+            "largest_cluster_before": None, "largest_cluster_after": None,
+            "to_next_t_gamma": float(tn[nxt_any] - tn[ev.start]) if nxt_any is not None else None,
+            "to_next_melting_t_gamma": (float(tn[nxt_melt] - tn[ev.start])
+                                        if melts[k] and nxt_melt is not None else None),
+            "interval": None,
+        }
+        for name in ("clusters", "largest_cluster"):
+            if name in series:
+                row[f"{name}_before"] = float(series[name][ev.start])
+                row[f"{name}_after"] = float(series[name][ev.end])
+        if melts[k]:
+            refrozen = row["melt_min_before_next"] <= th.refrozen_max
+            cooled = row["theta_hat_min_before_next"] <= th.theta_cooled
+            label = "not_refrozen" if not refrozen else ("refrozen_cooled" if cooled else "refrozen_hot")
+            tail = nxt_melt is None
+            judged = (not tail or tn[-1] - tn[ev.end] >= th.tail_min_t_gamma or label == "refrozen_cooled")
+            row["interval"] = label if judged else f"{label} (tail too short, not judged)"
+            if judged:
+                labels.append(label)
+        rows.append(row)
+
+    reasons = []
+    max_melt = float(melt.max())
+    if max_melt <= th.melt_min:
+        regime = NON_MELTING
+        reasons.append(f"the melt fraction never exceeds {th.melt_min:g} (max {max_melt:.3g})")
+    elif labels:
+        counts = Counter(labels)
+        best = max(counts.values())
+        winners = [lab for lab in counts if counts[lab] == best]
+        label = [lab for lab in labels if lab in winners][-1]
+        regime = {"not_refrozen": FULLY_MELTING, "refrozen_hot": INTERMEDIATE,
+                  "refrozen_cooled": CYCLIC}[label]
+        reasons.append("intervals after melting slips: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
+    else:
+        tail = tn >= tn[-1] - th.tail_min_t_gamma
+        if not melting_rows and tn[-1] - tn[0] >= th.tail_min_t_gamma and melt[tail].min() > th.refrozen_max:
+            regime = FULLY_MELTING
+            reasons.append(f"melt persists (> {th.refrozen_max:g}) over the last {th.tail_min_t_gamma:g} t_gamma "
+                           "without melting slips")
+        else:
+            regime = UNDETERMINED
+            reasons.append("the run melts but no interval after a melting slip can be judged")
+
+    def median(key, only_melting):
+        vals = [r[key] for r in rows if r[key] is not None and (r["melts"] or not only_melting)]
+        return _f(np.median(vals)) if vals else None
+
+    melted = regime not in (NON_MELTING,)
+    summary = {
+        "regime": regime,
+        "reasons": reasons,
+        "events": len(events),
+        "melting_events": int(sum(melts)),
+        "interval_labels": dict(Counter(labels)),
+        "recurrence_t_gamma": (median("to_next_melting_t_gamma", True) if melted and sum(melts) >= 2
+                               else median("to_next_t_gamma", False)),
+        "v_star_over_v_D": median("v_star_over_v_D", melted and any(melts)),
+        "stress_drop_over_sigma": median("stress_drop_over_sigma", melted and any(melts)),
+        "max_melt_fraction": max_melt,
+        "granular_noise": noise,
+        "t_gamma": float(t_gamma),
+        "duration_t_gamma": float(tn[-1] - tn[0]),
+        "first_step": int(step[0]), "last_step": int(step[-1]),
+        "thresholds": asdict(th),
+        "has_clusters": "largest_cluster" in series,
+    }
+    return {"events": rows, "summary": summary}
+
+
+EVENT_FIELDS = ["event", "start_step", "end_step", "t_start", "t_end", "t_start_t_gamma", "t_end_t_gamma",
+                "stress_drop", "stress_drop_over_sigma", "peak_drive_stress_over_sigma", "slip", "v_star",
+                "v_star_over_v_D", "peak_melt_fraction", "melts", "theta_hat_before", "theta_hat_after",
+                "theta_hat_peak", "theta_hat_min_before_next", "melt_min_before_next", "bonds_before",
+                "bonds_after", "clusters_before", "clusters_after", "largest_cluster_before",
+                "largest_cluster_after", "to_next_t_gamma", "to_next_melting_t_gamma", "interval"]
+
+
+def write_outputs(result: dict, out_dir, extra: dict | None = None) -> dict:
+    """events.csv and summary.json in out_dir; returns the summary written."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "events.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=EVENT_FIELDS)
+        w.writeheader()
+        for row in result["events"]:
+            w.writerow({k: ("" if row[k] is None else row[k]) for k in EVENT_FIELDS})
+    summary = dict(extra or {}, **result["summary"])
+    tmp = out / "summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=1) + "\n")
+    tmp.replace(out / "summary.json")            # a summary.json is always complete
+    return summary
+
+
+def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
+    if not Path(params_path).is_file():
+        raise RegimeError(f"regime: parameter file '{params_path}' not found (--params)")
+    p = read_params(params_path)
+    missing = [k for k in ("kd", "vd") if k not in p]
+    if missing:
+        raise RegimeError(f"regime: parameter file '{params_path}' lacks 'variable {missing[0]} equal ...'")
+    series = read_series(logs, columns)
+    return analyse(series, p["kd"], p["vd"], p.get("sigma", 1.0), thresholds)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m meltable_post.regime",
+                                 description="slip events and regime of a shear-cell run "
+                                             "(writes OUT/events.csv and OUT/summary.json)")
+    ap.add_argument("logs", nargs="+", metavar="LOG", help="LIGGGHTS log(s) of one run, in order")
+    ap.add_argument("--params", help="deck variables file (kd, vd, sigma); default: params.in beside the first log")
+    ap.add_argument("--out", required=True, help="output folder")
+    ap.add_argument("--column", action="append", default=[], metavar="NAME=HEADER",
+                    help="thermo header of a quantity (names: " + ", ".join(COLUMNS) + ")")
+    for f in fields(Thresholds):
+        ap.add_argument("--" + f.name.replace("_", "-"), type=float, default=f.default,
+                        help=f"threshold {f.name} (default %(default)g; see the module doc)")
+    a = ap.parse_args(argv)
+    try:
+        columns = {}
+        for item in a.column:
+            name, sep, header = item.partition("=")
+            if not sep or name not in COLUMNS:
+                raise RegimeError(f"regime: --column '{item}': expected NAME=HEADER with NAME one of "
+                                  + ", ".join(COLUMNS))
+            columns[name] = header
+        th = Thresholds(**{f.name: getattr(a, f.name) for f in fields(Thresholds)})
+        params = a.params or str(Path(a.logs[0]).parent / "params.in")
+        result = analyse_logs(a.logs, params, th, columns)
+        s = write_outputs(result, a.out, {"logs": [str(x) for x in a.logs]})
+    except (RegimeError, OSError) as err:
+        sys.exit(f"error: {err}")
+    rec = s["recurrence_t_gamma"]
+    print(f"{s['regime']}: {s['events']} slip events ({s['melting_events']} melting), "
+          f"recurrence {'-' if rec is None else f'{rec:.3g}'} t_gamma; wrote {a.out}/events.csv, {a.out}/summary.json")
+
+
+if __name__ == "__main__":
+    main()
