@@ -1,0 +1,616 @@
+"""Resumable sweeps of the fault shear cell over the (G, M) phase diagram
+(model section 8), on a laptop or on a cluster.
+
+    python -m meltable_post.sweep run --G 0.1 1 10 --M 0.05 0.3 0.8 [--h-over-delta 0.1]
+        [--size quick|paper] [--np N] [--jobs J] --out DIR [--slurm]
+    python -m meltable_post.sweep collect DIR
+    python -m meltable_post.sweep status DIR
+    python -m meltable_post.sweep point DIR/POINT      (one point; what a --slurm task runs)
+
+`run` makes one folder per point, DIR/G<g>_M<m>_r<h/Delta>/, holding
+params.json (the point, its deck variables, C1-C3), params.in (the deck
+variables, from meltable_post.params), in.cell (examples/shear_cell/in.shear_cell
+with a `restart` line before its final run), the logs and, when the run has
+ended, events.csv and summary.json (meltable_post.regime).  A point with a
+summary.json is skipped.  A point without one (killed half way) continues
+from its newest restart file cell.restart.<step>: in.resume reads it
+(read_restart, `newton off` again) and runs the same deck body `upto` the
+same final step, logging to log.resume<k>; a restart file that cannot be
+read is renamed *.bad and the next older one is tried.  A run that stops on
+a LIGGGHTS ERROR (for example a collapsed gap) is not retried: its summary
+holds status "error", the ERROR line and the classification of what ran.
+
+The packing is prepared once per size in DIR/packing_<size>/
+(meltable_post.packing.shear_cell, then examples/stock_shear/in.prepare), as
+examples/quick/run.sh (size quick: 604 grains, h ~ 6.6) and
+examples/regimes/run.sh (size paper: about 5,000 grains, h ~ 10) do.
+
+`--jobs J` runs J points side by side (each on --np ranks); one progress
+line is printed per point.  `--slurm` writes DIR/sweep.slurm, a job array
+with one unfinished point per task (`srun` launches LIGGGHTS inside), and
+submits nothing.  `collect` writes DIR/points.csv, DIR/points.h5,
+DIR/phase_diagram.png (points by observed regime over the C1-C3 lines of each
+h/Delta, one-order bands; the paper's Fig. 3a) and DIR/typical_runs.png
+(tau/sigma and theta_hat against t/t_gamma, one run per observed regime; Fig. 3b).
+
+Model options go to meltable_post.params.shear_cell_params with
+`--set NAME=VALUE` (e.g. --set bond_springs=on --set max_melt_depth=0.9);
+single deck variables can be overridden after it with `--var NAME=VALUE`.
+The executable is --lmp (default $MELTABLE_LMP, else build/lmp_meltable) and
+the launcher --mpirun (a template with {np}; default $MELTABLE_MPIRUN, else
+"mpirun -np {np}"; "none" runs the executable directly).
+"""
+from __future__ import annotations
+
+import argparse
+import fcntl
+import inspect
+import itertools
+import json
+import os
+import re
+import shlex
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from . import params as params_mod
+from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
+from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
+
+REPO = Path(__file__).resolve().parents[2]
+DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
+PREPARE_DECK = REPO / "examples" / "stock_shear" / "in.prepare"
+
+# Packings: geometry for meltable_post.packing.shear_cell, preparation steps
+# for in.prepare, the gap h used to set the deck variables, default length.
+SIZES = {
+    "quick": {"packing": {"seed": 3}, "prepare": {}, "h": 6.6, "nsteps": 1_500_000},       # examples/quick
+    "paper": {"packing": {"nx": 24, "nz": 12, "layers": 21, "seed": 11},                    # examples/regimes
+              "prepare": {"ncompress": 30000, "nrelax": 15000}, "h": 10.0, "nsteps": 3_000_000},
+}
+RESTART_PREFIX = "cell.restart"
+RESTORED_BY_RESTART = {"units", "atom_style", "boundary", "dimension"}
+AFTER_READ_RESTART = {"newton", "communicate", "comm_modify"}
+
+
+class SweepError(RuntimeError):
+    pass
+
+
+def point_name(G: float, M: float, r: float) -> str:
+    return f"G{G:g}_M{M:g}_r{r:g}"
+
+
+def _value(text: str):
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text
+
+
+def _pairs(items, option):
+    out = {}
+    for item in items or []:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise SweepError(f"sweep run: {option} '{item}': expected NAME=VALUE")
+        out[name] = _value(value)
+    return out
+
+
+# ---------------------------------------------------------------- decks
+
+def restart_deck(deck_text: str) -> str:
+    """The deck with `restart ${restart_every} cell.restart.*` before its final run."""
+    lines_ = deck_text.rstrip("\n").split("\n")
+    runs = [k for k, l in enumerate(lines_) if re.match(r"\s*run\s", l)]
+    if not runs:
+        raise SweepError("sweep: the shear-cell deck has no run command")
+    k = runs[-1]
+    return "\n".join(lines_[:k] + [f"restart         ${{restart_every}} {RESTART_PREFIX}.*"] + lines_[k:]) + "\n"
+
+
+def resume_deck(cell_text: str) -> str:
+    """The same run continued from ${restart_file} up to the same final step."""
+    lines_ = cell_text.rstrip("\n").split("\n")
+    reads = [k for k, l in enumerate(lines_) if re.match(r"\s*read_data\s", l)]
+    runs = [k for k, l in enumerate(lines_) if re.match(r"\s*run\s", l)]
+    if len(reads) != 1 or not runs:
+        raise SweepError("sweep: the shear-cell deck needs one read_data and a final run")
+    before, after = [], []
+    for l in lines_[:reads[0]]:
+        word = l.split()[0] if l.split() else ""
+        if word in RESTORED_BY_RESTART:
+            continue
+        (after if word in AFTER_READ_RESTART else before).append(l)
+    final = lines_[runs[-1]].split()
+    if len(final) != 2:
+        raise SweepError(f"sweep: the deck's final run must be 'run N' (got '{lines_[runs[-1]]}')")
+    return "\n".join(["# continuation of in.cell from a restart file (meltable_post.sweep)"] + before
+                     + ["read_restart    ${restart_file}"] + after + lines_[reads[0] + 1:runs[-1]]
+                     + [f"run             {final[1]} upto"]) + "\n"
+
+
+def restart_files(pdir: Path) -> list[tuple[int, Path]]:
+    """(step, path) of the point's restart files, newest first."""
+    out = []
+    for f in pdir.glob(RESTART_PREFIX + ".*"):
+        m = re.fullmatch(re.escape(RESTART_PREFIX) + r"\.(\d+)", f.name)
+        if m:
+            out.append((int(m.group(1)), f))
+    return sorted(out, reverse=True)
+
+
+def point_logs(pdir: Path) -> list[Path]:
+    logs = [pdir / "log.cell"] if (pdir / "log.cell").exists() else []
+    resumes = sorted((int(m.group(1)), f) for f in pdir.glob("log.resume*")
+                     if (m := re.fullmatch(r"log\.resume(\d+)", f.name)))
+    return logs + [f for _, f in resumes]
+
+
+# ---------------------------------------------------------------- running
+
+def launcher(template: str, np_: int) -> list[str]:
+    if template.strip() == "none":
+        if np_ != 1:
+            raise SweepError("sweep: --mpirun none runs one process; use --np 1")
+        return []
+    return shlex.split(template.replace("{np}", str(np_)))
+
+
+def _run(cmd, cwd, log_path, timeout=None):
+    """Run LIGGGHTS; returns (rc, first ERROR line of the log or None)."""
+    env = dict(os.environ)
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    with open(Path(cwd) / (Path(log_path).name + ".out"), "w") as out:
+        proc = subprocess.run(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT, timeout=timeout)
+    error = None
+    for path in (Path(cwd) / log_path, Path(cwd) / (Path(log_path).name + ".out")):
+        if path.exists():
+            for line in path.read_text(errors="replace").splitlines():
+                if line.lstrip().startswith("ERROR"):
+                    error = re.sub(r"[^\x20-\x7e]", "?", line.strip())
+                    break
+        if error:
+            break
+    return proc.returncode, error
+
+
+def prepare_packing(sweep_dir: Path, size: str, cfg: dict) -> Path:
+    """DIR/packing_<size>/prepared.data, made once (a file lock serialises concurrent callers)."""
+    from .packing import shear_cell
+    pack = sweep_dir / f"packing_{size}"
+    pack.mkdir(parents=True, exist_ok=True)
+    prepared = pack / "prepared.data"
+    with open(pack / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if prepared.exists():
+            return prepared
+        geo = shear_cell(str(pack / "shear.data"), **SIZES[size]["packing"])
+        variables = {"deckdir": PREPARE_DECK.parent, "area": geo["area"], "ntop": geo["n_wall"],
+                     "data": "shear.data", "prepared": "prepared.data.tmp", **SIZES[size]["prepare"]}
+        cmd = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"], "-in", str(PREPARE_DECK), "-log", "log.prepare",
+                                                    "-screen", "none"]
+        for k, v in variables.items():
+            cmd += ["-var", k, str(v)]
+        rc, error = _run(cmd, pack, "log.prepare")
+        if rc != 0 or not (pack / "prepared.data.tmp").exists():
+            raise SweepError(f"sweep: packing preparation failed in {pack} (rc={rc}): {error or 'see log.prepare'}")
+        (pack / "prepared.data.tmp").replace(prepared)
+    return prepared
+
+
+def make_point(sweep_dir: Path, G, M, r, a, overrides, variables) -> Path:
+    """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it."""
+    size = SIZES[a.size]
+    nsteps = a.nsteps or size["nsteps"]
+    restart_every = a.restart_every or max(a.thermo_every, (nsteps // 20) // a.thermo_every * a.thermo_every)
+    try:
+        p = params_mod.shear_cell_params(G, M, r, h=size["h"], **overrides)
+    except TypeError as err:
+        allowed = [n for n in inspect.signature(params_mod.shear_cell_params).parameters
+                   if n not in ("G", "M", "h_over_delta", "h")]
+        raise SweepError(f"sweep run: --set: {err}; allowed names: {', '.join(allowed)}")
+    except ValueError as err:
+        raise SweepError(f"sweep run: {err}")
+    unknown = [k for k in variables if k not in p]
+    if unknown:
+        raise SweepError(f"sweep run: --var {unknown[0]}: not a deck variable (allowed: {', '.join(p)})")
+    p.update(variables)
+    c = conditions(G, M, r, a.v_ratio)
+    settings = {"G": G, "M": M, "h_over_delta": r, "size": a.size, "nsteps": nsteps, "thermo_every": a.thermo_every,
+                "restart_every": restart_every, "set": overrides, "var": variables, "v_ratio": a.v_ratio}
+    pdir = sweep_dir / point_name(G, M, r)
+    pj = pdir / "params.json"
+    if pj.exists():
+        old = json.loads(pj.read_text())
+        if old.get("settings") != settings:
+            diff = sorted(k for k in settings if old.get("settings", {}).get(k) != settings[k])
+            raise SweepError(f"sweep run: {pdir} was made with other settings ({', '.join(diff)}); "
+                             "use another --out or remove the point")
+        return pdir
+    pdir.mkdir(parents=True, exist_ok=True)
+    deck_text = restart_deck(Path(a.deck).read_text())
+    (pdir / "in.cell").write_text(deck_text)
+    (pdir / "in.resume").write_text(resume_deck(deck_text))
+    (pdir / "params.in").write_text(params_mod.deck_variables(p, nsteps, a.thermo_every, a.dump_every or nsteps))
+    tmp = pdir / "params.json.tmp"
+    tmp.write_text(json.dumps({"settings": settings, "deck_variables": p, "conditions": c.as_dict(),
+                               "predicted_regime": c.predicted,
+                               "prepared": (str(Path(a.prepared).resolve()) if a.prepared else None)},
+                              indent=1) + "\n")
+    tmp.replace(pj)
+    return pdir
+
+
+def run_point(pdir: Path, cfg: dict) -> dict:
+    """Run, continue or skip one point; returns {"status": ..., "line": progress text, ...}."""
+    pdir = Path(pdir).resolve()
+    if (pdir / "summary.json").exists():
+        s = json.loads((pdir / "summary.json").read_text())
+        return {"status": "skipped", "line": f"skipped (summary.json: {s.get('regime')})"}
+    if not (pdir / "params.json").exists():
+        raise SweepError(f"sweep: {pdir} has no params.json (make it with 'sweep run')")
+    pj = json.loads((pdir / "params.json").read_text())
+    settings = pj["settings"]
+    nsteps = settings["nsteps"]
+    prepared = Path(pj["prepared"]) if pj.get("prepared") else prepare_packing(pdir.parent, settings["size"], cfg)
+    base = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"]]
+    common = ["-screen", "none", "-var", "params", "params.in", "-var", "restart_every",
+              str(settings["restart_every"])]
+    t0 = time.time()
+    how = "ran"
+    while True:
+        candidates = restart_files(pdir)
+        if not candidates:
+            for f in pdir.glob("log.resume*"):
+                f.unlink()
+            log = "log.cell"
+            cmd = base + ["-in", "in.cell", "-log", log] + common + ["-var", "data", str(prepared), "-var", "out", "cell"]
+            resumed_from = None
+        else:
+            step, rfile = candidates[0]
+            k = len(point_logs(pdir))            # log.cell counts: the first continuation is log.resume1
+            log = f"log.resume{k}"
+            cmd = base + ["-in", "in.resume", "-log", log] + common + ["-var", "restart_file", rfile.name,
+                                                                       "-var", "out", f"resume{k}"]
+            resumed_from = step
+            how = f"resumed from step {step}"
+        rc, error = _run(cmd, pdir, log)
+        if resumed_from is not None and rc != 0 and error and "restart" in error.lower():
+            rfile.replace(rfile.with_name(rfile.name + ".bad"))      # unreadable: try the next older one
+            (pdir / log).unlink(missing_ok=True)
+            continue
+        break
+    wall = time.time() - t0
+    logs = point_logs(pdir)
+    last_step = None
+    try:
+        last_step = int(read_series(logs)["step"][-1])
+    except RegimeError:
+        pass
+    if rc != 0 and not error:
+        return {"status": "interrupted", "line": f"interrupted (rc={rc}) at step {last_step}; run again to continue"}
+    if rc == 0 and last_step != nsteps:
+        error = f"the run ended at step {last_step}, not {nsteps}"
+    extra = {"G": settings["G"], "M": settings["M"], "h_over_delta": settings["h_over_delta"],
+             "size": settings["size"], "nsteps": nsteps, "predicted_regime": pj["predicted_regime"],
+             "conditions": pj["conditions"], "status": "error" if error else "ok", "error": error,
+             "logs": [f.name for f in logs], "wall_s": wall, "np": cfg["np"], "how": how}
+    try:
+        result = analyse_logs(logs, pdir / "params.in", cfg.get("thresholds"))
+        v = result["summary"]["v_star_over_v_D"]
+        if v:
+            extra["predicted_regime_measured_v"] = conditions(settings["G"], settings["M"],
+                                                              settings["h_over_delta"], v).predicted
+    except RegimeError as err:
+        result = {"events": [], "summary": {"regime": None, "events": 0, "recurrence_t_gamma": None,
+                                            "reasons": [str(err)]}}
+    s = write_outputs(result, pdir, extra)
+    for step, f in restart_files(pdir)[1:]:            # keep the newest restart file only
+        f.unlink()
+    rec = s.get("recurrence_t_gamma")
+    line = (f"{'ERROR' if error else 'done'} in {wall:.0f} s ({how}): {s['regime']} (predicted {s['predicted_regime']}), "
+            f"{s['events']} slip events, recurrence {'-' if rec is None else f'{rec:.3g}'} t_gamma"
+            + (f"; {error}" if error else ""))
+    return {"status": "error" if error else "done", "line": line}
+
+
+# ---------------------------------------------------------------- slurm
+
+def slurm_script(sweep_dir: Path, names: list[str], cfg: dict, a) -> str:
+    post = Path(__file__).resolve().parents[1]
+    arr = " ".join(shlex.quote(n) for n in names)
+    opts = "".join(f"#SBATCH {o}\n" for o in a.slurm_option)
+    return f"""#!/bin/bash
+# Job array of the sweep in {sweep_dir}: one point per task (meltable_post.sweep).
+# Submit with: sbatch {sweep_dir / 'sweep.slurm'}   (nothing was submitted)
+#SBATCH --job-name=meltable-sweep
+#SBATCH --array=0-{len(names) - 1}
+#SBATCH --ntasks={cfg['np']}
+#SBATCH --time={a.slurm_time}
+#SBATCH --output={sweep_dir}/slurm-%A_%a.out
+{opts}set -euo pipefail
+points=({arr})
+point="${{points[$SLURM_ARRAY_TASK_ID]}}"
+export PYTHONPATH={shlex.quote(str(post))}${{PYTHONPATH:+:$PYTHONPATH}}
+exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str(sweep_dir))}/"$point" \\
+  --lmp {shlex.quote(cfg['lmp'])} --mpirun srun --np {cfg['np']}
+"""
+
+
+# ---------------------------------------------------------------- collect
+
+TABLE_FIELDS = ["point", "G", "M", "h_over_delta", "regime", "predicted_regime", "predicted_regime_measured_v",
+                "agrees", "line_distance", "events", "melting_events", "recurrence_t_gamma", "v_star_over_v_D",
+                "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s"]
+MARKERS = {"cyclic": ("o", "tab:green"), "fully_melting": ("s", "tab:red"), "non_melting": ("^", "tab:blue"),
+           "intermediate": ("D", "tab:orange"), "undetermined": ("x", "0.4"), "None": ("x", "0.4")}
+
+
+def table(sweep_dir: Path) -> list[dict]:
+    rows = []
+    for sj in sorted(sweep_dir.glob("*/summary.json")):
+        s = json.loads(sj.read_text())
+        c = s.get("conditions", {})
+        row = {k: s.get(k) for k in TABLE_FIELDS}
+        row["point"] = sj.parent.name
+        row["line_distance"] = c.get("line_distance")
+        row["agrees"] = s.get("regime") == s.get("predicted_regime")
+        rows.append(row)
+    return rows
+
+
+def write_table(rows, sweep_dir: Path):
+    import csv
+    import h5py
+    import numpy as np
+    with open(sweep_dir / "points.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=TABLE_FIELDS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r[k] is None else r[k]) for k in TABLE_FIELDS})
+    with h5py.File(sweep_dir / "points.h5", "w") as h5:
+        g = h5.create_group("points")
+        for k in TABLE_FIELDS:
+            vals = [r[k] for r in rows]
+            if all(isinstance(v, (int, float, bool)) or v is None for v in vals) and not all(v is None for v in vals):
+                g.create_dataset(k, data=np.array([np.nan if v is None else float(v) for v in vals]))
+            else:
+                g.create_dataset(k, data=np.array(["" if v is None else str(v) for v in vals], dtype=object),
+                                 dtype=h5py.string_dtype())
+        g.attrs["description"] = "one row per sweep point (meltable_post.sweep collect)"
+
+
+def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    ratios = sorted({r["h_over_delta"] for r in rows})
+    fig, axes = plt.subplots(1, len(ratios), figsize=(5.5 * len(ratios), 4.8), squeeze=False)
+    for ax, hd in zip(axes[0], ratios):
+        pts = [r for r in rows if r["h_over_delta"] == hd]
+        Gs = [r["G"] for r in pts]
+        Ms = [r["M"] for r in pts]
+        gx = np.logspace(np.log10(min(Gs + [1 / v_ratio])) - 1, np.log10(max(Gs + [1 / v_ratio])) + 1, 200)
+        my = (min(Ms + [2 * hd]) / 10, max(Ms + [2 * hd]) * 10)
+        L = lines(hd, v_ratio)
+        band = 10 ** 1.0
+        ax.axhline(L["C1_M"], color="k", ls="--", lw=1)
+        ax.axhspan(L["C1_M"] / band, L["C1_M"] * band, color="tab:purple", alpha=0.08)
+        ax.axvline(L["C2_G"], color="k", ls="-.", lw=1)
+        ax.axvspan(L["C2_G"] / band, L["C2_G"] * band, color="tab:cyan", alpha=0.08)
+        ax.plot(gx, L["C3_slope"] * gx, color="k", ls=":", lw=1.2)
+        ax.fill_between(gx, L["C3_slope"] * gx / band, L["C3_slope"] * gx * band, color="tab:red", alpha=0.08)
+        ax.text(gx[-1], L["C1_M"], " C1", va="center", ha="right", fontsize=8)
+        ax.text(L["C2_G"], my[1], " C2", va="top", fontsize=8)
+        seen = set()
+        for r in pts:
+            key = str(r["regime"])
+            mk, col = MARKERS.get(key, MARKERS["None"])
+            ax.scatter(r["G"], r["M"], marker=mk, color=col, s=55, zorder=3,
+                       edgecolor="k" if r["agrees"] else col, label=None if key in seen else key)
+            seen.add(key)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlim(gx[0], gx[-1])
+        ax.set_ylim(*my)
+        ax.set_xlabel("G")
+        ax.set_ylabel("M")
+        ax.set_title(f"h/Delta = {hd:g}; C1 --, C2 -., C3 : (v*/v_D = {v_ratio:g})", fontsize=9)
+        ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def plot_typical_runs(rows, sweep_dir: Path, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    picks = []
+    for regime in REGIMES:
+        cands = [r for r in rows if r["regime"] == regime]
+        if cands:   # the point farthest from the C1-C3 lines, agreeing ones first
+            picks.append(max(cands, key=lambda r: (bool(r["agrees"]), r["line_distance"] or 0)))
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
+    for r in picks:
+        pdir = sweep_dir / r["point"]
+        try:
+            s = read_series(point_logs(pdir))
+        except RegimeError:
+            continue
+        t = s["time"] * json.loads((pdir / "params.json").read_text())["deck_variables"]["vd"] / s["gap"][0]
+        mk, col = MARKERS.get(r["regime"], MARKERS["None"])
+        lab = f"{r['regime']} (G={r['G']:g}, M={r['M']:g})"
+        axes[0].plot(t, s["tau_over_sigma"], lw=0.7, color=col, label=lab)
+        axes[1].plot(t, s["theta_hat"], lw=1.0, color=col, label=lab)
+    axes[0].set_ylabel(r"$\tau/\sigma_{yy}$")
+    axes[1].set_ylabel(r"$(\bar\theta-\theta_0)/\Delta\theta_m$")
+    axes[1].axhline(1.0, color="k", ls="--", lw=0.6)
+    axes[1].set_xlabel(r"$t/t_\gamma$")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def status_lines(sweep_dir: Path) -> list[str]:
+    out = []
+    for pj in sorted(sweep_dir.glob("*/params.json")):
+        pdir = pj.parent
+        settings = json.loads(pj.read_text())["settings"]
+        if (pdir / "summary.json").exists():
+            s = json.loads((pdir / "summary.json").read_text())
+            out.append(f"{pdir.name}: {s.get('status')} {s.get('regime')} (predicted {s.get('predicted_regime')})")
+            continue
+        try:
+            step = int(read_series(point_logs(pdir))["step"][-1])
+            out.append(f"{pdir.name}: step {step} of {settings['nsteps']} ({100 * step / settings['nsteps']:.0f} %)")
+        except RegimeError:
+            out.append(f"{pdir.name}: not started")
+    return out
+
+
+# ---------------------------------------------------------------- CLI
+
+def _exe_args(p):
+    p.add_argument("--lmp", default=os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable"),
+                   help="LIGGGHTS executable (default $MELTABLE_LMP, else build/lmp_meltable)")
+    p.add_argument("--mpirun", default=os.environ.get("MELTABLE_MPIRUN") or "mpirun -np {np}",
+                   help="launcher template, {np} = ranks ('none': run the executable directly)")
+    p.add_argument("--np", type=int, default=1, help="MPI ranks per point (default 1)")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m meltable_post.sweep",
+                                 description="resumable shear-cell sweeps over the (G, M) phase diagram")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="run (or continue) the points of a sweep")
+    r.add_argument("--G", type=float, nargs="+", required=True)
+    r.add_argument("--M", type=float, nargs="+", required=True)
+    r.add_argument("--h-over-delta", type=float, nargs="+", default=[0.1], help="default %(default)s")
+    r.add_argument("--size", choices=sorted(SIZES), default="quick",
+                   help="quick: the 604-grain packing; paper: the 5,000-grain one")
+    r.add_argument("--jobs", type=int, default=1, help="points run side by side (default 1)")
+    r.add_argument("--out", required=True, help="sweep folder")
+    r.add_argument("--nsteps", type=int, help="steps per point (default: quick 1.5M, paper 3M)")
+    r.add_argument("--thermo-every", type=int, default=1000)
+    r.add_argument("--dump-every", type=int, help="grain dump interval (default: the final state only)")
+    r.add_argument("--restart-every", type=int, help="restart interval (default about nsteps/20)")
+    r.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="keyword of meltable_post.params.shear_cell_params (the model options)")
+    r.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                   help="override one deck variable after the parameter helper")
+    r.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the predicted C2")
+    r.add_argument("--prepared", help="use this prepared packing (data file) instead of preparing one")
+    r.add_argument("--deck", default=str(DECK), help="shear-cell deck (default examples/shear_cell/in.shear_cell)")
+    r.add_argument("--slurm", action="store_true", help="write DIR/sweep.slurm (job array) and submit nothing")
+    r.add_argument("--slurm-time", default="24:00:00", help="time limit per task (default %(default)s)")
+    r.add_argument("--slurm-option", action="append", default=[], metavar="OPT",
+                   help="extra #SBATCH option, e.g. --partition=compute")
+    _exe_args(r)
+    pt = sub.add_parser("point", help="run (or continue) one point folder (a --slurm task)")
+    pt.add_argument("point_dir")
+    _exe_args(pt)
+    c = sub.add_parser("collect", help="table, phase_diagram.png and typical_runs.png of a sweep")
+    c.add_argument("dir")
+    c.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the C2 line")
+    st = sub.add_parser("status", help="where each point of a sweep stands")
+    st.add_argument("dir")
+    a = ap.parse_args(argv)
+    try:
+        if a.cmd == "collect":
+            d = Path(a.dir)
+            rows = table(d)
+            if not rows:
+                raise SweepError(f"sweep collect: no */summary.json in {d}")
+            write_table(rows, d)
+            plot_phase_diagram(rows, d / "phase_diagram.png", a.v_ratio)
+            plot_typical_runs(rows, d, d / "typical_runs.png")
+            ok = sum(1 for r in rows if r["agrees"])
+            print(f"{len(rows)} points, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
+                  "typical_runs.png")
+            return
+        if a.cmd == "status":
+            print("\n".join(status_lines(Path(a.dir))) or "no points")
+            return
+        if a.np < 1:
+            raise SweepError(f"sweep {a.cmd}: --np must be >= 1 (got {a.np})")
+        cfg = {"lmp": a.lmp, "mpirun": a.mpirun, "np": a.np}
+        if a.cmd == "point":
+            res = run_point(Path(a.point_dir), cfg)
+            print(f"{Path(a.point_dir).name}: {res['line']}", flush=True)
+            sys.exit(0 if res["status"] in ("done", "skipped") else 1)
+        if a.jobs < 1:
+            raise SweepError(f"sweep run: --jobs must be >= 1 (got {a.jobs})")
+        for name in ("G", "M", "h_over_delta"):
+            if any(not v > 0 for v in getattr(a, name)):
+                raise SweepError(f"sweep run: --{name.replace('_', '-')} values must be > 0")
+        if a.nsteps is not None and a.nsteps < 1:
+            raise SweepError("sweep run: --nsteps must be >= 1")
+        if not Path(a.deck).is_file():
+            raise SweepError(f"sweep run: --deck {a.deck}: no such file")
+        if a.prepared and not Path(a.prepared).is_file():
+            raise SweepError(f"sweep run: --prepared {a.prepared}: no such file")
+        if not a.slurm and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
+            raise SweepError(f"sweep run: --lmp {a.lmp}: executable not found (build first, or set MELTABLE_LMP)")
+        overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
+        out = Path(a.out).resolve()
+        out.mkdir(parents=True, exist_ok=True)
+        points = [make_point(out, G, M, hd, a, overrides, variables)
+                  for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M)]
+        todo = [p for p in points if not (p / "summary.json").exists()]
+        if a.slurm:
+            if not todo:
+                print(f"all {len(points)} points have a summary.json; no script written")
+                return
+            script = out / "sweep.slurm"
+            script.write_text(slurm_script(out, [p.name for p in todo], cfg, a))
+            print(f"wrote {script}: {len(todo)} tasks of {a.np} ranks (submit with: sbatch {script})")
+            return
+        print(f"sweep {out}: {len(points)} points, {len(points) - len(todo)} done, {len(todo)} to run "
+              f"({a.jobs} side by side, {a.np} ranks each)", flush=True)
+        if todo and not a.prepared:
+            sizes = {json.loads((p / 'params.json').read_text())["settings"]["size"] for p in todo}
+            for size in sizes:
+                prepare_packing(out, size, cfg)
+        lock = threading.Lock()
+        count = itertools.count(1)
+        failures = []
+
+        def one(p):
+            try:
+                res = run_point(p, cfg)
+            except (SweepError, OSError) as err:
+                res = {"status": "failed", "line": f"failed: {err}"}
+            with lock:
+                print(f"[{next(count)}/{len(points)}] {p.name}: {res['line']}", flush=True)
+                if res["status"] not in ("done", "skipped"):
+                    failures.append(p.name)
+
+        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+            list(pool.map(one, points))
+        if failures:
+            sys.exit(f"error: {len(failures)} point(s) did not finish: {', '.join(failures)}")
+    except (SweepError, RegimeError, OSError, ValueError) as err:
+        sys.exit(f"error: {err}")
+
+
+def shutil_which(name):
+    import shutil
+    return shutil.which(name)
+
+
+if __name__ == "__main__":
+    main()
