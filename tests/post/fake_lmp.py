@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""A stand-in for lmp_meltable in the sweep tests (no LIGGGHTS): it follows
+the command line and the few deck commands the sweep relies on, and writes a
+constructed cyclic series (synthetic.py) as the thermo of the log.
+
+- `write_data X` in the deck: writes the data file X (packing preparation);
+- `include ${params}`: reads kd, vd, nsteps, thermo_every from it;
+- `restart N prefix.*`: writes prefix.<step> (holding the step) every N steps;
+- `read_restart F`: starts at the step held in F ("ERROR: Invalid restart file" if unreadable);
+- `run N` / `run N upto`.
+Environment: FAKE_LMP_DIE_POINT (folder name) + FAKE_LMP_DIE_AT_STEP: that point
+is killed (SIGKILL) once at that step (marker file .died); FAKE_LMP_ERROR_POINT
++ FAKE_LMP_ERROR_AT_STEP: that point stops with a LIGGGHTS-like ERROR line;
+FAKE_LMP_CALLS: a file that gets one line per invocation (cwd and deck).
+"""
+import os
+import re
+import signal
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import synthetic  # noqa: E402
+
+
+def main(argv):
+    args = {"var": {}}
+    k = 0
+    while k < len(argv):
+        if argv[k] == "-var":
+            args["var"][argv[k + 1]] = argv[k + 2]
+            k += 3
+        else:
+            args[argv[k].lstrip("-")] = argv[k + 1]
+            k += 2
+    var = dict(args["var"])
+    cwd = Path.cwd()
+    if os.environ.get("FAKE_LMP_CALLS"):
+        with open(os.environ["FAKE_LMP_CALLS"], "a") as fh:
+            fh.write(f"{cwd.name} {args['in']}\n")
+    deck = Path(args["in"]).read_text()
+    log = open(args.get("log", "log.lammps"), "w")
+
+    def subst(text):
+        return re.sub(r"\$\{(\w+)\}", lambda m: str(var[m.group(1)]), text)
+
+    for line in deck.splitlines():
+        words = line.split()
+        if not words or words[0].startswith("#"):
+            continue
+        if words[0] == "variable" and words[2] in ("index", "equal") and words[1] not in var:
+            var[words[1]] = words[3]
+    if "write_data" in deck:
+        Path(subst(re.search(r"write_data\s+(\S+)", deck).group(1))).write_text("fake prepared data\n")
+        log.write("Loop time of 0.1 on 1 procs\n")
+        return 0
+    for line in Path(var["params"]).read_text().splitlines():
+        m = re.match(r"variable\s+(\w+)\s+(?:equal|index)\s+(\S+)", line)
+        if m:
+            var.setdefault(m.group(1), m.group(2))
+    nsteps, every = int(float(var["nsteps"])), int(float(var["thermo_every"]))
+    start = 0
+    m = re.search(r"read_restart\s+(\S+)", deck)
+    if m:
+        try:
+            start = int(Path(subst(m.group(1))).read_text())
+        except ValueError:
+            log.write("ERROR: Invalid restart file (fake_lmp)\n")
+            return 1
+    run = re.findall(r"^\s*run\s+(\S+)(\s+upto)?", deck, re.M)[-1]
+    final = int(float(subst(run[0]))) if run[1] else start + int(float(subst(run[0])))
+    rs = re.search(r"^\s*restart\s+(\S+)\s+(\S+)", deck, re.M)
+    r_every, r_prefix = (int(float(subst(rs.group(1)))), subst(rs.group(2))) if rs else (0, None)
+    cols = synthetic.series("cyclic", final + 1, float(var["kd"]), float(var["vd"]))
+    die = os.environ.get("FAKE_LMP_DIE_POINT") == cwd.name and not (cwd / ".died").exists()
+    err = os.environ.get("FAKE_LMP_ERROR_POINT") == cwd.name
+    log.write(synthetic.log_text(cols, rows=[]).split("\nLoop")[0] + "\n")
+    for step in range(start, final + 1):
+        if step % every == 0:
+            log.write(synthetic.log_text(cols, rows=[step]).splitlines()[4] + "\n")
+        if r_every and step > start and step % r_every == 0:
+            Path(r_prefix.replace("*", str(step))).write_text(f"{step}\n")
+        if die and step == int(os.environ["FAKE_LMP_DIE_AT_STEP"]):
+            (cwd / ".died").write_text("")
+            log.flush()
+            os.kill(os.getpid(), signal.SIGKILL)
+        if err and step == int(os.environ["FAKE_LMP_ERROR_AT_STEP"]):
+            log.write("ERROR: Lost atoms: original 100 current 99 (fake_lmp)\n")
+            return 1
+    log.write(f"Loop time of 1.0 on 1 procs for {final - start} steps with 100 atoms\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,126 @@
+"""The regime classifier (meltable_post.regime) on constructed time series
+of each class (synthetic.py: a spring-driven stick-slip with prescribed melt
+and temperature histories), read from LIGGGHTS-like logs by column name."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import synthetic
+from meltable_post.regime import Thresholds, analyse_logs, read_series
+
+POST = Path(__file__).resolve().parents[2] / "post"
+KD = 0.4 / 66.0                     # tau_p = 0.4 sigma, Delta = 66 = 10 h (h/Delta = 0.1)
+T_GAMMA = synthetic.GAP / synthetic.VD
+
+
+def write_run(d, kind, nrows=2500, order=None, extra=None):
+    cols = synthetic.series(kind, nrows, KD)
+    if extra:
+        cols.update(extra(cols))
+    (d / "log.cell").write_text(synthetic.log_text(cols, order=order))
+    (d / "params.in").write_text(synthetic.params_text(KD))
+    return cols
+
+
+@pytest.mark.parametrize("kind", ["non_melting", "cyclic", "intermediate", "fully_melting"])
+def test_each_class(tmp_path, kind):
+    write_run(tmp_path, kind)
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    assert r["summary"]["regime"] == kind, r["summary"]["reasons"]
+    assert r["summary"]["events"] >= 4
+
+
+def test_events_against_the_construction(tmp_path):
+    write_run(tmp_path, "cyclic")
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    p = synthetic.KINDS["cyclic"]
+    drop = p["tau_peak"] - p["tau_low"]
+    # period = stress drop / (K_D v_D): the driver rebuilds the drop, also while the wall slips
+    recurrence = drop / (KD * synthetic.VD) / T_GAMMA
+    assert r["summary"]["recurrence_t_gamma"] == pytest.approx(recurrence, abs=2 / T_GAMMA)
+    for e in r["events"]:
+        assert e["stress_drop_over_sigma"] == pytest.approx(drop, abs=0.01)
+        assert e["slip"] == pytest.approx(drop / KD, rel=0.02)
+        assert e["v_star_over_v_D"] == pytest.approx(drop / KD / 4 / synthetic.VD, rel=0.02)   # over 4 rows
+        assert e["peak_melt_fraction"] == pytest.approx(p["melt_peak"])
+        assert e["melts"] and e["bonds_before"] > 0 and e["bonds_after"] == 0
+        assert e["theta_hat_after"] > e["theta_hat_before"]
+    assert r["events"][1]["theta_hat_min_before_next"] < 0.1
+
+
+def test_columns_are_read_by_name(tmp_path):
+    write_run(tmp_path, "intermediate")
+    a = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    order = ["Step"] + list(reversed(synthetic.HEADERS[1:]))       # meltable_post.logfile: Step first
+    write_run(tmp_path, "intermediate", order=order)
+    b = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    assert a["events"] == b["events"]
+
+
+def test_cluster_columns_when_present(tmp_path):
+    write_run(tmp_path, "cyclic", extra=lambda c: {"cl[1]": np.minimum(c["heat[9]"], 7.0),
+                                                  "cl[2]": 2 * c["heat[9]"]})
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    e = r["events"][1]
+    assert e["largest_cluster_before"] == 2 * e["bonds_before"] and e["largest_cluster_after"] == 0
+    assert r["summary"]["has_clusters"]
+
+
+def test_continuation_log_replaces_the_rows_after_the_restart(tmp_path):
+    cols = write_run(tmp_path, "cyclic")
+    whole = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    # a killed run logged rows 0..1500 (those after 1200 garbled); the continuation starts at 1200
+    broken = {k: v.copy() for k, v in cols.items()}
+    broken["heat[3]"][1200:] = 0.9
+    (tmp_path / "log.a").write_text(synthetic.log_text(broken, rows=range(0, 1501)))
+    (tmp_path / "log.b").write_text(synthetic.log_text(cols, rows=range(1200, 2500)))
+    s = read_series([tmp_path / "log.a", tmp_path / "log.b"])
+    np.testing.assert_array_equal(s["step"], np.arange(2500))
+    joined = analyse_logs([tmp_path / "log.a", tmp_path / "log.b"], tmp_path / "params.in")
+    assert joined["events"] == whole["events"]
+
+
+def test_thresholds_are_parameters(tmp_path):
+    write_run(tmp_path, "intermediate")          # theta_hat settles at 0.55 between slips
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in", Thresholds(theta_cooled=0.6))
+    assert r["summary"]["regime"] == "cyclic"
+    write_run(tmp_path, "cyclic")                # peak melt 0.4
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in", Thresholds(melt_min=0.5))
+    assert r["summary"]["regime"] == "non_melting"
+
+
+def test_short_tail_is_undetermined(tmp_path):
+    # the first slip is at row ~742 (stress 0.45 / (K_D v_D)); stop under 1 t_gamma after it, still molten
+    write_run(tmp_path, "fully_melting", nrows=800)
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    assert r["summary"]["melting_events"] == 1
+    assert r["summary"]["regime"] == "undetermined"
+    assert "not judged" in r["events"][0]["interval"]
+
+
+def _cli(*args):
+    env = dict(os.environ, PYTHONPATH=str(POST))
+    return subprocess.run([sys.executable, "-m", "meltable_post.regime", *args], capture_output=True, text=True,
+                          env=env)
+
+
+def test_cli_writes_events_and_summary(tmp_path):
+    write_run(tmp_path, "cyclic")
+    p = _cli(str(tmp_path / "log.cell"), "--out", str(tmp_path / "out"), "--theta-cooled", "0.3")
+    assert p.returncode == 0, p.stderr
+    s = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert s["regime"] == "cyclic" and s["thresholds"]["theta_cooled"] == 0.3
+    rows = (tmp_path / "out" / "events.csv").read_text().splitlines()
+    assert len(rows) == 1 + s["events"] and rows[0].startswith("event,start_step")
+
+
+def test_cli_missing_column_one_line(tmp_path):
+    write_run(tmp_path, "cyclic", order=[h for h in synthetic.HEADERS if h != "heat[3]"])
+    p = _cli(str(tmp_path / "log.cell"), "--out", str(tmp_path / "out"))
+    assert p.returncode != 0 and "Traceback" not in p.stderr
+    assert p.stderr.strip().count("\n") == 0 and "'heat[3]' (melt_fraction) missing" in p.stderr

@@ -1,0 +1,180 @@
+"""meltable_post.sweep without LIGGGHTS: tests/post/fake_lmp.py stands in
+for lmp_meltable (it follows the command line, the restart and read_restart
+commands and writes a constructed cyclic series).  A finished point is
+skipped, a killed one continues from its newest restart file (an unreadable
+one is set aside), a run that stops on an ERROR is not retried, --slurm
+writes a valid job-array script and runs nothing, collect writes the table
+and the figures."""
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+import synthetic
+from meltable_post.regime import read_series
+from meltable_post.sweep import DECK, resume_deck, restart_deck
+
+HERE = Path(__file__).resolve().parent
+POST = HERE.parents[1] / "post"
+FAKE = HERE / "fake_lmp.py"
+NSTEPS = 2000
+
+
+def sweep(out, *args, env=None, G=("1",), M=("0.5", "0.05")):
+    cmd = [sys.executable, "-m", "meltable_post.sweep", "run", "--G", *G, "--M", *M, "--out", str(out),
+           "--lmp", str(FAKE), "--mpirun", "none", "--nsteps", str(NSTEPS), "--thermo-every", "1",
+           "--restart-every", "500", *args]
+    e = dict(os.environ, PYTHONPATH=str(POST), FAKE_LMP_CALLS=str(Path(out).parent / "calls"), **(env or {}))
+    return subprocess.run(cmd, capture_output=True, text=True, env=e, timeout=120)
+
+
+def calls(tmp_path):
+    f = tmp_path / "calls"
+    return f.read_text().splitlines() if f.exists() else []
+
+
+KILL = {"FAKE_LMP_DIE_POINT": "G1_M0.05_r0.1", "FAKE_LMP_DIE_AT_STEP": "1200"}
+
+
+def test_resume_skips_finished_and_restarts_killed(tmp_path):
+    out = tmp_path / "sw"
+    p = sweep(out, "--jobs", "2", env=KILL)
+    assert p.returncode != 0 and "did not finish: G1_M0.05_r0.1" in p.stderr
+    done, killed = out / "G1_M0.5_r0.1", out / "G1_M0.05_r0.1"
+    assert (done / "summary.json").exists() and not (killed / "summary.json").exists()
+    assert "interrupted" in p.stdout and p.stdout.count("\n") == 3      # header + one line per point
+    assert sorted(f.name for f in killed.glob("cell.restart.*")) == ["cell.restart.1000", "cell.restart.500"]
+    n_calls = len(calls(tmp_path))
+    stamp = (done / "summary.json").stat().st_mtime_ns
+
+    p = sweep(out, "--jobs", "2", env=KILL)
+    assert p.returncode == 0, p.stderr
+    assert re.search(r"G1_M0.5_r0.1: skipped", p.stdout)
+    assert re.search(r"G1_M0.05_r0.1: done .*resumed from step 1000", p.stdout)
+    new = calls(tmp_path)[n_calls:]
+    assert new == ["G1_M0.05_r0.1 in.resume"]                       # nothing else ran
+    assert (done / "summary.json").stat().st_mtime_ns == stamp
+    s = json.loads((killed / "summary.json").read_text())
+    assert s["logs"] == ["log.cell", "log.resume1"] and s["status"] == "ok"
+    for key in ("G", "M", "h_over_delta", "regime", "predicted_regime", "events", "recurrence_t_gamma"):
+        assert key in s
+    assert (s["G"], s["M"], s["h_over_delta"]) == (1.0, 0.05, 0.1)
+    # the joined series is the uninterrupted one, row for row
+    series = read_series([killed / "log.cell", killed / "log.resume1"])
+    kd = json.loads((killed / "params.json").read_text())["deck_variables"]["kd"]
+    whole = synthetic.series("cyclic", NSTEPS + 1, kd)
+    np.testing.assert_array_equal(series["step"], whole["Step"])
+    np.testing.assert_array_equal(series["melt_fraction"], whole["heat[3]"])
+    assert s["events"] == json.loads((done / "summary.json").read_text())["events"]
+    assert [f.name for f in killed.glob("cell.restart.*")] == ["cell.restart.2000"]   # older ones pruned
+
+
+def test_unreadable_restart_falls_back_to_an_older_one(tmp_path):
+    out = tmp_path / "sw"
+    sweep(out, env=KILL, M=("0.05",))
+    point = out / "G1_M0.05_r0.1"
+    (point / "cell.restart.1000").write_text("half a file")
+    p = sweep(out, env=KILL, M=("0.05",))
+    assert p.returncode == 0, p.stderr
+    assert "resumed from step 500" in p.stdout
+    assert (point / "cell.restart.1000.bad").exists()
+    np.testing.assert_array_equal(read_series([point / "log.cell", point / "log.resume1"])["step"],
+                                  np.arange(NSTEPS + 1))
+
+
+def test_error_run_is_summarised_not_retried(tmp_path):
+    out = tmp_path / "sw"
+    err = {"FAKE_LMP_ERROR_POINT": "G1_M0.5_r0.1", "FAKE_LMP_ERROR_AT_STEP": "1500"}
+    p = sweep(out, env=err, M=("0.5",))
+    assert p.returncode != 0
+    s = json.loads((out / "G1_M0.5_r0.1" / "summary.json").read_text())
+    assert s["status"] == "error" and "Lost atoms" in s["error"] and s["last_step"] == 1500
+    p = sweep(out, env=err, M=("0.5",))
+    assert p.returncode == 0 and "skipped" in p.stdout
+
+
+def test_other_settings_in_the_same_folder_are_refused(tmp_path):
+    out = tmp_path / "sw"
+    sweep(out, M=("0.5",))
+    p = sweep(out, "--set", "max_melt_depth=0.9", M=("0.5",))
+    assert p.returncode != 0 and "Traceback" not in p.stderr and p.stderr.strip().count("\n") == 0
+    assert "other settings (set)" in p.stderr
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--set", "no_such_option=1"], ["--set", "allowed names", "max_melt_depth"]),
+    (["--var", "no_such_var=1"], ["--var no_such_var", "not a deck variable"]),
+    (["--jobs", "0"], ["--jobs must be >= 1"]),
+    (["--np", "2"], ["--mpirun none runs one process"]),
+])
+def test_bad_input_one_line(tmp_path, args, words):
+    p = sweep(tmp_path / "sw", *args, M=("0.5",))
+    assert p.returncode != 0 and "Traceback" not in p.stderr, p.stderr
+    assert p.stderr.strip().count("\n") == 0, p.stderr
+    for w in words:
+        assert w in p.stderr, p.stderr
+
+
+def test_slurm_script_is_valid_and_nothing_runs(tmp_path):
+    out = tmp_path / "sw"
+    p = sweep(out, "--slurm", "--np", "4", "--slurm-option=--partition=compute", G=("0.1", "1", "10"))
+    assert p.returncode == 0, p.stderr
+    script = out / "sweep.slurm"
+    text = script.read_text()
+    assert subprocess.run(["bash", "-n", str(script)]).returncode == 0
+    assert "#SBATCH --array=0-5" in text and "#SBATCH --ntasks=4" in text and "#SBATCH --partition=compute" in text
+    assert "--mpirun srun" in text and "meltable_post.sweep point" in text
+    names = re.search(r"points=\((.*)\)", text).group(1).split()
+    assert sorted(names) == sorted(f"G{g}_M{m}_r0.1" for g in ("0.1", "1", "10") for m in ("0.5", "0.05"))
+    assert all((out / n / "params.json").exists() for n in names)
+    assert calls(tmp_path) == [] and not list(out.glob("*/log.cell"))
+    # a task: the array index picks its point; run it as slurm would (srun replaced by the fake's 'none')
+    env = dict(os.environ, PYTHONPATH=str(POST))
+    q = subprocess.run([sys.executable, "-m", "meltable_post.sweep", "point", str(out / names[0]), "--lmp", str(FAKE),
+                        "--mpirun", "none"], capture_output=True, text=True, env=env, timeout=120)
+    assert q.returncode == 0, q.stderr
+    assert (out / names[0] / "summary.json").exists()
+
+
+def test_collect(tmp_path):
+    out = tmp_path / "sw"
+    assert sweep(out, "--jobs", "2", G=("1", "10")).returncode == 0
+    env = dict(os.environ, PYTHONPATH=str(POST))
+    p = subprocess.run([sys.executable, "-m", "meltable_post.sweep", "collect", str(out)], capture_output=True,
+                       text=True, env=env, timeout=120)
+    assert p.returncode == 0, p.stderr
+    rows = (out / "points.csv").read_text().splitlines()
+    assert len(rows) == 5 and rows[0].startswith("point,G,M,h_over_delta,regime,predicted_regime")
+    with h5py.File(out / "points.h5") as h5:
+        g = h5["points"]
+        assert list(g["G"][:]) == [1.0, 1.0, 10.0, 10.0]
+        assert [x.decode() for x in g["regime"][:]] == ["cyclic"] * 4
+        predicted = [x.decode() for x in g["predicted_regime"][:]]
+    # G=1: M=0.05 C3 fails (0.05 < 0.1), M=0.5 cyclic; G=10: both fail C3
+    assert predicted == ["fully_melting", "cyclic", "fully_melting", "fully_melting"]
+    for png in ("phase_diagram.png", "typical_runs.png"):
+        assert (out / png).stat().st_size > 10000
+
+
+def test_resume_deck_of_the_shear_cell():
+    cell = restart_deck(DECK.read_text())
+    lines = [l.split() for l in cell.splitlines() if l.strip() and not l.startswith("#")]
+    k_restart = [k for k, l in enumerate(lines) if l[0] == "restart"]
+    assert len(k_restart) == 1 and lines[k_restart[0] + 1][0] == "run"         # just before the final run
+    assert lines[k_restart[0]][2] == "cell.restart.*"
+    resume = [l.split() for l in resume_deck(cell).splitlines() if l.strip() and not l.startswith("#")]
+    words = [l[0] for l in resume]
+    assert "read_data" not in words and not {"units", "atom_style", "boundary"} & set(words)
+    k = words.index("read_restart")
+    assert resume[words.index("newton")] == ["newton", "off"] and words.index("newton") > k
+    assert words.index("communicate") > k and words.index("include") < k
+    assert resume[-1] == ["run", "${nsteps}", "upto"] and "restart" in words
+    # the body (everything after read_data but the final run) is the same
+    body = cell.split("read_data", 1)[1].split("\n", 1)[1].rsplit("\nrun", 1)[0]
+    assert body in resume_deck(cell)
