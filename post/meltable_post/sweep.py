@@ -367,7 +367,7 @@ def table(sweep_dir: Path) -> list[dict]:
         row["line_distance"] = c.get("line_distance")
         row["agrees"] = s.get("regime") == s.get("predicted_regime")
         rows.append(row)
-    return rows
+    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0))
 
 
 def write_table(rows, sweep_dir: Path):
@@ -518,7 +518,7 @@ def main(argv=None):
     r.add_argument("--slurm", action="store_true", help="write DIR/sweep.slurm (job array) and submit nothing")
     r.add_argument("--slurm-time", default="24:00:00", help="time limit per task (default %(default)s)")
     r.add_argument("--slurm-option", action="append", default=[], metavar="OPT",
-                   help="extra #SBATCH option, e.g. --partition=compute")
+                   help="extra #SBATCH option, e.g. --slurm-option=--partition=compute")
     _exe_args(r)
     pt = sub.add_parser("point", help="run (or continue) one point folder (a --slurm task)")
     pt.add_argument("point_dir")
