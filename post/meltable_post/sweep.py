@@ -10,12 +10,15 @@
 `run` makes one folder per point, DIR/G<g>_M<m>_r<h/Delta>/, holding
 params.json (the point, its deck variables, C1-C3), params.in (the deck
 variables, from meltable_post.params), in.cell (examples/shear_cell/in.shear_cell
-with a `restart` line before its final run), the logs and, when the run has
+with its final run split into chunks that each end with a restart file),
+the logs and, when the run has
 ended, events.csv and summary.json (meltable_post.regime).  A point with a
 summary.json is skipped.  A point without one (killed half way) continues
 from its newest restart file cell.restart.<step>: in.resume reads it
-(read_restart, `newton off` again) and runs the same deck body `upto` the
-same final step, logging to log.resume<k>; a restart file that cannot be
+(read_restart, `newton off` again, reset_timestep to the restart's step so
+that `time` goes on) and runs the same deck body `upto` the same final step,
+logging to log.resume<k>; only restart files that the logs reach are used
+(the deck gets `thermo_modify flush yes`); a restart file that cannot be
 read is renamed *.bad and the next older one is tried.  A run that stops on
 a LIGGGHTS ERROR (for example a collapsed gap) is not retried: its summary
 holds status "error", the ERROR line and the classification of what ran.
@@ -107,35 +110,58 @@ def _pairs(items, option):
 
 # ---------------------------------------------------------------- decks
 
+CHUNK_MARK = "# --- meltable_post.sweep: the run in chunks, each ending with a restart file ---"
+
+
+def chunked_run(final: str) -> list[str]:
+    """Replace `run N` by runs of ${restart_every} steps up to N, each followed by
+    write_restart cell.restart.<step>.  Measured (2026-12-15, 604 grains, 1 rank):
+    a continuation from a mid-run `restart N` file departs from the run it
+    continues at once (x_wall by 2e-6 within 6,000 steps), whereas one from
+    write_restart between two runs continues it bit for bit
+    (tests/decks/test_sweep_point.py), so the sweep splits the run itself."""
+    return [CHUNK_MARK,
+            "thermo_modify   flush yes",
+            "label           sweep_chunk",
+            "variable        sweep_end equal step+${restart_every}",
+            f'if              "${{sweep_end}} > {final}" then "variable sweep_end equal {final}"',
+            "run             ${sweep_end} upto",
+            "variable        sweep_now equal step",
+            f"write_restart   {RESTART_PREFIX}.${{sweep_now}}",
+            f'if              "${{sweep_now}} < {final}" then "jump SELF sweep_chunk"']
+
+
 def restart_deck(deck_text: str) -> str:
-    """The deck with `restart ${restart_every} cell.restart.*` before its final run."""
+    """The shear-cell deck with its final `run N` split by chunked_run."""
     lines_ = deck_text.rstrip("\n").split("\n")
     runs = [k for k, l in enumerate(lines_) if re.match(r"\s*run\s", l)]
     if not runs:
         raise SweepError("sweep: the shear-cell deck has no run command")
     k = runs[-1]
-    return "\n".join(lines_[:k] + [f"restart         ${{restart_every}} {RESTART_PREFIX}.*"] + lines_[k:]) + "\n"
+    final = lines_[k].split()
+    if len(final) != 2:
+        raise SweepError(f"sweep: the deck's final run must be 'run N' (got '{lines_[k]}')")
+    return "\n".join(lines_[:k] + chunked_run(final[1]) + lines_[k + 1:]) + "\n"
 
 
 def resume_deck(cell_text: str) -> str:
-    """The same run continued from ${restart_file} up to the same final step."""
+    """in.cell continued from ${restart_file} (at step ${restart_step}) to the same final step."""
     lines_ = cell_text.rstrip("\n").split("\n")
     reads = [k for k, l in enumerate(lines_) if re.match(r"\s*read_data\s", l)]
-    runs = [k for k, l in enumerate(lines_) if re.match(r"\s*run\s", l)]
-    if len(reads) != 1 or not runs:
-        raise SweepError("sweep: the shear-cell deck needs one read_data and a final run")
+    if len(reads) != 1 or CHUNK_MARK not in lines_:
+        raise SweepError("sweep: the shear-cell deck needs one read_data and the sweep's chunked run")
+    mark = lines_.index(CHUNK_MARK)
     before, after = [], []
     for l in lines_[:reads[0]]:
         word = l.split()[0] if l.split() else ""
         if word in RESTORED_BY_RESTART:
             continue
         (after if word in AFTER_READ_RESTART else before).append(l)
-    final = lines_[runs[-1]].split()
-    if len(final) != 2:
-        raise SweepError(f"sweep: the deck's final run must be 'run N' (got '{lines_[runs[-1]]}')")
     return "\n".join(["# continuation of in.cell from a restart file (meltable_post.sweep)"] + before
-                     + ["read_restart    ${restart_file}"] + after + lines_[reads[0] + 1:runs[-1]]
-                     + [f"run             {final[1]} upto"]) + "\n"
+                     + ["read_restart    ${restart_file}"] + after + lines_[reads[0] + 1:mark]
+                     + ["# LIGGGHTS counts `time` from the restart's step unless the step is reset here",
+                        "# (after a read_restart, reset_timestep must come just before the run)",
+                        "reset_timestep  ${restart_step}"] + lines_[mark:]) + "\n"
 
 
 def restart_files(pdir: Path) -> list[tuple[int, Path]]:
@@ -270,7 +296,12 @@ def run_point(pdir: Path, cfg: dict) -> dict:
     t0 = time.time()
     how = "ran"
     while True:
-        candidates = restart_files(pdir)
+        # continue from the newest restart file the logs reach (rows after it are run again)
+        try:
+            logged = int(read_series(point_logs(pdir))["step"][-1])
+        except RegimeError:
+            logged = -1
+        candidates = [c for c in restart_files(pdir) if c[0] <= logged]
         if not candidates:
             for f in pdir.glob("log.resume*"):
                 f.unlink()
@@ -282,6 +313,7 @@ def run_point(pdir: Path, cfg: dict) -> dict:
             k = len(point_logs(pdir))            # log.cell counts: the first continuation is log.resume1
             log = f"log.resume{k}"
             cmd = base + ["-in", "in.resume", "-log", log] + common + ["-var", "restart_file", rfile.name,
+                                                                       "-var", "restart_step", str(step),
                                                                        "-var", "out", f"resume{k}"]
             resumed_from = step
             how = f"resumed from step {step}"

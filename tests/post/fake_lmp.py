@@ -5,7 +5,8 @@ constructed cyclic series (synthetic.py) as the thermo of the log.
 
 - `write_data X` in the deck: writes the data file X (packing preparation);
 - `include ${params}`: reads kd, vd, nsteps, thermo_every from it;
-- `restart N prefix.*`: writes prefix.<step> (holding the step) every N steps;
+- the sweep's chunked run (step+N up to final, write_restart prefix.${sweep_now}):
+  writes prefix.<step> (holding the step) every N steps and at the end;
 - `read_restart F`: starts at the step held in F ("ERROR: Invalid restart file" if unreadable);
 - `run N` / `run N upto`.
 Environment: FAKE_LMP_DIE_POINT (folder name) + FAKE_LMP_DIE_AT_STEP: that point
@@ -67,10 +68,14 @@ def main(argv):
         except ValueError:
             log.write("ERROR: Invalid restart file (fake_lmp)\n")
             return 1
-    run = re.findall(r"^\s*run\s+(\S+)(\s+upto)?", deck, re.M)[-1]
-    final = int(float(subst(run[0]))) if run[1] else start + int(float(subst(run[0])))
-    rs = re.search(r"^\s*restart\s+(\S+)\s+(\S+)", deck, re.M)
-    r_every, r_prefix = (int(float(subst(rs.group(1)))), subst(rs.group(2))) if rs else (0, None)
+    chunked = re.search(r"sweep_end equal step\+(\S+)\n.*sweep_end equal (\S+)\"", deck)   # the sweep's chunks
+    if chunked:
+        r_every, final = int(float(subst(chunked.group(1)))), int(float(subst(chunked.group(2))))
+        r_prefix = subst(re.search(r"write_restart\s+(\S+)", deck).group(1).replace("${sweep_now}", "*"))
+    else:
+        run = re.findall(r"^\s*run\s+(\S+)(\s+upto)?", deck, re.M)[-1]
+        final = int(float(subst(run[0]))) if run[1] else start + int(float(subst(run[0])))
+        r_every, r_prefix = 0, None
     cols = synthetic.series("cyclic", final + 1, float(var["kd"]), float(var["vd"]))
     die = os.environ.get("FAKE_LMP_DIE_POINT") == cwd.name and not (cwd / ".died").exists()
     err = os.environ.get("FAKE_LMP_ERROR_POINT") == cwd.name
@@ -78,7 +83,7 @@ def main(argv):
     for step in range(start, final + 1):
         if step % every == 0:
             log.write(synthetic.log_text(cols, rows=[step]).splitlines()[4] + "\n")
-        if r_every and step > start and step % r_every == 0:
+        if r_every and step > start and (step % r_every == 0 or step == final):
             Path(r_prefix.replace("*", str(step))).write_text(f"{step}\n")
         if die and step == int(os.environ["FAKE_LMP_DIE_AT_STEP"]):
             (cwd / ".died").write_text("")

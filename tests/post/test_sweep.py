@@ -88,6 +88,19 @@ def test_unreadable_restart_falls_back_to_an_older_one(tmp_path):
                                   np.arange(NSTEPS + 1))
 
 
+def test_resume_from_a_restart_the_log_reaches(tmp_path):
+    out = tmp_path / "sw"
+    sweep(out, env=KILL, M=("0.05",))
+    point = out / "G1_M0.05_r0.1"
+    log = (point / "log.cell").read_text().splitlines()
+    (point / "log.cell").write_text("\n".join(log[:4 + 801]) + "\n")     # the log lost its rows after step 800
+    p = sweep(out, env=KILL, M=("0.05",))
+    assert p.returncode == 0, p.stderr
+    assert "resumed from step 500" in p.stdout                           # not 1000: rows 801-999 would be missing
+    np.testing.assert_array_equal(read_series([point / "log.cell", point / "log.resume1"])["step"],
+                                  np.arange(NSTEPS + 1))
+
+
 def test_error_run_is_summarised_not_retried(tmp_path):
     out = tmp_path / "sw"
     err = {"FAKE_LMP_ERROR_POINT": "G1_M0.5_r0.1", "FAKE_LMP_ERROR_AT_STEP": "1500"}
@@ -164,17 +177,20 @@ def test_collect(tmp_path):
 
 def test_resume_deck_of_the_shear_cell():
     cell = restart_deck(DECK.read_text())
+    assert cell.startswith(DECK.read_text().rsplit("\nrun", 1)[0])       # the deck up to its final run
     lines = [l.split() for l in cell.splitlines() if l.strip() and not l.startswith("#")]
-    k_restart = [k for k, l in enumerate(lines) if l[0] == "restart"]
-    assert len(k_restart) == 1 and lines[k_restart[0] + 1][0] == "run"         # just before the final run
-    assert lines[k_restart[0]][2] == "cell.restart.*"
+    words = [l[0] for l in lines]
+    assert "run" in words and lines[words.index("run")] == ["run", "${sweep_end}", "upto"]
+    assert "write_restart" in words and words.index("write_restart") > words.index("run")
+    assert lines[-1][0] == "if" and "jump SELF sweep_chunk" in cell
     resume = [l.split() for l in resume_deck(cell).splitlines() if l.strip() and not l.startswith("#")]
-    words = [l[0] for l in resume]
-    assert "read_data" not in words and not {"units", "atom_style", "boundary"} & set(words)
-    k = words.index("read_restart")
-    assert resume[words.index("newton")] == ["newton", "off"] and words.index("newton") > k
-    assert words.index("communicate") > k and words.index("include") < k
-    assert resume[-1] == ["run", "${nsteps}", "upto"] and "restart" in words
-    # the body (everything after read_data but the final run) is the same
-    body = cell.split("read_data", 1)[1].split("\n", 1)[1].rsplit("\nrun", 1)[0]
-    assert body in resume_deck(cell)
+    rwords = [l[0] for l in resume]
+    assert "read_data" not in rwords and not {"units", "atom_style", "boundary"} & set(rwords)
+    k = rwords.index("read_restart")
+    assert resume[rwords.index("newton")] == ["newton", "off"] and rwords.index("newton") > k
+    assert rwords.index("communicate") > k and rwords.index("include") < k
+    assert resume[rwords.index("reset_timestep")] == ["reset_timestep", "${restart_step}"]
+    # after read_restart: the same body and the same chunked run as in.cell
+    tail = lines[words.index("read_data") + 1:]
+    rtail = [l for l in resume[k + 1:] if l[0] not in ("newton", "communicate", "reset_timestep")]
+    assert rtail == tail
