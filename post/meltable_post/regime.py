@@ -272,6 +272,9 @@ def write_outputs(result: dict, out_dir, extra: dict | None = None) -> dict:
 
 
 def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
+    for log in logs:
+        if not Path(log).is_file():
+            raise RegimeError(f"regime: log file '{log}' not found")
     if not Path(params_path).is_file():
         raise RegimeError(f"regime: parameter file '{params_path}' not found (--params)")
     p = read_params(params_path)

@@ -444,8 +444,10 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
         ax.axvspan(L["C2_G"] / band, L["C2_G"] * band, color="tab:cyan", alpha=0.08)
         ax.plot(gx, L["C3_slope"] * gx, color="k", ls=":", lw=1.2)
         ax.fill_between(gx, L["C3_slope"] * gx / band, L["C3_slope"] * gx * band, color="tab:red", alpha=0.08)
-        ax.text(gx[-1], L["C1_M"], " C1", va="center", ha="right", fontsize=8)
+        ax.text(gx[-1], L["C1_M"], "C1 ", va="bottom", ha="right", fontsize=8)
         ax.text(L["C2_G"], my[1], " C2", va="top", fontsize=8)
+        g3 = min(gx[-1] / 1.5, my[1] / L["C3_slope"] / 1.5)
+        ax.text(g3, L["C3_slope"] * g3, "C3 ", va="bottom", ha="right", fontsize=8)
         seen = set()
         for r in pts:
             key = str(r["regime"])
@@ -459,7 +461,8 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
         ax.set_ylim(*my)
         ax.set_xlabel("G")
         ax.set_ylabel("M")
-        ax.set_title(f"h/Delta = {hd:g}; C1 --, C2 -., C3 : (v*/v_D = {v_ratio:g})", fontsize=9)
+        ax.set_title(f"h/Delta = {hd:g}, v*/v_D = {v_ratio:g}: C1 --, C2 -., C3 : with one-order bands;\n"
+                     "black edge: observed as predicted", fontsize=9)
         ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     fig.savefig(png, dpi=110)
@@ -525,12 +528,15 @@ def _exe_args(p):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m meltable_post.sweep",
-                                 description="resumable shear-cell sweeps over the (G, M) phase diagram")
+    ap = argparse.ArgumentParser(prog="python -m meltable_post.sweep", formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 description="resumable shear-cell sweeps over the (G, M) phase diagram",
+                                 epilog="example: python -m meltable_post.sweep run --G 0.1 1 10 --M 0.05 0.3 0.8 "
+                                        "--h-over-delta 0.1 --jobs 2 --out sweep\n"
+                                        "         python -m meltable_post.sweep collect sweep")
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="run (or continue) the points of a sweep")
-    r.add_argument("--G", type=float, nargs="+", required=True)
-    r.add_argument("--M", type=float, nargs="+", required=True)
+    r.add_argument("--G", type=float, nargs="+", required=True, help="Gruntfest-like numbers (model section 8)")
+    r.add_argument("--M", type=float, nargs="+", required=True, help="meltabilities")
     r.add_argument("--h-over-delta", type=float, nargs="+", default=[0.1], help="default %(default)s")
     r.add_argument("--size", choices=sorted(SIZES), default="quick",
                    help="quick: the 604-grain packing; paper: the 5,000-grain one")
@@ -637,6 +643,8 @@ def main(argv=None):
             sys.exit(f"error: {len(failures)} point(s) did not finish: {', '.join(failures)}")
     except (SweepError, RegimeError, OSError, ValueError) as err:
         sys.exit(f"error: {err}")
+    except KeyboardInterrupt:
+        sys.exit("interrupted: run the same command again to continue")
 
 
 def shutil_which(name):
