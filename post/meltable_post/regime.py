@@ -22,7 +22,8 @@ meltable_post.events.find_events, describes each one and classifies the run:
   The last interval (the run's tail) counts only if it lasts at least
   `tail_min_t_gamma` or is already refrozen_cooled (a conclusive state).
 - the run's class (model section 8):
-    non_melting    the melt fraction never exceeds `melt_min`
+    non_melting    the melt fraction never exceeds `melt_min`, over at least
+                   `min_slips` slip events (with fewer, undetermined)
     fully_melting  most labelled intervals are not_refrozen (or melt persists
                    over the last `tail_min_t_gamma` of a run without events)
     intermediate   most are refrozen_hot (t_c ~ t_stick: the melt refreezes
@@ -88,6 +89,7 @@ class Thresholds:
     refrozen_max: float = 0.01     # refrozen: the melt fraction falls to this or below
     theta_cooled: float = 0.3      # cooled: (theta_bar - theta_0)/dtheta_m falls to this or below
     tail_min_t_gamma: float = 3.0  # the run's tail is judged if it lasts at least this long
+    min_slips: float = 1.0         # non-melting needs at least this many slip events (else too short to tell)
 
 
 class RegimeError(ValueError):
@@ -200,9 +202,13 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
 
     reasons = []
     max_melt = float(melt.max())
-    if max_melt <= th.melt_min:
+    if max_melt <= th.melt_min and len(events) >= th.min_slips:
         regime = NON_MELTING
-        reasons.append(f"the melt fraction never exceeds {th.melt_min:g} (max {max_melt:.3g})")
+        reasons.append(f"the melt fraction never exceeds {th.melt_min:g} (max {max_melt:.3g}) "
+                       f"over {len(events)} slip events")
+    elif max_melt <= th.melt_min:
+        regime = UNDETERMINED
+        reasons.append(f"no melt, but only {len(events)} slip events (min_slips {th.min_slips:g}): too short to tell")
     elif labels:
         counts = Counter(labels)
         best = max(counts.values())

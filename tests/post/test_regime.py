@@ -103,6 +103,12 @@ def test_short_tail_is_undetermined(tmp_path):
     assert "not judged" in r["events"][0]["interval"]
 
 
+def test_no_slip_yet_is_undetermined(tmp_path):
+    write_run(tmp_path, "non_melting", nrows=400)           # the first slip would come at row ~495
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    assert r["summary"]["events"] == 0 and r["summary"]["regime"] == "undetermined"
+
+
 def _cli(*args):
     env = dict(os.environ, PYTHONPATH=str(POST))
     return subprocess.run([sys.executable, "-m", "meltable_post.regime", *args], capture_output=True, text=True,
