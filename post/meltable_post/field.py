@@ -12,7 +12,10 @@ simulated recurrence interval in t_gamma converted to years (model section 8).
     t_stick = tau_p / (K_D v_D)
 
 The paper's example: v_D = 10 cm/yr and h = 1 cm give t_gamma = 0.1 yr, so a
-simulated interval of about 100 t_gamma is about 10 years.
+simulated interval of about 100 t_gamma is about 10 years.  C2 takes v*/v_D
+(--v-ratio, default the paper's 10) or v* itself (--v-star): at plate speeds
+G is small (about 4e-6 for the example), so C2 decides whether such a fault
+can melt; a seismic v* ~ 1 m/s gives v*/v_D ~ 3e8.
 
 Quantities take a unit (SI when none): lengths m, cm, mm, km; velocities
 m/s, cm/yr, mm/yr, m/yr; stresses Pa, kPa, MPa, GPa; stiffness Pa/m, MPa/m,
@@ -129,8 +132,10 @@ def main(argv=None):
     stiff.add_argument("--shear-modulus", help="rock's shear modulus mu (e.g. 30GPa): K_D = mu/H")
     ap.add_argument("--tau-p", help="peak shear stress (e.g. 100MPa; default rho g H)")
     ap.add_argument("--g", type=float, default=G_ACCEL, help="gravity (default %(default)g m/s^2)")
-    ap.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER,
-                    help="v*/v_D for C2 (default %(default)g, the paper's natural value)")
+    vs = ap.add_mutually_exclusive_group()
+    vs.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER,
+                    help="v*/v_D for C2 (default %(default)g, the paper's value in section 5)")
+    vs.add_argument("--v-star", help="slip velocity v* (e.g. 1m/s): v*/v_D = v*/v_D for C2")
     rec = ap.add_mutually_exclusive_group()
     rec.add_argument("--recurrence-t-gamma", type=float, default=RECURRENCE_T_GAMMA_PAPER,
                      help="simulated interval between slips in t_gamma (default %(default)g, the paper's)")
@@ -151,7 +156,8 @@ def main(argv=None):
                   kd=quantity(a.kd, "stiffness") if a.kd else None,
                   shear_modulus=quantity(a.shear_modulus, "stress") if a.shear_modulus else None,
                   tau_p=quantity(a.tau_p, "stress") if a.tau_p else None, g=a.g)
-        r = field_point(f, a.v_ratio, n_gamma)
+        v_ratio = quantity(a.v_star, "velocity") / f.vd if a.v_star else a.v_ratio
+        r = field_point(f, v_ratio, n_gamma)
     except ValueError as err:
         sys.exit(f"error: {err}")
     if a.json:

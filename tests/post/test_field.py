@@ -85,6 +85,14 @@ def test_cli_recurrence_from_summary(tmp_path):
     assert "recurrence 100 t_gamma = 10 years" in p.stdout
 
 
+def test_cli_v_star():
+    # v* = 1 m/s over v_D = 10 cm/yr: v*/v_D = 3.15576e8, so C2 (G >= v_D/v*) holds at G = 3.93e-6
+    p = _cli(*ARGS, "--v-star", "1m/s", "--json")
+    c = json.loads(p.stdout)["conditions"]
+    assert c["v_ratio"] == pytest.approx(3.15576e8) and c["c2"] and c["c1"] and c["c3"]
+    assert json.loads(p.stdout)["predicted_regime"] == "cyclic"
+
+
 def test_cli_bad_unit_one_line():
     p = _cli(*[a if a != "10cm/yr" else "10parsec/yr" for a in ARGS])
     assert p.returncode != 0 and "Traceback" not in p.stderr
