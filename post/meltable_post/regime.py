@@ -74,10 +74,11 @@ COLUMNS = {
     "melt_fraction": "heat[3]",   # output 3
     "bonds": "heat[9]",           # output 9
 }
-# Read when present (compute cluster/bond outputs 1 and 2 under a few likely IDs).
+# Read when present: compute cluster/bond outputs 1 and 2 under a few short IDs
+# (c_cl[1] prints as "cl[1]"; an ID longer than 4 characters would be cut off with its index).
 OPTIONAL_COLUMNS = {
-    "clusters": ("cl[1]", "cluster[1]", "clus[1]", "cb[1]"),
-    "largest_cluster": ("cl[2]", "cluster[2]", "clus[2]", "cb[2]"),
+    "clusters": ("cl[1]", "clus[1]", "cb[1]"),
+    "largest_cluster": ("cl[2]", "clus[2]", "cb[2]"),
 }
 
 
