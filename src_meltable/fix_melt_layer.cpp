@@ -33,7 +33,7 @@ using LIGGGHTS::PairStyles::MeltableBonds;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), pair_(NULL), meltable_(NULL), history_offset_(-1),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), pair_(NULL), meltable_(NULL), history_offset_(-1),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
     bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.),
@@ -42,7 +42,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
 {
   count_and_volume_[0] = count_and_volume_[1] = 0.;
   bool have_theta0 = false;
-  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events, edge_contact_heat");
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "theta0") {
@@ -54,6 +54,8 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
         kw.fail("max_melt_depth '" + kw.value() + "' (allowed: 0 < f <= 1, a fraction of the radius)");
     } else if (key == "bond_events") {
       events_path_ = kw.value();
+    } else if (key == "edge_contact_heat") {
+      edge_heat_inside_ = kw.choice({"inside", "split"}) == 0;
     } else {
       kw.unknown();
     }
@@ -72,7 +74,11 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   for (int k = 0; k < OUT_COUNT; k++) local_[k] = global_[k] = 0.;
 }
 
-FixMeltLayer::~FixMeltLayer() {}
+FixMeltLayer::~FixMeltLayer()
+{
+  /* the pair style no longer splits heat for this group */
+  if (GranularMeltable *pair = GranularMeltable::instance(lmp)) pair->set_heat_split(0, false);
+}
 
 int FixMeltLayer::setmask()
 {
@@ -129,6 +135,7 @@ void FixMeltLayer::init()
   if (!pair_ || !pair_->contact_match("normal", "meltable") || !meltable_)
     error->all(FLERR, "fix melt/layer: needs pair_style gran model meltable tangential history");
   history_offset_ = meltable_->history_offset();
+  meltable_->set_heat_split(groupbit, edge_heat_inside_);
 
   const int ntypes = atom->ntypes;
   auto per_type = [&](const char *name, std::vector<double> &out) {

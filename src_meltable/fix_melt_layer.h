@@ -3,6 +3,7 @@
  * docs/fix_melt_layer.md.
  *
  *   fix ID group melt/layer theta0 <value> [max_melt_depth f] [bond_events file]
+ *       [edge_contact_heat inside|split]
  *
  * Each step (end_of_step): conduction over the contacts of pair_style gran
  * model meltable, plus the contacts' dissipated power (per-atom
@@ -73,7 +74,11 @@ class FixMeltLayer : public Fix {
   void bond_events_of_step();
 
   double theta0_;
-  double max_melt_depth_;   /* meltable shell depth, fraction of the radius (1: whole grain) */
+  double max_melt_depth_;
+  /* edge_contact_heat: a contact between a group grain and one outside the
+   * group (a wall grain) gives all its heat to the group grain (inside,
+   * default) or half to each (split: the outside half is output 13) */
+  bool edge_heat_inside_;   /* meltable shell depth, fraction of the radius (1: whole grain) */
   /* per-type (1-based) */
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 

@@ -35,13 +35,14 @@ static void fail(Error *error, const std::string &what)
 
 FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), sigma_(-1.), kd_(0.), vd_(0.), etad_(0.), mass_(0.), mass_given_(false),
-    bottom_bit_(0), gouge_bit_(0), heat_loss_(false), ks_(0.), ks_given_(false),
+    bottom_bit_(0), gouge_bit_(0), heat_loss_(false), heat_loss_temperature_(LOSS_FROM_MEAN), ks_(0.), ks_given_(false),
     xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
     area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
   bool have_kd = false, have_vd = false, have_sigma = false;
-  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, ks");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3,
+                           "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, heat_loss_temperature, ks");
   auto group_bit = [&]() {
     const std::string name = kw.value("a group ID");
     const int g = group->find(name.c_str());
@@ -59,6 +60,8 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
     else if (key == "bottom") bottom_bit_ = group_bit();
     else if (key == "gouge") gouge_bit_ = group_bit();
     else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
+    else if (key == "heat_loss_temperature")
+      heat_loss_temperature_ = kw.choice({"mean", "face"}) == 0 ? LOSS_FROM_MEAN : LOSS_FROM_FACE;
     else kw.unknown();
   }
   if (!have_sigma || !have_kd || !have_vd || !bottom_bit_ || !gouge_bit_)
@@ -229,17 +232,55 @@ void FixWallShearSpring::final_integrate()
     }
 }
 
-/* Wall heat loss (docs/model.md section 4): each wall face removes
- * q_b A = k_s (theta_face - theta_0)/h A, taken equally from the gouge grains
- * touching that wall, each contributing k_s,i (theta_i - theta_0)/h A/n_face
- * (so theta_face is their mean), never below theta_0; h = the gap. */
+/* Wall heat loss (docs/model.md section 4): each of the two walls removes
+ * q_b A = k_s (theta - theta_0)/h A, h = the gap, never cooling a grain
+ * below theta_0, through fix melt/layer's heatSink.
+ *   heat_loss_temperature mean (default, the paper's rule): theta is the
+ *     fault average theta_bar (the mean over the N gouge grains), and the
+ *     loss is a sink of the whole layer, as in the paper's cell, which has
+ *     no walls: grain i gives 2 k_s (theta_i - theta_0)/h A/N, which sums to
+ *     2 q_b(theta_bar) A;
+ *   face: each wall takes its q_b A from the gouge grains touching it,
+ *     A/n_face each, with theta each grain's own temperature (the face loss
+ *     follows the mean of the face layer). */
 void FixWallShearSpring::wall_heat_loss()
 {
-  PairGran *pg = static_cast<PairGran *>(force->pair_match("gran", 1));
   FixPropertyAtom *ftemp = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kStyle));
   FixPropertyAtom *fsink = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("heatSink", "property/atom", "scalar", 0, 0, kStyle));
+  const double *T = ftemp->vector_atom;
+  double *sink = fsink->vector_atom;
+  double lost = 0., lost_all = 0.;
+  if (heat_loss_temperature_ == LOSS_FROM_MEAN) loss_from_mean(T, sink, lost);
+  else loss_from_face_grains(T, sink, lost);
+  MPI_Allreduce(&lost, &lost_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
+}
+
+void FixWallShearSpring::loss_from_mean(const double *T, double *sink, double &lost)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int heat_bits = gouge_bit_ | melt_->groupbit;
+  double n = 0., n_all = 0.;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & heat_bits) == heat_bits) n += 1.;
+  MPI_Allreduce(&n, &n_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (n_all == 0.) return;
+  const double theta0 = melt_->theta0();
+  for (int i = 0; i < nlocal; i++) {
+    if ((mask[i] & heat_bits) != heat_bits) continue;
+    const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
+    const double p = 2. * meltable::heat::wall_heat_flux(k, T[i], theta0, gap_) * area_ / n_all;
+    sink[i] += p;
+    lost += p;
+  }
+}
+
+void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, double &lost)
+{
+  PairGran *pg = static_cast<PairGran *>(force->pair_match("gran", 1));
   if (!pg || !pg->list) return;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -269,9 +310,6 @@ void FixWallShearSpring::wall_heat_loss()
   }
   MPI_Allreduce(n, nall, 2, MPI_DOUBLE, MPI_SUM, world);
   const double theta0 = melt_->theta0();
-  const double *T = ftemp->vector_atom;
-  double *sink = fsink->vector_atom;
-  double lost = 0., lost_all = 0.;
   for (int i = 0; i < nlocal; i++) {
     if (!face[i]) continue;
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
@@ -282,8 +320,6 @@ void FixWallShearSpring::wall_heat_loss()
     sink[i] += p;
     lost += p;
   }
-  MPI_Allreduce(&lost, &lost_all, 1, MPI_DOUBLE, MPI_SUM, world);
-  heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
 }
 
 double FixWallShearSpring::compute_vector(int k)

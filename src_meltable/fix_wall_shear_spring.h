@@ -3,7 +3,7 @@
  * docs/fix_wall_shear_spring.md.
  *
  *   fix ID topwall wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP
- *       [etad eta] [mass M] [heat_loss yes|no] [ks k]
+ *       [etad eta] [mass M] [heat_loss yes|no] [heat_loss_temperature mean|face] [ks k]
  *
  * The group (glued grains) moves as one rigid body, free in x (shear) and y
  * (normal), never rotating; z is held.  Forces on it: the grains' contact
@@ -46,12 +46,19 @@ class FixWallShearSpring : public Fix {
   double mean_y(int groupbit_of) const;
   double group_count(int groupbit_of) const;
   void wall_heat_loss();
+  void loss_from_mean(const double *T, double *sink, double &lost);
+  void loss_from_face_grains(const double *T, double *sink, double &lost);
 
   /* parameters */
   double sigma_, kd_, vd_, etad_, mass_;
   bool mass_given_;
   int bottom_bit_, gouge_bit_;
   bool heat_loss_;
+  /* the temperature in q_b = k_s (theta - theta_0)/h: the mean of the gouge
+   * (the paper's fault-average theta_bar, default; a sink of the whole
+   * layer) or that of the grains touching each face */
+  enum HeatLossTemperature { LOSS_FROM_MEAN = 0, LOSS_FROM_FACE = 1 };
+  int heat_loss_temperature_;
   double ks_;
   bool ks_given_;
 

@@ -13,6 +13,7 @@
 #include "meltable_heat_kernel.h"
 #include "neigh_list.h"
 #include "pair_gran.h"
+#include "pair_gran_meltable.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -135,8 +136,9 @@ std::vector<MeltableBonds::Event> MeltableBonds::allgather(const std::vector<Eve
  * a periodic image) see the same loads up to the last bits of the ghost
  * positions, so a bond right at its strength could otherwise break one step
  * later on one side. */
-void MeltableBonds::synchronise_breaks(PairGran *pg, int history_offset, double *power_atom)
+void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pair, double *power_atom)
 {
+  const int history_offset = pair.history_offset();
   breaks_step_ = update->ntimestep;
   breaks_ = allgather(my_breaks_);
   if (breaks_.empty()) return;
@@ -176,8 +178,9 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, int history_offset, double 
       /* as a break in the loop: the springs' energy becomes heat */
       const double heat = slots[hs::BOND_ENERGY];
       slots[hs::DISSIPATED_POWER] += heat / dt;
-      power_atom[i] += 0.5 * heat / dt;
-      if (j < nlocal) power_atom[j] += 0.5 * heat / dt;
+      const double share_i = pair.heat_share_of_i(i, j);
+      power_atom[i] += share_i * heat / dt;
+      if (j < nlocal) power_atom[j] += (1. - share_i) * heat / dt;
       slots[hs::DELTA_B] = 0.;
       meltable::model::clear_bond_springs(slots);
     }

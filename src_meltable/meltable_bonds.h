@@ -35,6 +35,8 @@ class PairGran;
 namespace LIGGGHTS {
 namespace PairStyles {
 
+class GranularMeltable;
+
 class MeltableBonds : protected LAMMPS_NS::Pointers {
  public:
   /* kinds of bond event (the order is the event file's tie-break) */
@@ -72,7 +74,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   void record_break(int i, int j, int kind, double normal_energy, int stretched);
   /* after the pair loop of a real step (collective): every rank learns every
    * break; copies still bonded are broken (spring energy to heat) */
-  void synchronise_breaks(LAMMPS_NS::PairGran *pg, int history_offset, double *power_atom);
+  void synchronise_breaks(LAMMPS_NS::PairGran *pg, const GranularMeltable &pair, double *power_atom);
   /* breaks of step breaks_step(), the same list on every rank, sorted by
    * (tag_lo, tag_hi), one entry per pair */
   const std::vector<Event> &breaks() const { return breaks_; }

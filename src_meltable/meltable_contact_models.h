@@ -283,6 +283,17 @@ inline void melt_viscous_force(double zeta, const ContactKinematics &k, ContactL
   load.power += contact::dashpot_power(zeta, k.vn * k.vn + k.vt[0] * k.vt[0] + k.vt[1] * k.vt[1] + k.vt[2] * k.vt[2]);
 }
 
+/* The heat tally's split of a contact's dissipated power: the share of
+ * grain i (j gets the rest).  Half each (docs/model.md section 4), except
+ * at the edge of the heat group with the "inside" rule: a contact between a
+ * grain whose heat is integrated and one whose heat is not (a wall grain)
+ * gives all its heat to the first (the paper's cell has no walls). */
+inline double heat_share_of_i(bool i_in_heat_group, bool j_in_heat_group, bool edge_heat_inside)
+{
+  if (edge_heat_inside && i_in_heat_group != j_in_heat_group) return i_in_heat_group ? 1. : 0.;
+  return 0.5;
+}
+
 /* The load as force on i and torques on i and j (lever arms from the
  * geometry; the force on j is -force). */
 inline void contact_force_and_torques(const ContactLoad &load, const ContactKinematics &k,

@@ -71,7 +71,7 @@ int64_t GranularMeltable::model_hashcode()
 GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
     tangential_damping_(true), bond_damping_(true), bond_springs_(true), viscosity_law_(VISCOSITY_CONSTANT),
-    bond_strength_given_(false), bonds_(lmp),
+    bond_strength_given_(false), bonds_(lmp), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_temp_(NULL)
@@ -495,7 +495,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
-  if (s.update_history) bonds_.synchronise_breaks(pg, history_offset_, s.power_atom);
+  if (s.update_history) bonds_.synchronise_breaks(pg, *this, s.power_atom);
 }
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
@@ -547,8 +547,9 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   slots[hs::MELT_INVOLVED] = g.melt_involved ? 1. : 0.;
   if (update) {
     slots[hs::DISSIPATED_POWER] = load.power;
-    s.power_atom[i] += 0.5 * load.power;
-    if (j < s.nlocal) s.power_atom[j] += 0.5 * load.power;
+    const double share_i = heat_share_of_i(i, j);
+    s.power_atom[i] += share_i * load.power;
+    if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
   }
 
   report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
@@ -575,6 +576,13 @@ void GranularMeltable::report_pair(PairGran *pg, const StepData &s, int i, int j
   if (pg->evflag)
     pg->ev_tally_xyz(i, j, s.nlocal, 0, 0.0, 0.0, i_forces.delta_F[0], i_forces.delta_F[1], i_forces.delta_F[2],
                      del[0], del[1], del[2]);
+}
+
+double GranularMeltable::heat_share_of_i(int i, int j) const
+{
+  if (!heat_group_bit_) return 0.5;
+  const int *mask = atom->mask;
+  return mm::heat_share_of_i(mask[i] & heat_group_bit_, mask[j] & heat_group_bit_, edge_heat_inside_);
 }
 
 /* Forces and torques on i and (if local) j, scaled by LIGGGHTS's relax

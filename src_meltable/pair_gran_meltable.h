@@ -65,6 +65,15 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   int history_offset() const { return history_offset_; }
   /* E* = 4/3 Y_eff of a type pair (Eq. 4), valid after init */
   double effective_modulus(int itype, int jtype) const;
+  /* fix melt/layer: the group whose heat it integrates, and whether a
+   * contact at that group's edge gives all its heat to the grain inside
+   * (model::heat_share_of_i); group bit 0: half to each grain */
+  void set_heat_split(int heat_group_bit, bool edge_heat_inside)
+  {
+    heat_group_bit_ = heat_group_bit;
+    edge_heat_inside_ = edge_heat_inside;
+  }
+  double heat_share_of_i(int i, int j) const;
 
  private:
   struct StepData;
@@ -101,6 +110,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   std::vector<std::vector<double> > bond_strength_, bond_shear_ratio_;
   bool bond_strength_given_;
   MeltableBonds bonds_;
+  int heat_group_bit_;            /* set by fix melt/layer; 0: none */
+  bool edge_heat_inside_;
 
   /* per-type data (LIGGGHTS registry; 1-based type index) */
   double **yeff_, **geff_, **betaeff_, **coeff_frict_;

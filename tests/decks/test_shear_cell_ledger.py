@@ -5,8 +5,9 @@
                         + E_dashpot + d(sensible + latent) + Q_lost + Q_walls
 
 W_driver, W_load, E_dashpot, Q_lost are fix wall/shear/spring outputs, the
-heat content and Q_walls (the half of the wall contacts' heat that goes to
-the wall grains, outside the fix's group) fix melt/layer's; KE_wall = M_w (v_x^2 + v_y^2)/2 with M_w the
+heat content and Q_walls (heat of the wall contacts given to the wall grains,
+outside the fix's group: none with edge_contact_heat inside, the default;
+half with split) fix melt/layer's; KE_wall = M_w (v_x^2 + v_y^2)/2 with M_w the
 summed mass of the wall grains, U_spring = A K_D (x_D - x_w)^2 / 2, and
 U_contacts from the dumped contacts (as in test_energy_ledger).  The balance
 is exact only as dt -> 0 (the errors of test_dissipation_closure).  Measured:
@@ -14,7 +15,9 @@ is exact only as dt -> 0 (the errors of test_dissipation_closure).  Measured:
 -0.015 % extrapolated to dt = 0.  Required: below 3 % at dt = 5e-4, a ratio of
 the two mismatches in [1.6, 2.5], and the Richardson extrapolation within
 0.3 %.  The heat content must equal heat generated minus heat lost to
-1e-10.
+1e-10.  Without melting, heat does not act on the grains, so the two
+edge_contact_heat rules give the same trajectory: the heat the split rule
+puts into the wall grains is exactly what the inside rule adds to the gouge.
 """
 import math
 
@@ -29,8 +32,8 @@ from test_energy_ledger import grain_sizes
 TIME = 15.0
 
 
-def ledger(dt):
-    wd, geo = prepare(f"shear_cell_ledger.{dt:g}")
+def ledger(dt, edge="inside"):
+    wd, geo = prepare(f"shear_cell_ledger.{dt:g}.{edge}")
     n = int(round(TIME / dt))
     p = write_params(wd / "params.in", {"kd": 2.0, "etad": 1.0, "theta_m": 1e6, "dt": dt}, n, 1, n,
                      G=1.0, M=0.5, h_over_delta=0.1)
@@ -46,7 +49,9 @@ def ledger(dt):
                      "dump_modify melt sort id format \"%d %.17g %.17g\"")
             .replace(f"c_ke_gouge {WALL.ref('driver_work')}",
                      f"c_ke_gouge c_erot {WALL.refs('dashpot_heat', 'load_work', 'wall_vy')} "
-                     f"{HEAT.ref('heat_outside')} {WALL.ref('driver_work')}"))
+                     f"{HEAT.ref('heat_outside')} {WALL.ref('driver_work')}")
+            .replace("melt/layer theta0 ${theta0}", f"melt/layer theta0 ${{theta0}} edge_contact_heat {edge}"))
+    assert f"edge_contact_heat {edge}" in deck
     (wd / "in.ledger").write_text(deck)
     # the compute must exist before the first run: it is defined before `run` above
     blocks, _, _ = run_cell(wd, 1, deck=wd / "in.ledger")
@@ -79,13 +84,24 @@ def ledger(dt):
 
 @pytest.fixture(scope="module")
 def results():
-    return {dt: ledger(dt) for dt in (5e-4, 2.5e-4)}
+    out = {dt: ledger(dt) for dt in (5e-4, 2.5e-4)}
+    out["split"] = ledger(5e-4, edge="split")
+    return out
 
 
 def test_heat_content_bookkeeping(results):
     for r in results.values():
         assert r["lost"] > 0 and r["generated"] > 0
         assert r["dheat"] == pytest.approx(r["generated"] - r["lost"], rel=1e-10, abs=1e-12)
+
+
+def test_wall_contact_heat_goes_to_the_gouge(results):
+    inside, split = results[5e-4], results["split"]
+    assert inside["walls"] == 0.0
+    assert split["walls"] > 0.01 * split["generated"]          # the split rule loses a visible share
+    assert inside["work"] == pytest.approx(split["work"], rel=1e-12)   # same trajectory
+    assert inside["generated"] == pytest.approx(split["generated"] + split["walls"], rel=1e-9)
+    assert abs(split["mismatch"]) < 0.03                        # its ledger closes with Q_walls
 
 
 def test_ledger_closes(results):

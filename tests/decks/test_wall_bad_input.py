@@ -25,6 +25,8 @@ CASES = {
                             ["overlaps the gouge or bottom group"]),
     "heat_loss_without_heat_fix": (GOOD + " heat_loss yes", ["heat_loss yes needs fix melt/layer"]),
     "bad_heat_loss": (GOOD + " heat_loss maybe", ["heat_loss 'maybe'", "allowed: yes, no"]),
+    "bad_heat_loss_temperature": (GOOD + " heat_loss_temperature top",
+                                  ["fix wall/shear/spring", "heat_loss_temperature 'top'", "allowed: mean, face"]),
 }
 
 
