@@ -70,7 +70,7 @@ int MeltableBonds::follow_melt(int i, int j, double *slots, int *flag, double de
   const double old = delta_b;
   delta_b = meltable::heat::bond_overlap_update(old, dD_i, dD_j, delta_s);
   int kind = -1;
-  if (old == 0. && delta_b > 0.) {
+  if (old <= 0. && delta_b > 0.) {
     /* a new bond: the pair loop evaluates it also when apart */
     if (flag) *flag |= kBondFlag;
     if (counted) kind = FORMED;
@@ -175,14 +175,12 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       key.tag_lo = std::min(tag[i], tag[j]);
       key.tag_hi = std::max(tag[i], tag[j]);
       if (!std::binary_search(breaks_.begin(), breaks_.end(), key, by_tags)) continue;
-      /* as a break in the loop: the springs' energy becomes heat */
-      const double heat = slots[hs::BOND_ENERGY];
+      /* as a break in the loop (the springs' energy becomes heat) */
+      const double heat = pair.break_copy(i, j, slots);
       slots[hs::DISSIPATED_POWER] += heat / dt;
       const double share_i = pair.heat_share_of_i(i, j);
       power_atom[i] += share_i * heat / dt;
       if (j < nlocal) power_atom[j] += (1. - share_i) * heat / dt;
-      slots[hs::DELTA_B] = 0.;
-      meltable::model::clear_bond_springs(slots);
     }
   }
 }

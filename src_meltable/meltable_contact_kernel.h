@@ -149,6 +149,19 @@ inline double normal_elastic_force(double e_star, double reff_s, double delta_s,
   return normal_elastic_force_radii(e_star, a_s, a_b, delta_s, delta_b);
 }
 
+/* ---- a broken bond that keeps its frozen overlap as reference ------------
+ * (pair keyword broken_bond frozen_reference; docs/model.md section 10).
+ * The history value delta_b < 0 marks such a contact: r = -delta_b is the
+ * solid overlap at which it is unloaded.  Eq. 3 without the bond's tension:
+ *   F_n = E* (a_s delta_s - a_r r)   delta_s > r,   0 otherwise
+ * (a_r = sqrt(R*_s r)), continuous with the bonded branch at the break. */
+inline double reference_overlap(double delta_b) { return delta_b < 0. ? -delta_b : 0.; }
+
+inline double broken_contact_force(double e_star, double a_s, double a_r, double delta_s, double r)
+{
+  return delta_s > r ? e_star * a_s * delta_s - e_star * a_r * r : 0.;
+}
+
 /* Elastic energy stored in the normal spring of Eq. 3, relative to the
  * unloaded state delta_s = delta_b (integral of F_n d delta_s):
  *   delta_s > delta_b:  E* sqrt(R*_s) [ 2/5 (ds^5/2 - db^5/2) - db^1/2 db (ds - db) ] ...
@@ -164,6 +177,16 @@ inline double normal_elastic_energy(double e_star, double reff_s, double delta_s
   const double db = delta_b > 0. ? delta_b : 0.;
   const double p5 = std::pow(delta_s, 2.5) - std::pow(db, 2.5);
   return e_star * sr * (0.4 * p5 - std::pow(db, 1.5) * (delta_s - db));
+}
+
+/* The elastic energy of a contact from its signed history value delta_b:
+ * Eq. 3's (delta_b >= 0) or a broken contact's about its reference r =
+ * -delta_b (the same integral with no tension: 0 for delta_s <= r). */
+inline double contact_elastic_energy(double e_star, double reff_s, double delta_s, double delta_b)
+{
+  if (delta_b >= 0.) return normal_elastic_energy(e_star, reff_s, delta_s, delta_b);
+  const double r = -delta_b;
+  return delta_s > r ? normal_elastic_energy(e_star, reff_s, delta_s, r) : 0.;
 }
 
 /* ---- damping of the solid core (stock LIGGGHTS Hertz) ---------------------

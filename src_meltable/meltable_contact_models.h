@@ -38,6 +38,10 @@ struct PairParams {
   double bond_strength;          /* sigma_U (+inf: never breaks) */
   double bond_shear_ratio;       /* lambda = k_s / k_n */
   bool tangential_damping, bond_springs, bond_damping;
+  /* a broken bond keeps its frozen overlap as the contact's unloaded
+   * reference (broken_bond frozen_reference) instead of returning to the
+   * Hertz law of the whole solid overlap (hertz, the paper's literal rule) */
+  bool broken_bond_frozen;
 };
 
 /* Masses and radii of the pair (frozen: in the fix freeze group). */
@@ -74,6 +78,7 @@ struct BondSpringStep {
   int mode;               /* bond::INTACT, BROKEN_TENSION or BROKEN_SHEAR */
   bool stretched;         /* broken in tension by the stretch limit */
   double normal_energy;   /* at a break: Eq. 3's energy it removes (a ledger item, not heat) */
+  double released_heat;   /* at a break with broken_bond frozen_reference: Eq. 3's tension energy, heat */
   bond::Stiffness k;      /* spring stiffnesses (0 without bond springs) */
   RelativeRotation w;     /* valid while bonded */
 };
@@ -126,6 +131,20 @@ inline void clear_bond_springs(double *slots)
   for (int k = history::BOND_SHEAR_X; k <= history::BOND_ENERGY; k++) slots[k] = 0.;
 }
 
+/* A bond broken with the frozen-reference rule: delta_b becomes -r, the
+ * reference r = min(delta_b, delta_s) (0 if the cores are apart), so that
+ * in compression the force of Eq. 3 does not change; returns the elastic
+ * energy the break frees (>= 0: the bond's tension, 3/4 E* a_b (delta_s -
+ * delta_b)^2, when delta_s < delta_b; 0 in compression). */
+inline double break_keeping_frozen_reference(double &delta_b, double e_star, double reff_s, double delta_s)
+{
+  const double r = delta_s > 0. ? (delta_s < delta_b ? delta_s : delta_b) : 0.;
+  const double freed = contact::normal_elastic_energy(e_star, reff_s, delta_s, delta_b) -
+                       contact::contact_elastic_energy(e_star, reff_s, delta_s, r > 0. ? -r : 0.);
+  delta_b = r > 0. ? -r : 0.;
+  return freed;
+}
+
 /* 1. Bond springs and breakage (docs/model.md sections 3 and 6).  The
  * springs follow the relative motion; their stiffnesses follow a_b (which
  * freezing and melting change), and the energy that change frees without
@@ -134,8 +153,11 @@ inline void clear_bond_springs(double *slots)
  * stretched beyond stretch_limit (half the neighbour skin) breaks in
  * tension.  A break releases the springs' energy as heat and removes the
  * bond (g.a_b = 0).  A bond that melted away (delta_b = 0 with spring
- * energy left, bond_bit_set) releases its springs.  Owns DELTA_B (breaks
- * only) and the BOND_* slots. */
+ * energy left, bond_bit_set) releases its springs.  With broken_bond
+ * frozen_reference a break keeps the frozen overlap as the reference r of
+ * the contact (DELTA_B = -r), which follows the solid overlap down while the
+ * contact is open (delta_s < r: no force, so no energy changes).  Owns
+ * DELTA_B (breaks and the reference) and the BOND_* slots. */
 inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const PairParams &p,
                                    const ContactKinematics &k, const double *w_i, const double *w_j, double dt,
                                    bool update, double stretch_limit, bool bond_bit_set, double &power)
@@ -145,12 +167,14 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
   out.mode = bond::INTACT;
   out.stretched = false;
   out.normal_energy = 0.;
+  out.released_heat = 0.;
   double &delta_b = s[history::DELTA_B];
   double *const bshear = &s[history::BOND_SHEAR];
   double *const broll = &s[history::BOND_ROLL];
   double &btwist = s[history::BOND_TWIST];
   out.bonded = delta_b > 0.;
   if (!out.bonded) {
+    if (update && delta_b < 0. && g.delta_s < -delta_b) delta_b = g.delta_s > 0. ? -g.delta_s : 0.;
     if (update && bond_bit_set && s[history::BOND_ENERGY] != 0.) {
       power += s[history::BOND_ENERGY] / dt;
       clear_bond_springs(s);
@@ -181,11 +205,18 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
     s[history::BOND_ENERGY] = bond::spring_energy(out.k, sq, rq, btwist * btwist);
     return out;
   }
-  /* broken: the springs' energy becomes heat; the jump of Eq. 3's energy
-   * (the force returns to the Hertz law of delta_s) is reported, not heat */
+  /* broken: the springs' energy becomes heat.  Return to Hertz: the jump of
+   * Eq. 3's energy is reported, not heat (it is negative under compression).
+   * Frozen reference: the force is continuous in compression, and the
+   * tension energy the break frees (>= 0) becomes heat. */
   power += bond::spring_energy(out.k, sq, rq, btwist * btwist) / dt;
-  out.normal_energy = bond::normal_energy_released(p.e_star, g.reff_s, g.delta_s, delta_b);
-  delta_b = 0.;
+  if (p.broken_bond_frozen) {
+    out.released_heat = break_keeping_frozen_reference(delta_b, p.e_star, g.reff_s, g.delta_s);
+    power += out.released_heat / dt;
+  } else {
+    out.normal_energy = bond::normal_energy_released(p.e_star, g.reff_s, g.delta_s, delta_b);
+    delta_b = 0.;
+  }
   clear_bond_springs(s);
   out.bonded = false;
   g.a_b = 0.;
@@ -197,6 +228,15 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
 inline void normal_force(const contact::ContactGeometry &g, double delta_b, bool bonded, const PairParams &p,
                          double meff, double vn, ContactLoad &load)
 {
+  if (delta_b < 0.) {
+    /* a broken bond's frozen reference r: no tension, unloaded at r */
+    const double r = -delta_b;
+    const double a_r = std::sqrt(g.reff_s * r);
+    const double gamma = g.delta_s > r ? contact::hertz_normal_damping(p.yeff, p.beta, g.a_s, meff) : 0.;
+    load.Fn = -gamma * vn + contact::broken_contact_force(p.e_star, g.a_s, a_r, g.delta_s, r);
+    load.power += contact::dashpot_power(gamma, vn * vn);
+    return;
+  }
   const double Fn_contact = contact::normal_elastic_force_radii(p.e_star, g.a_s, g.a_b, g.delta_s, delta_b);
   const bool solid = g.delta_s > 0. || bonded;
   const double a_solid = (bonded && g.delta_s <= delta_b) ? g.a_b : g.a_s;

@@ -116,6 +116,16 @@ inline double bond_overlap_update(double delta_b, double dD_i, double dD_j, doub
 {
   const double change = -(dD_i + dD_j);
   if (change == 0.) return delta_b;
+  if (delta_b < 0.) {
+    /* a broken bond whose frozen overlap r = -delta_b stays the contact's
+     * reference (pair keyword broken_bond frozen_reference; docs/model.md
+     * section 10): freezing bonds it again from r on, within the solid
+     * overlap; melting shrinks r; it stays broken */
+    const double r = -delta_b;
+    if (change > 0.) return delta_s > r ? std::min(r + change, delta_s) : delta_b;
+    const double left = r + change;
+    return left > 0. ? -left : 0.;
+  }
   double b = delta_b + change;
   if (change > 0.) {
     const double cap = delta_s > delta_b ? delta_s : delta_b;

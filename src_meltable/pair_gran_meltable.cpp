@@ -47,6 +47,9 @@ namespace PairStyles {
 static const char *const kCaller = "pair_style gran model meltable";
 static const char *const kMeltThickness = "meltThickness";
 static const char *const kDissipatedPower = "dissipatedPower";
+/* restart settings: version and number of ints (write_restart_settings) */
+static const int kRestartVersion = 3;
+static const int kRestartFlags = 6;
 
 /* one instance per LAMMPS object (fix melt/layer finds it here) */
 static std::map<const LAMMPS *, GranularMeltable *> &instances()
@@ -70,7 +73,8 @@ int64_t GranularMeltable::model_hashcode()
 
 GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
-    tangential_damping_(true), bond_damping_(true), bond_springs_(true), viscosity_law_(VISCOSITY_CONSTANT),
+    tangential_damping_(true), bond_damping_(true), bond_springs_(true), broken_bond_frozen_(false),
+    viscosity_law_(VISCOSITY_CONSTANT),
     bond_strength_given_(false), bonds_(lmp), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
@@ -94,12 +98,13 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
 {
   meltable::KeywordArgs kw(error, kCaller, nargs, args, 0,
                            "tangential_damping on|off, bond_damping on|off, bond_springs on|off, "
-                           "viscosity constant|arrhenius");
+                           "broken_bond hertz|frozen_reference, viscosity constant|arrhenius");
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "tangential_damping") tangential_damping_ = kw.flag();
     else if (key == "bond_damping") bond_damping_ = kw.flag();
     else if (key == "bond_springs") bond_springs_ = kw.flag();
+    else if (key == "broken_bond") broken_bond_frozen_ = kw.choice({"hertz", "frozen_reference"}) == 1;
     else if (key == "viscosity")
       viscosity_law_ = kw.choice({"constant", "arrhenius"}) == 0 ? VISCOSITY_CONSTANT : VISCOSITY_ARRHENIUS;
     else kw.unknown();
@@ -288,30 +293,35 @@ void GranularMeltable::write_restart_settings(FILE *fp)
 {
   int64_t hash = hash_;
   fwrite(&hash, sizeof(int64_t), 1, fp);
-  /* flags[0]: the layout version of these settings (2: session 2) */
-  int flags[5] = {2, tangential_damping_ ? 1 : 0, viscosity_law_, bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0};
-  fwrite(flags, sizeof(int), 5, fp);
+  /* flags[0]: the layout version of these settings (3: broken_bond added;
+   * 2: session 2, refused: its pair settings lack broken_bond) */
+  int flags[kRestartFlags] = {kRestartVersion, tangential_damping_ ? 1 : 0, viscosity_law_,
+                              bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0, broken_bond_frozen_ ? 1 : 0};
+  fwrite(flags, sizeof(int), kRestartFlags, fp);
 }
 
 void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
 {
-  int flags[5] = {2, 1, VISCOSITY_CONSTANT, 1, 1};
+  int flags[kRestartFlags] = {kRestartVersion, 1, VISCOSITY_CONSTANT, 1, 1, 0};
   if (comm->me == 0) {
     int64_t selected = -1;
     size_t n = fread(&selected, sizeof(int64_t), 1, fp);
     if (n != 1 || selected != hash_ || (hashcode != -1 && hashcode != hash_))
       error->one(FLERR, "pair_style gran model meltable: restart file holds another pair style");
-    n = fread(flags, sizeof(int), 5, fp);
-    if (n == 5 && flags[0] != 2)
+    n = fread(flags, sizeof(int), 1, fp);
+    if (n == 1 && flags[0] != kRestartVersion)
       error->one(FLERR, "pair_style gran model meltable: restart file written by another meltable version "
-                        "(its contact history has another layout)");
-    if (n != 5) error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
+                        "(its pair settings have another layout)");
+    if (n == 1) n += fread(flags + 1, sizeof(int), kRestartFlags - 1, fp);
+    if (n != static_cast<size_t>(kRestartFlags))
+      error->one(FLERR, "pair_style gran model meltable: truncated restart settings");
   }
-  MPI_Bcast(flags, 5, MPI_INT, 0, world);
+  MPI_Bcast(flags, kRestartFlags, MPI_INT, 0, world);
   tangential_damping_ = flags[1] != 0;
   viscosity_law_ = flags[2];
   bond_damping_ = flags[3] != 0;
   bond_springs_ = flags[4] != 0;
+  broken_bond_frozen_ = flags[5] != 0;
 }
 
 int GranularMeltable::get_history_offset(const std::string hname)
@@ -380,6 +390,7 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.tangential_damping = tangential_damping_;
   p.bond_springs = bond_springs_;
   p.bond_damping = bond_damping_;
+  p.broken_bond_frozen = broken_bond_frozen_;
   return p;
 }
 
@@ -576,6 +587,21 @@ void GranularMeltable::report_pair(PairGran *pg, const StepData &s, int i, int j
   if (pg->evflag)
     pg->ev_tally_xyz(i, j, s.nlocal, 0, 0.0, 0.0, i_forces.delta_F[0], i_forces.delta_F[1], i_forces.delta_F[2],
                      del[0], del[1], del[2]);
+}
+
+double GranularMeltable::break_copy(int i, int j, double *slots) const
+{
+  double heat = slots[hs::BOND_ENERGY];
+  if (broken_bond_frozen_) {
+    const double *radius = atom->radius, *melt = fix_melt_->vector_atom;
+    const double reff_s = mc::effective_radius(radius[i] - melt[i], radius[j] - melt[j]);
+    heat += mm::break_keeping_frozen_reference(slots[hs::DELTA_B], effective_modulus(atom->type[i], atom->type[j]),
+                                               reff_s, slots[hs::DELTA_S]);
+  } else {
+    slots[hs::DELTA_B] = 0.;
+  }
+  mm::clear_bond_springs(slots);
+  return heat;
 }
 
 double GranularMeltable::heat_share_of_i(int i, int j) const

@@ -74,6 +74,11 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     edge_heat_inside_ = edge_heat_inside;
   }
   double heat_share_of_i(int i, int j) const;
+  /* a copy of a pair that another rank found broken (MeltableBonds::
+   * synchronise_breaks): removes the bond by this style's rule and returns
+   * the energy that becomes heat (springs, and the tension a frozen
+   * reference frees) */
+  double break_copy(int i, int j, double *slots) const;
 
  private:
   struct StepData;
@@ -103,6 +108,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   bool tangential_damping_;
   bool bond_damping_;
   bool bond_springs_;             /* shear, bending, twisting springs of bonds */
+  bool broken_bond_frozen_;       /* broken_bond frozen_reference (else hertz) */
   int viscosity_law_;
 
   /* bonds: strength sigma_U and shear-to-normal stiffness ratio per type

@@ -42,6 +42,7 @@ mm::PairParams params()
   p.tangential_damping = true;
   p.bond_springs = true;
   p.bond_damping = true;
+  p.broken_bond_frozen = false;
   return p;
 }
 
@@ -318,4 +319,81 @@ TEST(CoulombCut, LimitSlipScale)
   const mc::CoulombCut d = mc::coulomb_cut(2., 0.5, 4.);
   EXPECT_FALSE(d.slipping);   /* at the limit: sticks */
   EXPECT_EQ(d.scale, 1.);
+}
+
+TEST(BrokenBond, FrozenReferenceKeepsTheForceInCompression)
+{
+  /* a compressed bond (delta_s > delta_b) sheared past its strength: with
+   * the frozen reference the normal force is the same just before and just
+   * after the break (Eq. 3 with delta_b as the reference, no jump to Hertz),
+   * and no normal energy is freed; with the Hertz rule it jumps by
+   * E* a_b delta_b */
+  mm::PairParams p = params();
+  const double R = 0.5, db = 1e-3, ds = 2e-3, dt = 1e-4;
+  const mm::ContactKinematics k = {{1., 0., 0.}, 0., {0., 0., 0.}};
+  const double w0[3] = {0., 0., 0.};
+  for (bool frozen : {true, false}) {
+    p.broken_bond_frozen = frozen;
+    mc::ContactGeometry g = mc::contact_geometry(R, R, 0., 0., 2. * R - ds, db);
+    const double F_bonded = mc::normal_elastic_force(p.e_star, g.reff_s, ds, db);
+    double s[hs::COUNT] = {};
+    s[hs::DELTA_B] = db;
+    s[hs::BOND_SHEAR_Y] = 1.;   /* far beyond the strength */
+    double power = 0.;
+    const mm::BondSpringStep b = mm::bond_springs(s, g, p, k, w0, w0, dt, true, 1., true, power);
+    ASSERT_EQ(b.mode, mb::BROKEN_SHEAR);
+    mm::ContactLoad load = {};
+    mm::normal_force(g, s[hs::DELTA_B], b.bonded, p, 1., 0., load);
+    if (frozen) {
+      EXPECT_EQ(s[hs::DELTA_B], -db);
+      EXPECT_REL(load.Fn, F_bonded, 1e-12);
+      EXPECT_NEAR(b.released_heat, 0., 1e-18);
+      EXPECT_EQ(b.normal_energy, 0.);
+    } else {
+      EXPECT_EQ(s[hs::DELTA_B], 0.);
+      const double hertz = mc::normal_elastic_force(p.e_star, g.reff_s, ds, 0.);
+      EXPECT_REL(load.Fn, hertz, 1e-12);
+      EXPECT_REL(hertz - F_bonded, p.e_star * std::sqrt(0.25 * db) * db, 1e-12);
+      EXPECT_LT(b.normal_energy, 0.);   /* the jump injects energy (a ledger item) */
+    }
+  }
+}
+
+TEST(BrokenBond, FrozenReferenceInTensionFreesTheBondEnergyAsHeat)
+{
+  /* a bond pulled past its strength (delta_s < delta_b): the frozen rule
+   * leaves the reference at delta_s (no force), and the tension energy
+   * 3/4 E* a_b (delta_s - delta_b)^2 becomes heat */
+  mm::PairParams p = params();
+  p.broken_bond_frozen = true;
+  p.bond_springs = false;
+  const double R = 0.5, db = 1e-3, dt = 1e-4;
+  const double a_b = std::sqrt(0.25 * db), A = meltable::kPi * a_b * a_b;
+  const double ds = db - 1.01 * p.bond_strength * A / (1.5 * p.e_star * a_b);
+  mc::ContactGeometry g = mc::contact_geometry(R, R, 0., 0., 2. * R - ds, db);
+  double s[hs::COUNT] = {};
+  s[hs::DELTA_B] = db;
+  const mm::ContactKinematics k = {{1., 0., 0.}, 0., {0., 0., 0.}};
+  const double w0[3] = {0., 0., 0.};
+  double power = 0.;
+  const mm::BondSpringStep b = mm::bond_springs(s, g, p, k, w0, w0, dt, true, 1., true, power);
+  ASSERT_EQ(b.mode, mb::BROKEN_TENSION);
+  EXPECT_EQ(s[hs::DELTA_B], -g.delta_s);
+  EXPECT_REL(b.released_heat, 0.75 * p.e_star * a_b * (ds - db) * (ds - db), 1e-6);
+  EXPECT_REL(power * dt, b.released_heat, 1e-12);
+  mm::ContactLoad load = {};
+  mm::normal_force(g, s[hs::DELTA_B], b.bonded, p, 1., 0., load);
+  EXPECT_EQ(load.Fn, 0.);
+  /* opened further at zero force: the reference follows the solid overlap down */
+  mc::ContactGeometry h = mc::contact_geometry(R, R, 0., 0., 2. * R - 0.5 * ds, 0.);
+  double p2 = 0.;
+  mm::bond_springs(s, h, p, k, w0, w0, dt, true, 1., false, p2);
+  EXPECT_EQ(s[hs::DELTA_B], -h.delta_s);
+  EXPECT_EQ(p2, 0.);
+  /* reloaded: Hertz about the reference, E* (a_s delta_s - a_r r) */
+  mc::ContactGeometry c = mc::contact_geometry(R, R, 0., 0., 2. * R - 2. * ds, 0.);
+  mm::ContactLoad l3 = {};
+  mm::normal_force(c, s[hs::DELTA_B], false, p, 1., 0., l3);
+  const double r = -s[hs::DELTA_B];
+  EXPECT_REL(l3.Fn, p.e_star * std::sqrt(0.25) * (std::pow(2. * ds, 1.5) - std::pow(r, 1.5)), 1e-9);
 }

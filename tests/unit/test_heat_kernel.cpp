@@ -616,3 +616,16 @@ TEST(HeatWall, ZeroAtOrBelowAmbient)
   EXPECT_EQ(mh::wall_heat_flux(2.5, std::nextafter(300., 0.), 300., 0.02), 0.);
   EXPECT_GT(mh::wall_heat_flux(2.5, std::nextafter(300., 1e9), 300., 0.02), 0.);
 }
+
+TEST(BondOverlap, BrokenBondWithFrozenReference)
+{
+  /* delta_b = -r: a broken bond whose frozen overlap r is the reference.
+   * Freezing bonds it again from r on (within delta_s); melting shrinks r;
+   * no change without a melt change; no bond while the cores are open */
+  EXPECT_REL(mh::bond_overlap_update(-2e-4, -1e-4, 0., 1e-3), 3e-4, 1e-14);
+  EXPECT_EQ(mh::bond_overlap_update(-2e-4, -1e-3, 0., 5e-4), 5e-4);
+  EXPECT_REL(mh::bond_overlap_update(-2e-4, 0.5e-4, 0., 1e-3), -1.5e-4, 1e-14);
+  EXPECT_EQ(mh::bond_overlap_update(-2e-4, 3e-4, 0., 1e-3), 0.);
+  EXPECT_EQ(mh::bond_overlap_update(-2e-4, 0., 0., 1e-3), -2e-4);
+  EXPECT_EQ(mh::bond_overlap_update(-2e-4, -1e-4, 0., 1e-4), -2e-4);
+}
