@@ -59,7 +59,7 @@ def prepare(wd: Path, seed: int):
     return geo
 
 
-def run_cases(exe: str, wd: Path, steps: int) -> list[str]:
+def run_cases(exe: str, wd: Path, steps: int, cell_deck: Path = CELL) -> list[str]:
     os.environ["MELTABLE_LMP"] = exe
     wd.mkdir(parents=True, exist_ok=True)
     names = []
@@ -81,7 +81,8 @@ def run_cases(exe: str, wd: Path, steps: int) -> list[str]:
     (cell / "params.in").write_text(deck_variables(p, steps, 1000, steps))
     for n in (1, 2):
         tag = f"shear_cell.np{n}"
-        run_deck(CELL, n, cell, {"data": "prepared.data", "params": "params.in", "out": tag}, log=f"{tag}.log")
+        run_deck(cell_deck, n, cell, {"data": "prepared.data", "params": "params.in", "out": tag},
+                 log=f"{tag}.log")
         names.append("cell/" + tag)
     return names
 
@@ -109,6 +110,9 @@ def main(argv=None) -> int:
     ap.add_argument("--candidate", required=True, help="the executable after the change")
     ap.add_argument("--steps", type=int, default=300000, help="shear-cell steps (default 300000)")
     ap.add_argument("--out", default="build/bit-identity", help="work directory")
+    ap.add_argument("--cell-deck", default=str(CELL),
+                    help="shear-cell deck both executables run (default: examples/shear_cell/in.shear_cell; "
+                         "give the older deck when the change adds deck keywords)")
     a = ap.parse_args(argv)
     out = Path(a.out).resolve()
     if a.reference_dir:
@@ -116,11 +120,11 @@ def main(argv=None) -> int:
         names = [f"stock_equivalence.np{n}" for n in (1, 2)] + [f"cell/shear_cell.np{n}" for n in (1, 2)]
     elif a.reference:
         ref = out / "reference"
-        names = run_cases(a.reference, ref, a.steps)
+        names = run_cases(a.reference, ref, a.steps, Path(a.cell_deck))
     else:
         ap.error("give --reference or --reference-dir")
     new = out / "candidate"
-    run_cases(a.candidate, new, a.steps)
+    run_cases(a.candidate, new, a.steps, Path(a.cell_deck))
     return 0 if compare(ref, new, names) else 1
 
 

@@ -8,8 +8,9 @@ sigma = 1.  A user asks for a point of the phase diagram,
     h / Delta,  Delta = tau_p / K_D       (slip for a full stress drop)
 
 and gets the deck variables: c_p = 1/(M dtheta_m), k_s = v_D h/(G dtheta_m),
-K_D = tau_p / Delta with tau_p = mu_eff sigma, and a time step from the Hertz
-contact time of the stiffest grains.
+K_D = tau_p / Delta with the one tau_p of the preset, and a time step from
+the Hertz contact time of the stiffest grains.  The defaults are the paper
+preset (constants below, each traced in docs/shear-cell.md).
 
     python -m meltable_post.params --G 1 --M 0.5 --h-over-delta 0.1 --h 8 > params.in
 """
@@ -20,37 +21,83 @@ import math
 import re
 
 
+# ---- the paper preset (docs/shear-cell.md "The paper preset"; docs/model.md section 10) --------------
+# Every default below is the paper's setting or a measured property of the cell; the other choices are
+# named options (the CLI's --help says what each does).
+TAU_P_OVER_SIGMA = 0.44      # the one tau_p (K_D = tau_p/Delta, C1-C3): measured peak shear stress of the
+                             # dry gouge at its first slip, 0.438-0.449 sigma (docs/shear-cell.md)
+BULK_MODULUS_OVER_SIGMA = 130.0  # Young's modulus of the prepared 604-grain packing at sigma = 1, grain
+                             # E = 1e4 sigma, from an oedometric loading (docs/shear-cell.md)
+BULK_MODULUS_GRAIN_E = 1.0e4     # the grain modulus of that measurement (E_bulk ~ E^(2/3), Hertz packings)
+BOND_STRENGTH_BULK_FRACTION = 0.01  # sigma_U = 1 % of E_bulk (paper: 0.2 % to 2 %, results weakly sensitive)
+VISCOUS_NUMBER = 1.0e-4      # viscous over frictional force at the slip speed, the paper's field value
+                             # (eta ~ 1 Pa s, sigma ~ 1e8 Pa, v* ~ 1 m/s, d ~ 1 mm: 9.4e-5)
+SLIP_SPEED_OVER_VD = 12.0    # measured peak wall speed in a slip (v*/v_D), to turn VISCOUS_NUMBER into eta
+MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell from collapsing (the
+                             # paper's cell has no walls; docs/model.md section 10)
+BROKEN_BOND = "frozen_reference"  # a broken bond keeps its frozen overlap as reference (docs/model.md 10)
+
+
+def bulk_modulus(E: float, sigma: float = 1.0) -> float:
+    """Young's modulus of the gouge (measured at E = 1e4 sigma; scaled as E^(2/3) sigma^(1/3),
+    the effective-medium law of Hertz packings, for other grain moduli)."""
+    return BULK_MODULUS_OVER_SIGMA * sigma * (E / (BULK_MODULUS_GRAIN_E * sigma)) ** (2.0 / 3.0)
+
+
+def viscosity_from_viscous_number(Vi: float, mu: float, vd: float, sigma: float = 1.0, d: float = 1.0,
+                                  slip_speed_over_vd: float = SLIP_SPEED_OVER_VD) -> float:
+    """eta such that the melt drag zeta v* = 6 pi eta (d/4) v* is Vi times the friction mu sigma d^2 at
+    the slip speed v* (zeta = 6 pi eta R*, R* = d/4: docs/pair_gran_meltable.md)."""
+    return Vi * mu * sigma * d / (1.5 * math.pi * slip_speed_over_vd * vd)
+
+
 def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, vd: float = 0.1,
                       dtheta_m: float = 1.0, theta0: float = 0.0, E: float = 1.0e4, nu: float = 0.3,
-                      e: float = 0.5, mu: float = 0.5, eta: float = 0.05, mu_eff: float = 0.4,
+                      e: float = 0.5, mu: float = 0.5, eta: float | None = None,
+                      viscous_number: float = VISCOUS_NUMBER, tau_p_over_sigma: float = TAU_P_OVER_SIGMA,
                       latent_factor: float = 1.0, etad: float | None = None,
-                      dt_fraction: float = 0.02, max_melt_depth: float = 1.0,
-                      bond_strength_fraction: float = 0.01, bond_springs: str = "off") -> dict:
-    """Deck variables for one phase-diagram point (see module doc).
+                      dt_fraction: float = 0.02, max_melt_depth: float = MAX_MELT_DEPTH,
+                      bond_strength_bulk_fraction: float = BOND_STRENGTH_BULK_FRACTION,
+                      bond_strength_fraction: float | None = None, bond_springs: str = "on",
+                      broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
+                      edge_contact_heat: str = "inside") -> dict:
+    """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
 
-    latent_factor: L_m = latent_factor * c_p dtheta_m (model default 1).
-    etad: dashpot (stress per velocity); default a tenth of critical damping
-    of the wall on its spring would need the wall mass, so the default is
-    0.1 * sqrt(K_D) (documented, small).
-    dt_fraction: time step as a fraction of the Hertz collision time of two
-    unit grains at impact speed 1.
-    max_melt_depth: meltable shell depth as a fraction of the radius (fix
-    melt/layer keyword; 1 = the whole grain, as in the paper).
-    bond_strength_fraction: bond strength sigma_U as a fraction of E (the
-    paper finds the runs weakly sensitive to it between 0.2 % and 2 %).
-    bond_springs: "on" gives bonds their shear, bending and twisting springs
-    (pair keyword bond_springs); "off" (default) keeps Eq. 3's bonded branch
-    alone, broken in tension at sigma_U or by melting.
+    eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
+    tau_p_over_sigma: the one peak stress: K_D = tau_p/Delta, and C1-C3 use it (meltable_post.conditions).
+    latent_factor: L_m = latent_factor * c_p dtheta_m (paper: 1).
+    etad: dashpot (stress per velocity); default 0.1 * sqrt(K_D) (documented, small).
+    dt_fraction: time step as a fraction of the Hertz collision time of two unit grains at speed 1.
+    max_melt_depth: meltable shell depth as a fraction of the radius (fix melt/layer keyword; 1 = the
+    whole grain, as in the paper's wall-less cell).
+    bond_strength_bulk_fraction: sigma_U as a fraction of the gouge's Young's modulus (bulk_modulus);
+    bond_strength_fraction, if given, sets sigma_U as a fraction of the grain's E instead.
+    bond_springs: "on" (paper) gives bonds shear, bending and twisting springs; "off" keeps Eq. 3's
+    bonded branch alone.
+    broken_bond: pair keyword (frozen_reference | hertz); heat_loss_temperature: fix wall/shear/spring
+    keyword (mean | face); edge_contact_heat: fix melt/layer keyword (inside | split).
     """
-    if bond_springs not in ("on", "off"):
-        raise ValueError("bond_springs must be 'on' or 'off'")
+    for name, value, allowed in (("bond_springs", bond_springs, ("on", "off")),
+                                 ("broken_bond", broken_bond, ("frozen_reference", "hertz")),
+                                 ("heat_loss_temperature", heat_loss_temperature, ("mean", "face")),
+                                 ("edge_contact_heat", edge_contact_heat, ("inside", "split"))):
+        if value not in allowed:
+            raise ValueError(f"{name} must be one of {', '.join(allowed)} (got {value!r})")
     if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
         raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
+    if not 0 < max_melt_depth <= 1:
+        raise ValueError(f"max_melt_depth must lie in (0, 1] (got {max_melt_depth!r})")
+    if tau_p_over_sigma <= 0 or viscous_number < 0:
+        raise ValueError("tau_p_over_sigma must be > 0 and viscous_number >= 0")
     sigma = 1.0
     cp = 1.0 / (M * dtheta_m)
     ks = vd * h / (G * dtheta_m)
     delta = h / h_over_delta
-    kd = mu_eff * sigma / delta
+    kd = tau_p_over_sigma * sigma / delta
+    if eta is None:
+        eta = viscosity_from_viscous_number(viscous_number, mu, vd, sigma)
+    sigma_u = (bond_strength_fraction * E if bond_strength_fraction is not None
+               else bond_strength_bulk_fraction * bulk_modulus(E, sigma))
     # Hertz collision time t_c = 2.87 (m_eff^2 / (R* E*^2 v))^(1/5) for d = 1, rho = 1, v = 1
     e_star = 4.0 / 3.0 * E / (2 * (1 - nu * nu))
     m_eff = 0.5 * math.pi / 6
@@ -59,21 +106,29 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
         "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
         "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
-        "sigma_u": bond_strength_fraction * E, "bond_springs": bond_springs,
+        "sigma_u": sigma_u, "bond_springs": bond_springs, "broken_bond": broken_bond,
+        "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
         "dt": dt_fraction * t_hertz,
         # for information
         "t_gamma": h / vd, "Delta": delta, "G": G, "M": M, "h_over_delta": h_over_delta,
+        "tau_p_over_sigma": tau_p_over_sigma,
     }
+
+
+# deck variables that are words (index style), with the default a parameter file without them gets
+WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_temperature": "mean",
+                  "edge_contact_heat": "inside"}
 
 
 def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
     keys = ["E", "nu", "e", "mu", "eta", "cp", "ks", "theta0", "theta_m", "latent", "max_melt_depth",
             "sigma_u", "sigma", "kd", "vd", "etad", "dt"]
     lines = [f"# shear cell: G = {p['G']:g}, M = {p['M']:g}, h/Delta = {p['h_over_delta']:g}, "
-             f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}"]
+             f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}, "
+             f"tau_p/sigma = {p.get('tau_p_over_sigma', TAU_P_OVER_SIGMA):g}"]
     lines += [f"variable {k:13s} equal {p[k]!r}" for k in keys]
-    lines += [f"variable bond_springs  index {p.get('bond_springs', 'off')}"]
+    lines += [f"variable {k:21s} index {p.get(k, v)}" for k, v in WORD_VARIABLES.items()]
     lines += [f"variable nsteps        equal {nsteps}", f"variable thermo_every  equal {thermo_every}",
               f"variable dump_every    equal {dump_every}"]
     return "\n".join(lines) + "\n"
@@ -91,27 +146,50 @@ def read_params(path) -> dict:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="shear-cell deck variables from G, M, h/Delta")
-    ap.add_argument("--G", type=float, required=True)
-    ap.add_argument("--M", type=float, required=True)
-    ap.add_argument("--h-over-delta", type=float, required=True)
-    ap.add_argument("--h", type=float, default=8.0)
-    ap.add_argument("--vd", type=float, default=0.1)
+    ap = argparse.ArgumentParser(prog="python -m meltable_post.params",
+                                 description="shear-cell deck variables from G, M, h/Delta (the paper preset; "
+                                             "docs/shear-cell.md)")
+    ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number")
+    ap.add_argument("--M", type=float, required=True, help="meltability")
+    ap.add_argument("--h-over-delta", type=float, required=True, help="h/Delta, Delta = tau_p/K_D")
+    ap.add_argument("--h", type=float, default=8.0, help="gouge thickness in grain diameters (default 8)")
+    ap.add_argument("--vd", type=float, default=0.1, help="driver velocity v_D (default 0.1)")
     ap.add_argument("--latent-factor", type=float, default=1.0,
-                    help="L_m = factor * c_p dtheta_m (model default 1)")
-    ap.add_argument("--max-melt-depth", type=float, default=1.0,
-                    help="meltable shell depth, fraction of the radius (1 = whole grain)")
-    ap.add_argument("--bond-strength", type=float, default=0.01,
-                    help="bond strength sigma_U as a fraction of E (paper: 0.002 to 0.02)")
-    ap.add_argument("--bond-springs", choices=("on", "off"), default="off",
-                    help="bond shear/bending/twisting springs (pair keyword bond_springs)")
+                    help="L_m = factor * c_p dtheta_m (paper: 1)")
+    ap.add_argument("--max-melt-depth", type=float, default=MAX_MELT_DEPTH,
+                    help="meltable shell depth, fraction of the radius (1 = whole grain; default %(default)g)")
+    ap.add_argument("--bond-strength-bulk", type=float, default=BOND_STRENGTH_BULK_FRACTION,
+                    help="bond strength sigma_U as a fraction of the gouge's Young's modulus "
+                         "(paper: 0.002 to 0.02; default %(default)g)")
+    ap.add_argument("--bond-strength", type=float, default=None,
+                    help="sigma_U as a fraction of the grain's E instead (overrides --bond-strength-bulk)")
+    ap.add_argument("--bond-springs", choices=("on", "off"), default="on",
+                    help="bond shear/bending/twisting springs (pair keyword bond_springs; paper: on)")
+    ap.add_argument("--broken-bond", choices=("frozen_reference", "hertz"), default=BROKEN_BOND,
+                    help="what a broken bond leaves (pair keyword broken_bond; default %(default)s)")
+    ap.add_argument("--viscous-number", type=float, default=VISCOUS_NUMBER,
+                    help="melt drag over friction at the slip speed, sets eta (default %(default)g, the "
+                         "paper's field value)")
+    ap.add_argument("--eta", type=float, default=None, help="melt viscosity (overrides --viscous-number)")
+    ap.add_argument("--tau-p-over-sigma", type=float, default=TAU_P_OVER_SIGMA,
+                    help="the one peak stress of K_D and C1-C3 (default %(default)g, measured)")
+    ap.add_argument("--heat-loss-temperature", choices=("mean", "face"), default="mean",
+                    help="wall loss from the fault mean (paper) or the face grains (fix wall/shear/spring)")
+    ap.add_argument("--edge-contact-heat", choices=("inside", "split"), default="inside",
+                    help="heat of gouge-wall contacts to the gouge grain or split (fix melt/layer)")
     ap.add_argument("--nsteps", type=int, default=100000)
     ap.add_argument("--thermo-every", type=int, default=1000)
     ap.add_argument("--dump-every", type=int, default=100000)
     a = ap.parse_args(argv)
-    p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor,
-                          max_melt_depth=a.max_melt_depth, bond_strength_fraction=a.bond_strength,
-                          bond_springs=a.bond_springs)
+    try:
+        p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor,
+                              max_melt_depth=a.max_melt_depth, bond_strength_bulk_fraction=a.bond_strength_bulk,
+                              bond_strength_fraction=a.bond_strength, bond_springs=a.bond_springs,
+                              broken_bond=a.broken_bond, viscous_number=a.viscous_number, eta=a.eta,
+                              tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
+                              edge_contact_heat=a.edge_contact_heat)
+    except ValueError as err:
+        ap.exit(2, f"meltable_post.params: error: {err}\n")
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
     print(conditions_comments(p), end="")
 
@@ -121,7 +199,8 @@ def main(argv=None):
 def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
     import sys
     from .conditions import V_RATIO_PAPER, conditions, describe
-    c = conditions(p["G"], p["M"], p["h_over_delta"], V_RATIO_PAPER if v_ratio is None else v_ratio)
+    c = conditions(p["G"], p["M"], p["h_over_delta"], V_RATIO_PAPER if v_ratio is None else v_ratio,
+                   tau_p_over_sigma=p.get("tau_p_over_sigma", TAU_P_OVER_SIGMA))
     for w in c.warnings:
         print(f"meltable_post.params: warning: {w}", file=sys.stderr)
     return "".join(f"# {line}\n" for line in describe(c))

@@ -35,7 +35,8 @@ TIME = 15.0
 def ledger(dt, edge="inside"):
     wd, geo = prepare(f"shear_cell_ledger.{dt:g}.{edge}")
     n = int(round(TIME / dt))
-    p = write_params(wd / "params.in", {"kd": 2.0, "etad": 1.0, "theta_m": 1e6, "dt": dt}, n, 1, n,
+    p = write_params(wd / "params.in", {"kd": 2.0, "etad": 1.0, "theta_m": 1e6, "dt": dt,
+                                        "edge_contact_heat": edge}, n, 1, n,
                      G=1.0, M=0.5, h_over_delta=0.1)
     deck = (DECK.read_text()
             .replace("compute ke_gouge gouge ke",
@@ -50,8 +51,7 @@ def ledger(dt, edge="inside"):
             .replace(f"c_ke_gouge {WALL.ref('driver_work')}",
                      f"c_ke_gouge c_erot {WALL.refs('dashpot_heat', 'load_work', 'wall_vy')} "
                      f"{HEAT.ref('heat_outside')} {WALL.ref('driver_work')}")
-            .replace("melt/layer theta0 ${theta0}", f"melt/layer theta0 ${{theta0}} edge_contact_heat {edge}"))
-    assert f"edge_contact_heat {edge}" in deck
+            )
     (wd / "in.ledger").write_text(deck)
     # the compute must exist before the first run: it is defined before `run` above
     blocks, _, _ = run_cell(wd, 1, deck=wd / "in.ledger")

@@ -36,11 +36,12 @@ THETA1, KS, NSTEPS = 0.8, 0.5, 2000
 def result(request):
     rule, nranks = request.param
     wd, geo = prepare(f"wall_heat_loss.{rule}.{nranks}")
-    p = write_params(wd / "params.in", {"ks": 0.0, "theta_m": 1.0, "dt": 5e-4, "kd": 1.0, "vd": 1e-12},
+    p = write_params(wd / "params.in", {"ks": 0.0, "theta_m": 1.0, "dt": 5e-4, "kd": 1.0, "vd": 1e-12,
+                                         "heat_loss_temperature": rule},
                      NSTEPS, 100, NSTEPS, G=1.0, M=0.5, h_over_delta=0.1)
     deck = (DECK.read_text()
             .replace("fix integrate gouge nve/sphere\n", "")
-            .replace("heat_loss yes", f"heat_loss yes heat_loss_temperature {rule} ks {KS} mass 1e30")
+            .replace("heat_loss yes", f"heat_loss yes ks {KS} mass 1e30")
             .replace("run             ${nsteps}", f"run 0\n"
                                                   f"set group gouge property/atom Temp {THETA1}\n"
                                                   "run             ${nsteps}"))
