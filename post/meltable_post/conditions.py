@@ -16,13 +16,6 @@ cyclic-melting regime needs
     C2  G >= v_D / v*       (Eq. 7: heat escapes slower than it is made in a slip)
     C3  M/G >= h/Delta      (Eq. 8: the stick time tau_p/(K_D v_D) >= the cooling time t_c)
 
-The paper derives C1 and C2 with the heat rate of a slip taken as sigma v*
-(its melting time c_p dtheta_m h/(g H v*)), i.e. tau_p ~ sigma.  With one
-tau_p for K_D, Delta and the conditions alike (docs/model.md section 8), the
-heat rate is tau_p v*, and C1, C2 read M (tau_p/sigma) >= 2 h/Delta and
-G (tau_p/sigma) >= v_D/v*; tau_p_over_sigma = 1 gives the paper's Eqs. 6-7.
-C3 does not depend on tau_p (t_stick = Delta/v_D).
-
 Predicted regime (model section 8): fully melting when C3 fails, otherwise
 non-melting when C1 or C2 fails, otherwise cyclic.  Where C3 fails together
 with C1 or C2 the model's two rules disagree; C3 is taken first (the fault
@@ -60,12 +53,11 @@ class Conditions:
     M: float
     h_over_delta: float
     v_ratio: float                      # v*/v_D used for C2
-    tau_p_over_sigma: float             # the one tau_p of K_D, Delta and C1-C2 (1: the paper's form)
     c1: bool
     c2: bool
     c3: bool
-    margin_c1: float                    # M (tau_p/sigma) / (2 h/Delta): > 1 where C1 holds
-    margin_c2: float                    # G (tau_p/sigma) v*/v_D: > 1 where C2 holds
+    margin_c1: float                    # M / (2 h/Delta): > 1 where C1 holds
+    margin_c2: float                    # G v*/v_D: > 1 where C2 holds
     margin_c3: float                    # (M/G) / (h/Delta): > 1 where C3 holds
     predicted: str
     ambiguous: bool
@@ -88,7 +80,7 @@ def _check_point(G, M, h_over_delta, v_ratio):
             raise ValueError(f"conditions: {name} must be a finite number > 0 (got {value!r})")
 
 
-def cell_warnings(G: float, M: float, h_over_delta: float, tau_p_over_sigma: float = 1.0) -> list[str]:
+def cell_warnings(G: float, M: float, h_over_delta: float) -> list[str]:
     """Why the shear cell may not run this point as the model means it."""
     out = []
     if M >= M_CELL_MAX:
@@ -99,9 +91,9 @@ def cell_warnings(G: float, M: float, h_over_delta: float, tau_p_over_sigma: flo
         out.append(f"G = {G:g} is outside the paper's simulated range [{SIM_G_RANGE[0]:g}, {SIM_G_RANGE[1]:g}]")
     if not SIM_M_RANGE[0] <= M <= SIM_M_RANGE[1]:
         out.append(f"M = {M:g} is outside the paper's simulated range [{SIM_M_RANGE[0]:g}, {SIM_M_RANGE[1]:g}]")
-    if 2 * h_over_delta / tau_p_over_sigma >= M_CELL_MAX:
-        out.append(f"h/Delta = {h_over_delta:g}: C1 needs M >= {2 * h_over_delta / tau_p_over_sigma:g}, so no "
-                   "point of the cell (M < 1) can be cyclic at this h/Delta")
+    if 2 * h_over_delta >= M_CELL_MAX:
+        out.append(f"h/Delta = {h_over_delta:g}: C1 needs M >= {2 * h_over_delta:g}, so no point of the cell "
+                   "(M < 1) can be cyclic at this h/Delta")
     if 1.0 / h_over_delta > LONG_STICK_T_GAMMA:
         out.append(f"h/Delta = {h_over_delta:g}: one stick lasts about Delta/h = {1 / h_over_delta:g} t_gamma "
                    "(t_stick = tau_p/(K_D v_D)); several cycles need a long run")
@@ -109,14 +101,12 @@ def cell_warnings(G: float, M: float, h_over_delta: float, tau_p_over_sigma: flo
 
 
 def conditions(G: float, M: float, h_over_delta: float, v_ratio: float = V_RATIO_PAPER,
-               cell: bool = True, tau_p_over_sigma: float = 1.0) -> Conditions:
+               cell: bool = True) -> Conditions:
     """C1-C3 (Eqs. 6-8) and the predicted regime of a point (see module doc);
     cell=True adds the shear cell's warnings (cell_warnings)."""
     _check_point(G, M, h_over_delta, v_ratio)
-    _check_point(G, M, h_over_delta, tau_p_over_sigma)
-    t = tau_p_over_sigma
-    m1 = M * t / (2.0 * h_over_delta)       # C1: M tau_p/sigma >= 2 h/Delta
-    m2 = G * t * v_ratio                    # C2: G tau_p/sigma >= v_D/v*
+    m1 = M / (2.0 * h_over_delta)           # C1: M >= 2 h/Delta
+    m2 = G * v_ratio                        # C2: G >= v_D/v*
     m3 = (M / G) / h_over_delta             # C3: M/G >= h/Delta
     c1, c2, c3 = m1 >= 1.0, m2 >= 1.0, m3 >= 1.0
     if not c3:
@@ -125,27 +115,23 @@ def conditions(G: float, M: float, h_over_delta: float, v_ratio: float = V_RATIO
         predicted = NON_MELTING
     else:
         predicted = CYCLIC
-    return Conditions(G, M, h_over_delta, v_ratio, t, c1, c2, c3, m1, m2, m3, predicted,
+    return Conditions(G, M, h_over_delta, v_ratio, c1, c2, c3, m1, m2, m3, predicted,
                       ambiguous=(not c3) and not (c1 and c2),
-                      warnings=cell_warnings(G, M, h_over_delta, t) if cell else [])
+                      warnings=cell_warnings(G, M, h_over_delta) if cell else [])
 
 
-def lines(h_over_delta: float, v_ratio: float = V_RATIO_PAPER, tau_p_over_sigma: float = 1.0) -> dict:
-    """The three lines in the (G, M) plane: C1 M = 2 h/Delta / (tau_p/sigma),
-    C2 G = v_D/v* / (tau_p/sigma), C3 M = G h/Delta."""
-    return {"C1_M": 2.0 * h_over_delta / tau_p_over_sigma, "C2_G": 1.0 / (v_ratio * tau_p_over_sigma),
-            "C3_slope": h_over_delta}
+def lines(h_over_delta: float, v_ratio: float = V_RATIO_PAPER) -> dict:
+    """The three lines in the (G, M) plane: C1 M = 2 h/Delta, C2 G = v_D/v*, C3 M = G h/Delta."""
+    return {"C1_M": 2.0 * h_over_delta, "C2_G": 1.0 / v_ratio, "C3_slope": h_over_delta}
 
 
 def describe(c: Conditions) -> list[str]:
     """Human-readable lines (used by the CLIs; printed as deck comments by meltable_post.params)."""
     def mark(ok):
         return "holds" if ok else "fails"
-    t = c.tau_p_over_sigma
-    out = [f"C1 M tau_p/sigma >= 2 h/Delta: {c.M:g} x {t:g} >= {2 * c.h_over_delta:g} {mark(c.c1)} "
-           f"(margin x{c.margin_c1:.3g})",
-           f"C2 G tau_p/sigma >= v_D/v*: {c.G:g} x {t:g} >= {1 / c.v_ratio:g} (v*/v_D = {c.v_ratio:g}) "
-           f"{mark(c.c2)} (margin x{c.margin_c2:.3g})",
+    out = [f"C1 M >= 2 h/Delta: {c.M:g} >= {2 * c.h_over_delta:g} {mark(c.c1)} (margin x{c.margin_c1:.3g})",
+           f"C2 G >= v_D/v*: {c.G:g} >= {1 / c.v_ratio:g} (v*/v_D = {c.v_ratio:g}) {mark(c.c2)} "
+           f"(margin x{c.margin_c2:.3g})",
            f"C3 M/G >= h/Delta: {c.M / c.G:g} >= {c.h_over_delta:g} {mark(c.c3)} (margin x{c.margin_c3:.3g})",
            f"predicted regime: {c.predicted}" + (" (ambiguous: C3 and C1/C2 both fail)" if c.ambiguous else "")
            + f"; nearest line a factor {c.line_distance:.3g} away"]
@@ -161,12 +147,9 @@ def main(argv=None):
     ap.add_argument("--h-over-delta", type=float, required=True, help="h/Delta, Delta = tau_p/K_D")
     ap.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER,
                     help="v*/v_D for C2, given or measured (default %(default)g, the paper's natural value)")
-    ap.add_argument("--tau-p-over-sigma", type=float, default=1.0,
-                    help="tau_p/sigma, the one peak stress of K_D, Delta and C1-C2 (default 1: the paper's "
-                         "Eqs. 6-7; the shear cell's preset uses its measured peak, meltable_post.params)")
     a = ap.parse_args(argv)
     try:
-        c = conditions(a.G, a.M, a.h_over_delta, a.v_ratio, tau_p_over_sigma=a.tau_p_over_sigma)
+        c = conditions(a.G, a.M, a.h_over_delta, a.v_ratio)
     except ValueError as err:
         sys.exit(f"error: {err}")
     print("\n".join(describe(c)))

@@ -24,8 +24,9 @@ import re
 # ---- the paper preset (docs/shear-cell.md "The paper preset"; docs/model.md section 10) --------------
 # Every default below is the paper's setting or a measured property of the cell; the other choices are
 # named options (the CLI's --help says what each does).
-TAU_P_OVER_SIGMA = 0.44      # the one tau_p (K_D = tau_p/Delta, C1-C3): measured peak shear stress of the
-                             # dry gouge at its first slip, 0.438-0.449 sigma (docs/shear-cell.md)
+TAU_P_OVER_SIGMA = 0.44      # the one tau_p: K_D = tau_p/Delta, so the h/Delta given here is the h/Delta
+                             # of C1-C3 (the paper's Eqs. 6-8); measured peak shear stress of the dry
+                             # gouge at its first slip, 0.438-0.449 sigma (docs/shear-cell.md)
 BULK_MODULUS_OVER_SIGMA = 130.0  # Young's modulus of the prepared 604-grain packing at sigma = 1, grain
                              # E = 1e4 sigma, from an oedometric loading (docs/shear-cell.md)
 BULK_MODULUS_GRAIN_E = 1.0e4     # the grain modulus of that measurement (E_bulk ~ E^(2/3), Hertz packings)
@@ -64,7 +65,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
 
     eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
-    tau_p_over_sigma: the one peak stress: K_D = tau_p/Delta, and C1-C3 use it (meltable_post.conditions).
+    tau_p_over_sigma: the one peak stress: K_D = tau_p/Delta, so Delta = tau_p/K_D is the Delta of C1-C3.
     latent_factor: L_m = latent_factor * c_p dtheta_m (paper: 1).
     etad: dashpot (stress per velocity); default 0.1 * sqrt(K_D) (documented, small).
     dt_fraction: time step as a fraction of the Hertz collision time of two unit grains at speed 1.
@@ -172,7 +173,7 @@ def main(argv=None):
                          "paper's field value)")
     ap.add_argument("--eta", type=float, default=None, help="melt viscosity (overrides --viscous-number)")
     ap.add_argument("--tau-p-over-sigma", type=float, default=TAU_P_OVER_SIGMA,
-                    help="the one peak stress of K_D and C1-C3 (default %(default)g, measured)")
+                    help="the one peak stress tau_p/sigma: K_D = tau_p/Delta (default %(default)g, measured)")
     ap.add_argument("--heat-loss-temperature", choices=("mean", "face"), default="mean",
                     help="wall loss from the fault mean (paper) or the face grains (fix wall/shear/spring)")
     ap.add_argument("--edge-contact-heat", choices=("inside", "split"), default="inside",
@@ -199,8 +200,7 @@ def main(argv=None):
 def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
     import sys
     from .conditions import V_RATIO_PAPER, conditions, describe
-    c = conditions(p["G"], p["M"], p["h_over_delta"], V_RATIO_PAPER if v_ratio is None else v_ratio,
-                   tau_p_over_sigma=p.get("tau_p_over_sigma", TAU_P_OVER_SIGMA))
+    c = conditions(p["G"], p["M"], p["h_over_delta"], V_RATIO_PAPER if v_ratio is None else v_ratio)
     for w in c.warnings:
         print(f"meltable_post.params: warning: {w}", file=sys.stderr)
     return "".join(f"# {line}\n" for line in describe(c))

@@ -252,7 +252,7 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables) -> Path:
     if unknown:
         raise SweepError(f"sweep run: --var {unknown[0]}: not a deck variable (allowed: {', '.join(p)})")
     p.update(variables)
-    c = conditions(G, M, r, a.v_ratio, tau_p_over_sigma=p["tau_p_over_sigma"])
+    c = conditions(G, M, r, a.v_ratio)
     settings = {"G": G, "M": M, "h_over_delta": r, "size": a.size, "nsteps": nsteps, "thermo_every": a.thermo_every,
                 "restart_every": restart_every, "set": overrides, "var": variables, "v_ratio": a.v_ratio}
     pdir = sweep_dir / point_name(G, M, r)
@@ -342,9 +342,8 @@ def run_point(pdir: Path, cfg: dict) -> dict:
         result = analyse_logs(logs, pdir / "params.in", cfg.get("thresholds"))
         v = result["summary"]["v_star_over_v_D"]
         if v:
-            extra["predicted_regime_measured_v"] = conditions(
-                settings["G"], settings["M"], settings["h_over_delta"], v,
-                tau_p_over_sigma=pj["conditions"].get("tau_p_over_sigma", 1.0)).predicted
+            extra["predicted_regime_measured_v"] = conditions(settings["G"], settings["M"],
+                                                              settings["h_over_delta"], v).predicted
     except RegimeError as err:
         result = {"events": [], "summary": {"regime": None, "events": 0, "recurrence_t_gamma": None,
                                             "reasons": [str(err)]}}
@@ -398,7 +397,6 @@ def table(sweep_dir: Path) -> list[dict]:
         row = {k: s.get(k) for k in TABLE_FIELDS}
         row["point"] = sj.parent.name
         row["line_distance"] = c.get("line_distance")
-        row["tau_p_over_sigma"] = c.get("tau_p_over_sigma", 1.0)
         row["agrees"] = s.get("regime") == s.get("predicted_regime")
         rows.append(row)
     return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0))
@@ -438,7 +436,7 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
         Ms = [r["M"] for r in pts]
         gx = np.logspace(np.log10(min(Gs + [1 / v_ratio])) - 1, np.log10(max(Gs + [1 / v_ratio])) + 1, 200)
         my = (min(Ms + [2 * hd]) / 10, max(Ms + [2 * hd]) * 10)
-        L = lines(hd, v_ratio, pts[0].get("tau_p_over_sigma", 1.0))
+        L = lines(hd, v_ratio)
         band = 10 ** 1.0
         ax.axhline(L["C1_M"], color="k", ls="--", lw=1)
         ax.axhspan(L["C1_M"] / band, L["C1_M"] * band, color="tab:purple", alpha=0.08)
