@@ -4,11 +4,11 @@
 #
 #   bash examples/regimes/run.sh cyclic|fully_melting|non_melting [N]
 #
-# Points of the phase diagram (docs/model.md section 8, h/Delta = 0.3):
-#   cyclic          G = 1,  M = 0.8   (all of C1-C3 hold)
-#   fully_melting   G = 10, M = 0.8   (C3 fails: M/G < h/Delta, the gouge cannot cool)
-#   non_melting     G = 1,  M = 0.1   (C1 fails: M < 2 h/Delta, a slip cannot melt)
-# Latent heat 2 c_p dtheta_m and max_melt_depth 0.5 as in the quick example.
+# Points of the phase diagram (docs/model.md section 8, h/Delta = 0.1), each at least a factor 2.5
+# inside its region by C1-C3, with the paper preset of meltable_post.params (docs/shear-cell.md):
+#   cyclic          G = 1,  M = 0.5    (all of C1-C3 hold: C1 x2.5, C2 x10, C3 x5)
+#   fully_melting   G = 20, M = 0.5    (C3 fails x4: M/G < h/Delta, the gouge cannot cool)
+#   non_melting     G = 1,  M = 0.05   (C1 fails x4: M < 2 h/Delta, a slip cannot melt)
 # Environment: REGIME_NSTEPS (default 3,000,000 steps: several cycles; hours
 # on a laptop, minutes on a cluster node), REGIME_PREP_STEPS (compression
 # steps, default 30000), MELTABLE_REGIME_OUT (output folder, default
@@ -19,9 +19,9 @@ repo="$(cd "$here/../.." && pwd)"
 regime="${1:?usage: run.sh cyclic|fully_melting|non_melting [N]}"
 np="${2:-2}"
 case "$regime" in
-  cyclic)        G=1;  M=0.8 ;;
-  fully_melting) G=10; M=0.8 ;;
-  non_melting)   G=1;  M=0.1 ;;
+  cyclic)        G=1;  M=0.5 ;;
+  fully_melting) G=20; M=0.5 ;;
+  non_melting)   G=1;  M=0.05 ;;
   *) echo "unknown regime '$regime' (allowed: cyclic, fully_melting, non_melting)" >&2; exit 2 ;;
 esac
 nsteps="${REGIME_NSTEPS:-3000000}"
@@ -40,8 +40,8 @@ stock="$repo/examples/stock_shear"
 $mpirun_cmd "$lmp" -in "$stock/in.prepare" -log log.prepare -screen none -var deckdir "$stock" \
   -var area "$area" -var ntop "$ntop" -var data shear.data -var prepared prepared.data \
   -var ncompress "$prep" -var nrelax "$((prep / 2))"
-python3 -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.3 --h 10 --latent-factor 2 \
-  --max-melt-depth 0.5 --nsteps "$nsteps" --thermo-every 1000 --dump-every 100000 > params.in
+python3 -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.1 --h 10 \
+  --nsteps "$nsteps" --thermo-every 1000 --dump-every 100000 > params.in
 $mpirun_cmd "$lmp" -in "$repo/examples/shear_cell/in.shear_cell" -log log.cell -screen none \
   -var data prepared.data -var params params.in -var out "$regime"
 python3 -m meltable_post.plot_cell log.cell params.in "$regime.png"

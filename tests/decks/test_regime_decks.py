@@ -11,7 +11,7 @@ from meltable_post.params import read_params
 from meltable_post.plot_cell import series
 from meltable_post.run import REPO, lmp_executable, mpi_env
 
-TARGETS = {"cyclic": (1, 0.8), "fully_melting": (10, 0.8), "non_melting": (1, 0.1)}
+TARGETS = {"cyclic": (1, 0.5), "fully_melting": (20, 0.5), "non_melting": (1, 0.05)}
 
 
 @pytest.mark.parametrize("regime", sorted(TARGETS))
@@ -26,6 +26,8 @@ def test_regime_deck_runs(regime):
     natoms = int(proc.stdout.split(":")[1].split()[0])
     assert 4500 <= natoms <= 5500
     p = read_params(wd / "params.in")
+    # C1-C3 (the paper's Eqs. 6-8, meltable_post.conditions) put the deck's point in its regime
+    assert f"# predicted regime: {regime};" in (wd / "params.in").read_text()
     G, M = TARGETS[regime]
     h, vd = 10.0, p["vd"]
     assert p["cp"] == pytest.approx(1 / M)                  # M = sigma/(rho c_p dtheta_m)
