@@ -192,6 +192,26 @@ void FixWallShearSpring::initial_integrate(int)
   xd_ += vd_ * dt;
 }
 
+/* A gouge grain beyond the centre plane of a wall's grains has passed
+ * through the wall (a molten grain with a small solid core slips between
+ * the wall grains): stop with an error that names it, before LIGGGHTS loses
+ * it at the box boundary. */
+void FixWallShearSpring::check_escaped_grains()
+{
+  const double y_top = y_bottom_ + gap_;
+  double **x = atom->x;
+  int mine = 0, escaped = 0;
+  for (int i = 0; i < atom->nlocal && !mine; i++)
+    if ((atom->mask[i] & gouge_bit_) && (x[i][1] > y_top || x[i][1] < y_bottom_)) mine = atom->tag[i];
+  MPI_Allreduce(&mine, &escaped, 1, MPI_INT, MPI_MAX, world);
+  if (!escaped) return;
+  char buf[400];
+  snprintf(buf, sizeof(buf), "%s: gouge grain %d passed through a wall at step " BIGINT_FORMAT " (gap %g): a molten "
+           "grain's solid core is smaller than the openings between the wall grains (fix melt/layer "
+           "max_melt_depth: keep a larger core, or lower M)", kStyle, escaped, update->ntimestep, gap_);
+  error->all(FLERR, buf);
+}
+
 void FixWallShearSpring::post_force(int)
 {
   if (heat_loss_) wall_heat_loss();
@@ -218,6 +238,7 @@ void FixWallShearSpring::final_integrate()
              kStyle, gap_, min_gap_);
     error->all(FLERR, buf);
   }
+  check_escaped_grains();
   driver_work_ += drive_force_ * vd_ * dt;
   /* dashpot dissipation, trapezoid over the step (second order) */
   const double u = v_[0] - vd_;
@@ -343,18 +364,28 @@ double FixWallShearSpring::compute_vector(int k)
   }
 }
 
+/* restart: the wall and driver state and the cumulative work and heat,
+ * after a version and a count (checked on reading) */
+static const double kRestartVersion = 2.;   /* 1: unversioned (session 1-2), refused */
+static const int kRestartValues = 8;
+
 void FixWallShearSpring::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double s[8] = {xw_, yw_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, heat_lost_};
+  double s[kRestartValues + 2] = {kRestartVersion, double(kRestartValues), xw_, yw_, xd_, v_[0], v_[1],
+                                  driver_work_, dashpot_heat_, heat_lost_};
   int size = sizeof(s);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(s, sizeof(double), 8, fp);
+  fwrite(s, sizeof(double), kRestartValues + 2, fp);
 }
 
 void FixWallShearSpring::restart(char *buf)
 {
   const double *s = reinterpret_cast<const double *>(buf);
+  if (s[0] != kRestartVersion || s[1] != kRestartValues)
+    fail(error, "the restart file holds another version of this fix's state (written by another meltable "
+                "version; rerun from the data file)");
+  s += 2;
   xw_ = s[0]; yw_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
   driver_work_ = s[5]; dashpot_heat_ = s[6]; heat_lost_ = s[7];
 }

@@ -46,6 +46,7 @@ class FixWallShearSpring : public Fix {
   double mean_y(int groupbit_of) const;
   double group_count(int groupbit_of) const;
   void wall_heat_loss();
+  void check_escaped_grains();
   void loss_from_mean(const double *T, double *sink, double &lost);
   void loss_from_face_grains(const double *T, double *sink, double &lost);
 

@@ -24,8 +24,7 @@ stock="$repo/examples/stock_shear"
 $mpirun_cmd "$lmp" -in "$stock/in.prepare" -log log.prepare -screen none \
   -var deckdir "$stock" -var area "$area" -var ntop "$ntop" -var data shear.data -var prepared prepared.data
 python3 -m meltable_post.params --G "$QUICK_G" --M "$QUICK_M" --h-over-delta "$QUICK_H_OVER_DELTA" \
-  --h "$QUICK_H" --latent-factor "$QUICK_LATENT_FACTOR" --max-melt-depth "$QUICK_MAX_MELT_DEPTH" \
-  --nsteps "$QUICK_NSTEPS" \
+  --h "$QUICK_H" --nsteps "$QUICK_NSTEPS" \
   --thermo-every "$QUICK_THERMO_EVERY" --dump-every "$QUICK_NSTEPS" > params.in
 $mpirun_cmd "$lmp" -in "$repo/examples/shear_cell/in.shear_cell" -log log.cell \
   -screen none -var data prepared.data -var params params.in -var out quick

@@ -4,11 +4,11 @@
 #
 #   bash examples/regimes/run.sh cyclic|fully_melting|non_melting [N]
 #
-# Points of the phase diagram (docs/model.md section 8, h/Delta = 0.1), each at least a factor 2.5
+# Points of the phase diagram (docs/model.md section 8, h/Delta = 0.1), each at least a factor 2
 # inside its region by C1-C3, with the paper preset of meltable_post.params (docs/shear-cell.md):
 #   cyclic          G = 1,  M = 0.5    (all of C1-C3 hold: C1 x2.5, C2 x10, C3 x5)
 #   fully_melting   G = 20, M = 0.5    (C3 fails x4: M/G < h/Delta, the gouge cannot cool)
-#   non_melting     G = 1,  M = 0.05   (C1 fails x4: M < 2 h/Delta, a slip cannot melt)
+#   non_melting     G = 0.25, M = 0.05 (C1 fails x4: M < 2 h/Delta, a slip cannot melt; C2 x2.5, C3 x2)
 # Environment: REGIME_NSTEPS (default 3,000,000 steps: several cycles; hours
 # on a laptop, minutes on a cluster node), REGIME_PREP_STEPS (compression
 # steps, default 30000), MELTABLE_REGIME_OUT (output folder, default
@@ -21,7 +21,7 @@ np="${2:-2}"
 case "$regime" in
   cyclic)        G=1;  M=0.5 ;;
   fully_melting) G=20; M=0.5 ;;
-  non_melting)   G=1;  M=0.05 ;;
+  non_melting)   G=0.25; M=0.05 ;;
   *) echo "unknown regime '$regime' (allowed: cyclic, fully_melting, non_melting)" >&2; exit 2 ;;
 esac
 nsteps="${REGIME_NSTEPS:-3000000}"

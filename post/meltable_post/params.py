@@ -36,7 +36,8 @@ VISCOUS_NUMBER = 1.0e-4      # viscous over frictional force at the slip speed, 
 SLIP_SPEED_OVER_VD = 12.0    # measured peak wall speed in a slip (v*/v_D), to turn VISCOUS_NUMBER into eta
 MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell from collapsing (the
                              # paper's cell has no walls; docs/model.md section 10)
-BROKEN_BOND = "frozen_reference"  # a broken bond keeps its frozen overlap as reference (docs/model.md 10)
+BROKEN_BOND = "hertz"        # a broken bond returns to Hertz (the paper's literal rule); the option
+                             # frozen_reference locks in the melt compaction (measured: docs/model.md 10.10)
 
 
 def bulk_modulus(E: float, sigma: float = 1.0) -> float:

@@ -5,7 +5,7 @@ pair style's code).  Grains of E = 1e4, nu = 0.3 (the shear-cell decks).
 Contact rows: the dump local columns c_contacts[1] c_contacts[2]
 c_contacts[10] ... c_contacts[17] of compute pair/gran/local id ...
 history (in.closure, in.ledger): tags (0, 1), tangential spring (2:5),
-delta_b (5), contact radius (6), delta_s (7), melt flag (8), dissipated
+delta_b (5; < 0: a broken bond's frozen reference), contact radius (6), delta_s (7), melt flag (8), dissipated
 power (9); then, from the 17-column dumps, the bond's shear (10:13),
 bending (13:16) and twisting (16) springs.
 """
@@ -32,6 +32,12 @@ def elastic_energy(c, atoms):
         s, b, r = ds[m], db[m], rs[m]
         if b > 0 and s <= b:
             u[m] = 0.75 * E_STAR * np.sqrt(r * b) * (s - b) ** 2
+        elif b < 0:
+            # a broken bond's frozen reference overlap -b (pair keyword broken_bond
+            # frozen_reference): Eq. 3 about it without tension, 0 while open
+            ref = -b
+            if s > ref:
+                u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - ref**2.5) - ref**1.5 * (s - ref))
         elif s > 0:
             bb = max(b, 0.0)
             u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - bb**2.5) - bb**1.5 * (s - bb))

@@ -33,6 +33,8 @@ CASES = {
                         ["pair_style gran model meltable", "unknown keyword 'colour'", "allowed"]),
     "bad_viscosity_law": (dict(model_args="tangential history viscosity vogel"),
                           ["viscosity 'vogel'", "allowed: constant, arrhenius"]),
+    "bad_broken_bond": (dict(model_args="tangential history broken_bond glue"),
+                        ["pair_style gran model meltable", "broken_bond 'glue'", "allowed: hertz, frozen_reference"]),
     "bad_onoff": (dict(model_args="tangential history tangential_damping maybe"),
                   ["tangential_damping 'maybe'", "allowed: on, off"]),
     "missing_value": (dict(model_args="tangential history viscosity"), ["'viscosity' needs a value"]),

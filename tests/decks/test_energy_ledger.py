@@ -13,7 +13,9 @@ thickness), sensible and latent heat from the fix's outputs, and U_melt
 (fix melt/layer output 16, melt_elastic_release) is the elastic energy of Eq. 3 that melt changes
 free without work (the model does not make it heat; docs/fix_melt_layer.md),
 U_break (output 17, break_elastic_release) the jump of Eq. 3's energy at bond breaks (the force
-jumps to the Hertz law; negative for compressed bonds).
+jumps to the Hertz law; negative for compressed bonds).  With broken_bond
+frozen_reference the breaks keep the frozen overlap as reference: U_break is
+0 and the ledger must close without it.
 
 Two checks:
 - exact: the heat content grows by exactly the heat the contacts generated
@@ -50,12 +52,13 @@ def grain_sizes(snap):
     return {int(t): (r, d) for t, r, d in snap.cols("id", "radius", "f_meltThickness")}
 
 
-def ledger(dt, nranks=1, keep=None):
-    wd = workdir(f"ledger.{dt:g}.{nranks}")
+def ledger(dt, nranks=1, keep=None, broken_bond="hertz"):
+    wd = workdir(f"ledger.{dt:g}.{nranks}.{broken_bond}")
     geo, common = prepare_shear_cell(wd, seed=3)
     n1, n2 = int(round(TIME1 / dt)), int(round(TIME2 / dt))
     blocks, _, _ = run_deck(DECK, nranks, wd, dict(common, data="prepared.data", nshear=n1, nrest=n2,
-                                                   contacts="contacts", dt=dt, **PARAMS),
+                                                   contacts="contacts", dt=dt, broken_bond=broken_bond,
+                                                   **PARAMS),
                             log="log.ledger")
     s1, s2 = blocks[-2], blocks[-1]
     if keep is not None:
@@ -87,6 +90,12 @@ def results():
     return {dt: ledger(dt) for dt in (5e-4, 2.5e-4)}
 
 
+@pytest.fixture(scope="module")
+def frozen():
+    """The same cell with broken_bond frozen_reference (docs/model.md section 10.10)."""
+    return {dt: ledger(dt, broken_bond="frozen_reference") for dt in (5e-4, 2.5e-4)}
+
+
 def mismatch(r):
     return (r["work"] - r["dke"] - r["du"] - r["dheat"] - r["melt_release"] - r["break_release"]) / r["work"]
 
@@ -111,6 +120,20 @@ def test_ledger_closes(results):
     assert 1.6 <= err[5e-4] / err[2.5e-4] <= 2.5, err
     extrapolated = 2 * err[2.5e-4] - err[5e-4]
     assert abs(extrapolated) < 0.005, err
+
+
+def test_frozen_reference_breaks_inject_nothing(results, frozen):
+    """With the frozen reference a break changes no force in compression and
+    frees its tension as heat: output 17 stays 0, the heat content still
+    equals the heat generated, and the ledger closes as with the Hertz rule."""
+    for r in frozen.values():
+        assert r["bonds_broken"] > 10
+        assert r["break_release"] == 0.0
+        assert r["dheat"] == pytest.approx(r["generated"], rel=1e-10)
+    err = {dt: mismatch(r) for dt, r in frozen.items()}
+    assert abs(err[5e-4]) < 0.10, err
+    assert abs(2 * err[2.5e-4] - err[5e-4]) < 0.005, err
+    assert results[5e-4]["break_release"] < 0.0               # the Hertz rule injects energy
 
 
 def test_same_on_two_ranks(results):

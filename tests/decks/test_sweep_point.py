@@ -12,7 +12,8 @@ import time
 
 import numpy as np
 
-from lmprun import REPO, lmp_executable, mpi_env, workdir
+from lmprun import workdir
+from meltable_post.run import REPO, lmp_executable, mpi_env
 from meltable_post.regime import COLUMNS, read_series
 
 NSTEPS, RESTART_EVERY = 12000, 3000
