@@ -61,7 +61,7 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
     else if (key == "gouge") gouge_bit_ = group_bit();
     else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
     else if (key == "heat_loss_temperature")
-      heat_loss_temperature_ = kw.choice({"mean", "face"}) == 0 ? LOSS_FROM_MEAN : LOSS_FROM_FACE;
+      heat_loss_temperature_ = kw.choice({"mean", "face", "layer"});
     else kw.unknown();
   }
   if (!have_sigma || !have_kd || !have_vd || !bottom_bit_ || !gouge_bit_)
@@ -257,13 +257,13 @@ void FixWallShearSpring::final_integrate()
  * q_b A = k_s (theta - theta_0)/h A, h = the gap, never cooling a grain
  * below theta_0, through fix melt/layer's heatSink.
  *   heat_loss_temperature mean (default, the paper's rule): theta is the
- *     fault average theta_bar (the mean over the N gouge grains), and the
- *     loss is a sink of the whole layer, as in the paper's cell, which has
- *     no walls: grain i gives 2 k_s (theta_i - theta_0)/h A/N, which sums to
- *     2 q_b(theta_bar) A;
- *   face: each wall takes its q_b A from the gouge grains touching it,
- *     A/n_face each, with theta each grain's own temperature (the face loss
- *     follows the mean of the face layer). */
+ *     fault average theta_bar (the mean over the gouge grains), and each
+ *     wall takes its q_b A from the gouge grains touching it, A/n_face each;
+ *   face: the same grains, each with its own temperature (the loss follows
+ *     the mean of the face layer);
+ *   layer: theta_bar, from the whole layer (the paper's cell has no walls):
+ *     grain i of N gives 2 k_s (theta_i - theta_0)/h A/N, summing to
+ *     2 q_b(theta_bar) A. */
 void FixWallShearSpring::wall_heat_loss()
 {
   FixPropertyAtom *ftemp = static_cast<FixPropertyAtom *>(
@@ -273,13 +273,28 @@ void FixWallShearSpring::wall_heat_loss()
   const double *T = ftemp->vector_atom;
   double *sink = fsink->vector_atom;
   double lost = 0., lost_all = 0.;
-  if (heat_loss_temperature_ == LOSS_FROM_MEAN) loss_from_mean(T, sink, lost);
+  if (heat_loss_temperature_ == LOSS_FROM_LAYER) loss_from_layer(T, sink, lost);
   else loss_from_face_grains(T, sink, lost);
   MPI_Allreduce(&lost, &lost_all, 1, MPI_DOUBLE, MPI_SUM, world);
   heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
 }
 
-void FixWallShearSpring::loss_from_mean(const double *T, double *sink, double &lost)
+/* Mean temperature of the gouge grains fix melt/layer integrates: the
+ * paper's fault-average theta_bar (the same set as its output 1). */
+double FixWallShearSpring::gouge_mean_temperature(const double *T) const
+{
+  const int heat_bits = gouge_bit_ | melt_->groupbit;
+  double s[2] = {0., 0.}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & heat_bits) == heat_bits) {
+      s[0] += T[i];
+      s[1] += 1.;
+    }
+  MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[1] > 0. ? all[0] / all[1] : melt_->theta0();
+}
+
+void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &lost)
 {
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -331,10 +346,12 @@ void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, do
   }
   MPI_Allreduce(n, nall, 2, MPI_DOUBLE, MPI_SUM, world);
   const double theta0 = melt_->theta0();
+  const bool from_mean = heat_loss_temperature_ == LOSS_FROM_MEAN;
+  const double theta_bar = from_mean ? gouge_mean_temperature(T) : 0.;
   for (int i = 0; i < nlocal; i++) {
     if (!face[i]) continue;
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
-    const double q = meltable::heat::wall_heat_flux(k, T[i], theta0, gap_);
+    const double q = meltable::heat::wall_heat_flux(k, from_mean ? theta_bar : T[i], theta0, gap_);
     double p = 0.;
     if (face[i] & 1) p += q * area_ / nall[0];
     if (face[i] & 2) p += q * area_ / nall[1];

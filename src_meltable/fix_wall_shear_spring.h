@@ -3,7 +3,7 @@
  * docs/fix_wall_shear_spring.md.
  *
  *   fix ID topwall wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP
- *       [etad eta] [mass M] [heat_loss yes|no] [heat_loss_temperature mean|face] [ks k]
+ *       [etad eta] [mass M] [heat_loss yes|no] [heat_loss_temperature mean|face|layer] [ks k]
  *
  * The group (glued grains) moves as one rigid body, free in x (shear) and y
  * (normal), never rotating; z is held.  Forces on it: the grains' contact
@@ -47,8 +47,9 @@ class FixWallShearSpring : public Fix {
   double group_count(int groupbit_of) const;
   void wall_heat_loss();
   void check_escaped_grains();
-  void loss_from_mean(const double *T, double *sink, double &lost);
+  void loss_from_layer(const double *T, double *sink, double &lost);
   void loss_from_face_grains(const double *T, double *sink, double &lost);
+  double gouge_mean_temperature(const double *T) const;
 
   /* parameters */
   double sigma_, kd_, vd_, etad_, mass_;
@@ -58,7 +59,7 @@ class FixWallShearSpring : public Fix {
   /* the temperature in q_b = k_s (theta - theta_0)/h: the mean of the gouge
    * (the paper's fault-average theta_bar, default; a sink of the whole
    * layer) or that of the grains touching each face */
-  enum HeatLossTemperature { LOSS_FROM_MEAN = 0, LOSS_FROM_FACE = 1 };
+  enum HeatLossTemperature { LOSS_FROM_MEAN = 0, LOSS_FROM_FACE = 1, LOSS_FROM_LAYER = 2 };
   int heat_loss_temperature_;
   double ks_;
   bool ks_given_;

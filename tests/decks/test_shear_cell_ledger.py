@@ -4,7 +4,9 @@
     W_driver + W_load = d(KE_gouge + KE_wall) + dU_contacts + dU_spring
                         + E_dashpot + d(sensible + latent) + Q_lost + Q_walls
 
-W_driver, W_load, E_dashpot, Q_lost are fix wall/shear/spring outputs, the
+W_driver, W_load, E_dashpot are fix wall/shear/spring outputs, Q_lost the
+heat fix melt/layer removed through the wall sink (output 7; the wall's
+output 13 is what it asked for, more where a face grain held less), the
 heat content and Q_walls (heat of the wall contacts given to the wall grains,
 outside the fix's group: none with edge_contact_heat inside, the default;
 half with split) fix melt/layer's; KE_wall = M_w (v_x^2 + v_y^2)/2 with M_w the
@@ -50,7 +52,7 @@ def ledger(dt, edge="inside"):
                      "dump_modify melt sort id format \"%d %.17g %.17g\"")
             .replace(f"c_ke_gouge {WALL.ref('driver_work')}",
                      f"c_ke_gouge c_erot {WALL.refs('dashpot_heat', 'load_work', 'wall_vy')} "
-                     f"{HEAT.ref('heat_outside')} {WALL.ref('driver_work')}")
+                     f"{HEAT.refs('heat_outside', 'heat_removed')} {WALL.ref('driver_work')}")
             )
     (wd / "in.ledger").write_text(deck)
     # the compute must exist before the first run: it is defined before `run` above
@@ -74,7 +76,8 @@ def ledger(dt, edge="inside"):
     work = driver_work[-1] + load_work[-1] - load_work[0]
     heat = th[HEAT("latent")] + th[HEAT("sensible")]
     out = {"work": work, "dmech": mech(-1) - mech(0), "du": du, "dash": th[WALL("dashpot_heat")][-1],
-           "dheat": heat[-1] - heat[0], "lost": th[WALL("heat_lost")][-1],
+           "dheat": heat[-1] - heat[0], "lost": th[HEAT("heat_removed")][-1],
+           "requested": th[WALL("heat_lost")][-1],
            "generated": th[HEAT("heat_generated")][-1], "walls": th[HEAT("heat_outside")][-1]}
     out["mismatch"] = (out["work"] - out["dmech"] - out["du"] - out["dash"] - out["dheat"] - out["lost"]
                        - out["walls"]) \
@@ -93,6 +96,8 @@ def test_heat_content_bookkeeping(results):
     for r in results.values():
         assert r["lost"] > 0 and r["generated"] > 0
         assert r["dheat"] == pytest.approx(r["generated"] - r["lost"], rel=1e-10, abs=1e-12)
+        # the sink never takes more than the wall asks (less where a face grain would go below theta_0)
+        assert r["lost"] <= r["requested"] * (1 + 1e-12)
 
 
 def test_wall_contact_heat_goes_to_the_gouge(results):

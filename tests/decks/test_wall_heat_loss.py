@@ -1,9 +1,10 @@
 """Wall heat loss of fix wall/shear/spring (docs/model.md section 4): each wall face
 removes q_b A = k_s (theta - theta_0)/h A, taken from the gouge grains
-touching that wall, each contributing k_s (theta_i - theta_0)/h A/n_face
-(heat_loss_temperature face), or with theta the mean temperature theta_bar
-of the gouge (mean, the default: the paper's rule), from the whole layer:
-each of the N gouge grains gives 2 k_s (theta_i - theta_0)/h A/N.
+touching that wall, each contributing k_s (theta - theta_0)/h A/n_face, with
+theta the mean temperature theta_bar of the gouge (heat_loss_temperature
+mean, the default: the paper's rule) or the grain's own (face); or, with
+layer, theta_bar from the whole layer: each of the N gouge grains gives
+2 k_s (theta_i - theta_0)/h A/N.
 
 A static oracle: the prepared gouge at rest (velocities and spins removed
 from the data file) at a uniform temperature theta_1, no integration, the
@@ -13,8 +14,10 @@ only the n_face grains touching a wall cool, each by explicit Euler
     theta_i(n) - theta_0 = (theta_1 - theta_0) (1 - lambda_i dt)^n,
     lambda_i = k_s A / (h C_i) * sum over its faces of 1/n_face,
 with C_i = m_i c_p and h the wall gap; every other grain keeps theta_1.
-With the mean rule (a sink of the whole layer, summing to 2 q_b(theta_bar) A)
-every gouge grain cools the same way with lambda_i = 2 k_s A / (h N C_i).
+With the layer rule every gouge grain cools the same way with
+lambda_i = 2 k_s A / (h N C_i); with the mean rule the face grains lose
+k_s (theta_bar - theta_0)/h A/n_face per face, theta_bar the mean of all
+gouge grains at the start of the step (integrated in numpy step by step).
 The face grains are found here with numpy from the positions (minimum
 image in x and z).  The summed loss must equal sum C_i (theta_1 - theta_i),
 and both the wall fix's cumulative loss and fix melt/layer's removed heat
@@ -32,7 +35,7 @@ from shear_cell import DECK, HEAT, WALL, prepare, run_cell, write_params
 THETA1, KS, NSTEPS = 0.8, 0.5, 2000
 
 
-@pytest.fixture(scope="module", params=[("face", 1), ("face", 2), ("mean", 1), ("mean", 2)])
+@pytest.fixture(scope="module", params=[("face", 1), ("face", 2), ("mean", 1), ("mean", 2), ("layer", 1)])
 def result(request):
     rule, nranks = request.param
     wd, geo = prepare(f"wall_heat_loss.{rule}.{nranks}")
@@ -82,11 +85,18 @@ def test_loss_matches_closed_form(result):
         for g in gouge:
             rate = sum(per_face[wt] / capacity[g] for wt in (2, 3) if g in faces[wt])
             theta[g] = THETA1 * (1 - rate * dt) ** NSTEPS        # theta_0 = 0
-    else:
+    elif rule == "layer":
         # a sink of the whole layer: every gouge grain, 2 k_s (theta_i - theta_0)/h A/N
         for g in gouge:
             rate = 2 * KS * area / (h * len(gouge) * capacity[g])
             theta[g] = THETA1 * (1 - rate * dt) ** NSTEPS
+    else:
+        # the face grains, driven by the gouge's mean temperature
+        power = np.array([sum(per_face[wt] for wt in (2, 3) if g in faces[wt]) for g in gouge])
+        t = np.full(len(gouge), THETA1)
+        for _ in range(NSTEPS):
+            t = t - power * t.mean() * dt / capacity[gouge]
+        theta = dict(zip(gouge, t))
     lost = 0.0
     for g in gouge:
         assert temp[int(ids[g])] == pytest.approx(theta[g], rel=1e-10), int(ids[g])
