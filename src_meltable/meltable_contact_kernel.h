@@ -44,18 +44,7 @@ inline double effective_modulus(double E_i, double nu_i, double E_j, double nu_j
   return effective_modulus_from_yeff(hertz_yeff(E_i, nu_i, E_j, nu_j));
 }
 
-/* LIGGGHTS's G_eff = [ 2(2-nu_i)(1+nu_i)/E_i + 2(2-nu_j)(1+nu_j)/E_j ]^-1. */
-inline double hertz_geff(double E_i, double nu_i, double E_j, double nu_j)
-{
-  return 1. / (2. * (2. - nu_i) * (1. + nu_i) / E_i + 2. * (2. - nu_j) * (1. + nu_j) / E_j);
-}
 
-/* beta = ln(e) / sqrt(ln(e)^2 + pi^2), the restitution factor of the Hertz damping. */
-inline double restitution_beta(double e)
-{
-  const double l = std::log(e);
-  return l / std::sqrt(l * l + kPi * kPi);
-}
 
 /* Effective radius R* = R_i R_j / (R_i + R_j) (0 if either is 0). */
 inline double effective_radius(double R_i, double R_j)
@@ -155,7 +144,6 @@ inline double normal_elastic_force(double e_star, double reff_s, double delta_s,
  * solid overlap at which it is unloaded.  Eq. 3 without the bond's tension:
  *   F_n = E* (a_s delta_s - a_r r)   delta_s > r,   0 otherwise
  * (a_r = sqrt(R*_s r)), continuous with the bonded branch at the break. */
-inline double reference_overlap(double delta_b) { return delta_b < 0. ? -delta_b : 0.; }
 
 inline double broken_contact_force(double e_star, double a_s, double a_r, double delta_s, double r)
 {
@@ -247,7 +235,6 @@ inline CoulombCut coulomb_cut(double ft_spring, double mu, double fn)
   return c;
 }
 
-inline double coulomb_scale(double ft_spring, double mu, double fn) { return coulomb_cut(ft_spring, mu, fn).scale; }
 
 /* Coulomb rule of the model: dry solid contacts carry friction, melt-involved
  * ones none (mu = 0). */

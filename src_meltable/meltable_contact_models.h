@@ -192,7 +192,8 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
   }
   if (!(update && g.a_b > 0.)) return out;
   const double sq = dot3(bshear, bshear), rq = dot3(broll, broll);
-  const double fn_el = contact::normal_elastic_force_radii(p.e_star, g.a_s, g.a_b, g.delta_s, delta_b);
+  /* Eq. 3 from the overlaps (the same radii as g.a_s, g.a_b) */
+  const double fn_el = contact::normal_elastic_force(p.e_star, g.reff_s, g.delta_s, delta_b);
   const bond::Stress st = bond::stresses(fn_el, out.k.shear * std::sqrt(sq), out.k.bending * std::sqrt(rq),
                                          out.k.twisting * std::fabs(btwist), g.a_b);
   out.mode = bond::break_mode(st, p.bond_strength, p.mu);

@@ -114,7 +114,7 @@ TEST(BondStiffness, MindlinShearRatio)
 {
   for (double E : {1e6, 5e9})
     for (double nu : {0., 0.25, 0.3, 0.45}) {
-      const double ge = mc::hertz_geff(E, nu, E, nu), ye = mc::hertz_yeff(E, nu, E, nu);
+      const double ge = meltable_test::hertz_geff(E, nu, E, nu), ye = mc::hertz_yeff(E, nu, E, nu);
       const double lambda = mb::mindlin_shear_ratio(ge, ye);
       EXPECT_REL(lambda, 4. * ge / ye, 1e-15);
       EXPECT_REL(lambda, 2. * (1. - nu) / (2. - nu), 1e-14);
@@ -125,7 +125,7 @@ TEST(BondStiffness, MindlinShearRatio)
       EXPECT_REL(Ks, mc::hertz_tangential_stiffness(ge, ab), 1e-14);
     }
   /* two different materials: still 4 G_eff / Y_eff */
-  const double ge = mc::hertz_geff(1e8, 0.2, 3e8, 0.4), ye = mc::hertz_yeff(1e8, 0.2, 3e8, 0.4);
+  const double ge = meltable_test::hertz_geff(1e8, 0.2, 3e8, 0.4), ye = mc::hertz_yeff(1e8, 0.2, 3e8, 0.4);
   EXPECT_REL(mb::mindlin_shear_ratio(ge, ye), 4. * ge / ye, 1e-15);
 }
 
@@ -146,7 +146,7 @@ TEST(BondDamping, NormalSpringIsHertzDampingAtBondRadius)
 {
   const double ye = 4e7, ab = 5e-5, meff = 2.3e-6;
   for (double e : {0.05, 0.3, 0.8, 0.99}) {
-    const double beta = mc::restitution_beta(e);
+    const double beta = meltable_test::restitution_beta(e);
     EXPECT_REL(mb::damping(2. * ye * ab, beta, meff), mc::hertz_normal_damping(ye, beta, ab, meff), 1e-14);
     const double Kn = mb::stiffness(4. / 3. * ye, ab, 1.).normal; /* = 2 Y_eff a_b */
     EXPECT_REL(mb::damping(Kn, beta, meff), mc::hertz_normal_damping(ye, beta, ab, meff), 1e-14);
@@ -169,9 +169,9 @@ TEST(BondDamping, DampingRatio)
     EXPECT_REL(std::exp(-kPiT * z / std::sqrt(1. - z * z)), e, 1e-9);
   }
   /* e -> 0: zeta -> sqrt(5/6) */
-  EXPECT_NEAR(mb::damping(K, mc::restitution_beta(1e-300), m) / (2. * std::sqrt(K * m)), std::sqrt(5. / 6.), 3e-3);
+  EXPECT_NEAR(mb::damping(K, meltable_test::restitution_beta(1e-300), m) / (2. * std::sqrt(K * m)), std::sqrt(5. / 6.), 3e-3);
   /* e = 1: no damping */
-  EXPECT_EQ(mb::damping(K, mc::restitution_beta(1.), m), 0.);
+  EXPECT_EQ(mb::damping(K, meltable_test::restitution_beta(1.), m), 0.);
 }
 
 TEST(BondDamping, EffectiveMomentOfInertia)

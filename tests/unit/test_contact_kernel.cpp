@@ -113,27 +113,27 @@ TEST(Materials, Geff)
 {
   /* G_eff = [2(2-nu_i)(1+nu_i)/E_i + 2(2-nu_j)(1+nu_j)/E_j]^-1;
    * same material nu = 0.3: E / (4 * 1.7 * 1.3) = E / 8.84 */
-  EXPECT_REL(mc::hertz_geff(7e7, 0.3, 7e7, 0.3), 7e7 / 8.84, 1e-14);
-  EXPECT_REL(mc::hertz_geff(1., 0., 1., 0.), 0.125, 1e-15);
+  EXPECT_REL(meltable_test::hertz_geff(7e7, 0.3, 7e7, 0.3), 7e7 / 8.84, 1e-14);
+  EXPECT_REL(meltable_test::hertz_geff(1., 0., 1., 0.), 0.125, 1e-15);
   /* 2*1.7*1.3/7e7 + 2*1.75*1.25/2e8 = 4.42/7e7 + 4.375/2e8 */
-  EXPECT_REL(mc::hertz_geff(7e7, 0.3, 2e8, 0.25), 1. / (4.42 / 7e7 + 4.375 / 2e8), 1e-14);
+  EXPECT_REL(meltable_test::hertz_geff(7e7, 0.3, 2e8, 0.25), 1. / (4.42 / 7e7 + 4.375 / 2e8), 1e-14);
 }
 
 TEST(Materials, RestitutionBeta)
 {
   /* beta = ln e / sqrt(ln^2 e + pi^2) */
-  EXPECT_EQ(mc::restitution_beta(1.), 0.);
+  EXPECT_EQ(meltable_test::restitution_beta(1.), 0.);
   /* e = exp(-pi): beta = -1/sqrt(2) */
-  EXPECT_REL(mc::restitution_beta(std::exp(-kPiT)), -0.70710678118654752, 1e-14);
+  EXPECT_REL(meltable_test::restitution_beta(std::exp(-kPiT)), -0.70710678118654752, 1e-14);
   /* e = 0.5: ln 0.5 = -0.6931471805599453, sqrt(0.480453 + 9.869604) */
-  EXPECT_REL(mc::restitution_beta(0.5), -0.6931471805599453 / 3.2171505117118095, 1e-14);
-  EXPECT_NEAR(mc::restitution_beta(0.5), -0.215454, 1e-6);
+  EXPECT_REL(meltable_test::restitution_beta(0.5), -0.6931471805599453 / 3.2171505117118095, 1e-14);
+  EXPECT_NEAR(meltable_test::restitution_beta(0.5), -0.215454, 1e-6);
   /* e -> 0: beta -> -1 from above (1 + beta ~ pi^2 / (2 ln^2 e)) */
-  const double b = mc::restitution_beta(1e-300);
+  const double b = meltable_test::restitution_beta(1e-300);
   EXPECT_GT(b, -1.);
   EXPECT_NEAR(b, -1., 2e-5);
-  EXPECT_LT(mc::restitution_beta(0.1), mc::restitution_beta(0.9));
-  EXPECT_LT(mc::restitution_beta(0.9), 0.);
+  EXPECT_LT(meltable_test::restitution_beta(0.1), meltable_test::restitution_beta(0.9));
+  EXPECT_LT(meltable_test::restitution_beta(0.9), 0.);
 }
 
 TEST(Materials, HarmonicMean)
@@ -407,7 +407,7 @@ TEST(NormalEnergy, ZeroAtBondAndHertzClosedForm)
 TEST(Damping, LiggghtsExpressions)
 {
   const double yeff = mc::hertz_yeff(7e7, 0.3, 2e8, 0.25);
-  const double geff = mc::hertz_geff(7e7, 0.3, 2e8, 0.25);
+  const double geff = meltable_test::hertz_geff(7e7, 0.3, 2e8, 0.25);
   const double beta = std::log(0.6) / std::sqrt(std::log(0.6) * std::log(0.6) + kPiT * kPiT);
   const double a = 3e-5, meff = 2.1e-6;
   const double s56 = std::sqrt(5. / 6.);
@@ -424,7 +424,7 @@ TEST(Damping, LiggghtsExpressions)
 
 TEST(Damping, ElasticWhenRestitutionIsOne)
 {
-  const double beta = mc::restitution_beta(1.);
+  const double beta = meltable_test::restitution_beta(1.);
   EXPECT_EQ(mc::hertz_normal_damping(1e8, beta, 1e-4, 1e-6), 0.);
   EXPECT_EQ(mc::hertz_tangential_damping(4e7, beta, 1e-4, 1e-6), 0.);
 }
@@ -507,14 +507,14 @@ TEST(Viscous, Arrhenius)
 TEST(Friction, CoulombScale)
 {
   /* limit mu |F_n| = 0.5 * 4 = 2 */
-  EXPECT_REL(mc::coulomb_scale(3., 0.5, 4.), 2. / 3., 1e-15);
-  EXPECT_REL(mc::coulomb_scale(3., 0.5, -4.), 2. / 3., 1e-15);
-  EXPECT_EQ(mc::coulomb_scale(1., 0.5, 4.), 1.);
-  EXPECT_EQ(mc::coulomb_scale(2., 0.5, 4.), 1.);
-  EXPECT_EQ(mc::coulomb_scale(0., 0.5, 0.), 1.);
-  EXPECT_EQ(mc::coulomb_scale(3., 0., 4.), 0.);
+  EXPECT_REL(COULOMB_SCALE(3., 0.5, 4.), 2. / 3., 1e-15);
+  EXPECT_REL(COULOMB_SCALE(3., 0.5, -4.), 2. / 3., 1e-15);
+  EXPECT_EQ(COULOMB_SCALE(1., 0.5, 4.), 1.);
+  EXPECT_EQ(COULOMB_SCALE(2., 0.5, 4.), 1.);
+  EXPECT_EQ(COULOMB_SCALE(0., 0.5, 0.), 1.);
+  EXPECT_EQ(COULOMB_SCALE(3., 0., 4.), 0.);
   /* scaled spring lies on the cone */
-  EXPECT_REL(7.3 * mc::coulomb_scale(7.3, 0.4, 11.), 0.4 * 11., 1e-15);
+  EXPECT_REL(7.3 * COULOMB_SCALE(7.3, 0.4, 11.), 0.4 * 11., 1e-15);
 }
 
 TEST(Friction, HasFriction)

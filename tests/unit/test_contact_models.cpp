@@ -34,7 +34,7 @@ mm::PairParams params()
   mm::PairParams p;
   p.yeff = 1.2e4;
   p.geff = 3.5e3;
-  p.beta = mc::restitution_beta(0.5);
+  p.beta = meltable_test::restitution_beta(0.5);
   p.mu = 0.5;
   p.e_star = mc::effective_modulus_from_yeff(p.yeff);
   p.bond_strength = 10.;

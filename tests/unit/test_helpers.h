@@ -24,6 +24,23 @@ inline double eq3_force(double es, double rs, double ds, double db)
   return es * std::sqrt(rs) * (std::pow(ds, 1.5) - std::pow(db > 0. ? db : 0., 1.5));
 }
 
+/* LIGGGHTS's material combinations written out (the styles read LIGGGHTS's
+ * own tables, global_properties.cpp): G_eff and the restitution factor of
+ * its Hertz damping. */
+inline double hertz_geff(double E_i, double nu_i, double E_j, double nu_j)
+{
+  return 1. / (2. * (2. - nu_i) * (1. + nu_i) / E_i + 2. * (2. - nu_j) * (1. + nu_j) / E_j);
+}
+
+inline double restitution_beta(double e)
+{
+  const double l = std::log(e);
+  return l / std::sqrt(l * l + kPiT * kPiT);
+}
+
+/* the Coulomb scale of a spring force against mu |F_n| (contact::coulomb_cut) */
+#define COULOMB_SCALE(ft, mu, fn) (meltable::contact::coulomb_cut((ft), (mu), (fn)).scale)
+
 }  // namespace meltable_test
 
 #endif
