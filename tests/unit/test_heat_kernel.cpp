@@ -569,7 +569,7 @@ TEST(HeatBond, BondInTensionKeptUntilBrokenOrRemelted)
 
 /* Two grains at fixed centre distance freeze under a constant sink;
  * delta_s = delta - D_i - D_j, so Eq. 5 gives delta_b = delta_s - delta_s0
- * throughout ("freezing adds no stress") and delta_b -> D_i0 + D_j0. */
+ * throughout (the bond grows within the solid overlap) and delta_b -> D_i0 + D_j0. */
 TEST(HeatBond, FreezingTracksSolidOverlap)
 {
   const double Ri = 1.0, Rj = 0.8, tm = 900., C = 1.2, rL = 40.;
