@@ -129,21 +129,25 @@ def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: i
     lines = [f"# shear cell: G = {p['G']:g}, M = {p['M']:g}, h/Delta = {p['h_over_delta']:g}, "
              f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}, "
              f"tau_p/sigma = {p.get('tau_p_over_sigma', TAU_P_OVER_SIGMA):g}"]
-    lines += [f"variable {k:13s} equal {p[k]!r}" for k in keys]
+    # index variables: a -var NAME VALUE on the command line comes first and wins
+    lines += [f"variable {k:13s} index {p[k]!r}" for k in keys]
     lines += [f"variable {k:21s} index {p.get(k, v)}" for k, v in WORD_VARIABLES.items()]
-    lines += [f"variable nsteps        equal {nsteps}", f"variable thermo_every  equal {thermo_every}",
-              f"variable dump_every    equal {dump_every}"]
+    lines += [f"variable nsteps        index {nsteps}", f"variable thermo_every  index {thermo_every}",
+              f"variable dump_every    index {dump_every}"]
     return "\n".join(lines) + "\n"
 
 
 def read_params(path) -> dict:
-    """The numeric `variable NAME equal VALUE` lines of a parameter file
-    written by deck_variables: {NAME: float(VALUE)}."""
+    """The numeric `variable NAME index|equal VALUE` lines of a parameter file
+    written by deck_variables: {NAME: float(VALUE)} (word values are left out)."""
     out = {}
     for line in open(path):
-        m = re.match(r"\s*variable\s+(\w+)\s+equal\s+(\S+)", line)
+        m = re.match(r"\s*variable\s+(\w+)\s+(?:equal|index)\s+(\S+)", line)
         if m:
-            out[m.group(1)] = float(m.group(2))
+            try:
+                out[m.group(1)] = float(m.group(2))
+            except ValueError:
+                continue
     return out
 
 
