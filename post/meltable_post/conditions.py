@@ -31,6 +31,8 @@ import math
 import sys
 from dataclasses import asdict, dataclass, field
 
+from .cliutil import ArgumentParser
+
 NON_MELTING = "non_melting"
 CYCLIC = "cyclic"
 FULLY_MELTING = "fully_melting"
@@ -140,7 +142,7 @@ def describe(c: Conditions) -> list[str]:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m meltable_post.conditions",
+    ap = ArgumentParser(prog="python -m meltable_post.conditions",
                                  description="C1-C3 (model section 8) and the predicted regime of a point")
     ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number")
     ap.add_argument("--M", type=float, required=True, help="meltability")

@@ -65,3 +65,57 @@ def find_events(t, xd, xw, vx, tau, kd, vd, v_factor=3.0, noise_factor=3.0):
             events.append(SlipEvent(a, b, float(t[a]), float(t[b]), float(xw[b] - xw[a]), float(drop),
                                     float(vx[s:e + 1].max())))
     return events, noise
+
+
+def main(argv=None):
+    import csv
+    import sys
+    from dataclasses import asdict, fields
+    from pathlib import Path
+
+    from .cliutil import ArgumentParser
+    from .params import read_params
+    from .plot_cell import WALL, series
+    ap = ArgumentParser(prog="python -m meltable_post.events",
+                        description="slip events of a shear-cell run (examples/shear_cell/in.shear_cell), "
+                                    "one line each; the regime of the run: meltable regime",
+                        epilog="example: meltable events out/log.cell --csv out/events.csv")
+    ap.add_argument("logs", nargs="+", metavar="LOG", help="LIGGGHTS log(s) of one run, in order")
+    ap.add_argument("--params", help="deck variables file (kd, vd); default: params.in beside the first log")
+    ap.add_argument("--v-factor", type=float, default=3.0,
+                    help="a slip: the wall moves faster than this times v_D (default 3)")
+    ap.add_argument("--noise-factor", type=float, default=3.0,
+                    help="an event counts when its stress drop exceeds this times the granular noise (default 3)")
+    ap.add_argument("--csv", help="also write the events to this CSV file")
+    a = ap.parse_args(argv)
+    if a.v_factor <= 0 or a.noise_factor < 0:
+        raise ValueError("--v-factor must be > 0 and --noise-factor >= 0")
+    params = a.params or str(Path(a.logs[0]).parent / "params.in")
+    if not Path(params).is_file():
+        raise FileNotFoundError(f"parameter file {params} not found (--params)")
+    p = read_params(params)
+    for k in ("kd", "vd"):
+        if k not in p:
+            raise ValueError(f"{params} lacks 'variable {k} equal ...' (--params)")
+    for log in a.logs:
+        if not Path(log).is_file():
+            raise FileNotFoundError(f"log file {log} not found")
+    s = series(a.logs)
+    events, noise = find_events(s["Time"], s[WALL("driver_x")], s[WALL("wall_x")], s[WALL("wall_vx")],
+                                s[WALL("tau")], p["kd"], p["vd"], a.v_factor, a.noise_factor)
+    print(f"{len(events)} slip events (stress drop > {a.noise_factor:g} x granular noise {noise:.4g})")
+    for k, e in enumerate(events, 1):
+        print(f"{k:3d}  t {e.t_start:.6g} .. {e.t_end:.6g}  slip {e.slip:.4g}  stress drop {e.stress_drop:.4g}"
+              f"  peak v {e.peak_velocity:.4g}")
+    if a.csv:
+        with open(a.csv, "w", newline="") as fh:
+            w = csv.DictWriter(fh, [f.name for f in fields(SlipEvent)])
+            w.writeheader()
+            for e in events:
+                w.writerow(asdict(e))
+        print(f"wrote {a.csv}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    from .cliutil import guarded
+    guarded(main, prog="python -m meltable_post.events")

@@ -34,6 +34,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from .conditions import V_RATIO_PAPER, conditions, describe
+from .cliutil import ArgumentParser
 
 G_ACCEL = 9.8                      # m/s^2, the paper's value (section 2)
 YEAR = 365.25 * 86400.0            # s, Julian year
@@ -113,7 +114,7 @@ def field_point(f: Fault, v_ratio: float = V_RATIO_PAPER,
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(
+    ap = ArgumentParser(
         prog="python -m meltable_post.field", formatter_class=argparse.RawDescriptionHelpFormatter,
         description="G, M, h/Delta, C1-C3, the predicted regime and the recurrence in years of a real fault",
         epilog="example (the paper's 10-year interval):\n  python -m meltable_post.field --H 7km --theta0 210 "

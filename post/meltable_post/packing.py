@@ -72,7 +72,7 @@ def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: f
     y.  Returns a dict of the geometry (box, wall heights, counts).
     """
     if not d_min <= d_max <= spacing:
-        raise ValueError("need d_min <= d_max <= spacing")
+        raise ValueError(f"need d_min <= d_max <= spacing (got {d_min}, {d_max}, {spacing})")
     rng = np.random.default_rng(seed)
     lx, lz = nx * d_wall, nz * d_wall
     grains: list[Grain] = []
@@ -101,7 +101,34 @@ def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: f
             "n_atoms": len(grains)}
 
 
-if __name__ == "__main__":  # python -m meltable_post.packing out.data
-    import sys
-    info = shear_cell(sys.argv[1], seed=int(sys.argv[2]) if len(sys.argv) > 2 else 1)
-    print(info)
+def main(argv=None):
+    import json
+    from .cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.packing",
+                        description="write a shear-cell packing (gouge between two walls of grains) as a "
+                                    "LIGGGHTS data file; prints its geometry as JSON",
+                        epilog="example: meltable packing shear.data --seed 3\n"
+                               "then compress it with examples/stock_shear/in.prepare (see docs/tutorial.md)")
+    ap.add_argument("data_file", metavar="DATA_FILE", help="data file to write (atom_style granular)")
+    ap.add_argument("--seed", type=int, default=1, help="random seed of the grain sizes and shifts (default 1)")
+    ap.add_argument("--nx", type=int, default=10, help="wall grains along x, the shear direction (default 10)")
+    ap.add_argument("--nz", type=int, default=5, help="wall grains along z (default 5)")
+    ap.add_argument("--layers", type=int, default=14, help="gouge layers across the fault (default 14)")
+    ap.add_argument("--d-min", type=float, default=0.8, help="smallest gouge grain diameter (default 0.8)")
+    ap.add_argument("--d-max", type=float, default=1.0, help="largest gouge grain diameter (default 1.0)")
+    ap.add_argument("--spacing", type=float, default=1.1,
+                    help="lattice cell of the loose gouge, >= d-max (default 1.1)")
+    a = ap.parse_args(argv)
+    for name in ("nx", "nz", "layers"):
+        if getattr(a, name) < 1:
+            raise ValueError(f"--{name} must be >= 1 (got {getattr(a, name)})")
+    if not 0 < a.d_min:
+        raise ValueError(f"--d-min must be > 0 (got {a.d_min})")
+    info = shear_cell(a.data_file, nx=a.nx, nz=a.nz, layers=a.layers, d_min=a.d_min, d_max=a.d_max,
+                      spacing=a.spacing, seed=a.seed)
+    print(json.dumps(info))
+
+
+if __name__ == "__main__":
+    from .cliutil import guarded
+    guarded(main, prog="python -m meltable_post.packing")

@@ -15,7 +15,6 @@ contact time of the stiffest grains.
 """
 from __future__ import annotations
 
-import argparse
 import math
 import re
 
@@ -91,12 +90,17 @@ def read_params(path) -> dict:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="shear-cell deck variables from G, M, h/Delta")
-    ap.add_argument("--G", type=float, required=True)
-    ap.add_argument("--M", type=float, required=True)
-    ap.add_argument("--h-over-delta", type=float, required=True)
-    ap.add_argument("--h", type=float, default=8.0)
-    ap.add_argument("--vd", type=float, default=0.1)
+    from .cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.params",
+                        description="shear-cell deck variables from G, M, h/Delta (docs/model.md section 8), "
+                                    "printed as LIGGGHTS variable lines, then C1-C3 as comments",
+                        epilog="example: meltable params --G 1 --M 0.8 --h-over-delta 0.3 --h 6.6 > params.in")
+    ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number sigma v_D h/(k_s dtheta_m)")
+    ap.add_argument("--M", type=float, required=True, help="meltability sigma/(rho c_p dtheta_m)")
+    ap.add_argument("--h-over-delta", type=float, required=True,
+                    help="gouge thickness over the slip of a full stress drop, Delta = tau_p/K_D")
+    ap.add_argument("--h", type=float, default=8.0, help="gouge thickness in grain diameters (default 8)")
+    ap.add_argument("--vd", type=float, default=0.1, help="driver velocity v_D (default 0.1)")
     ap.add_argument("--latent-factor", type=float, default=1.0,
                     help="L_m = factor * c_p dtheta_m (model default 1)")
     ap.add_argument("--max-melt-depth", type=float, default=1.0,
@@ -105,10 +109,13 @@ def main(argv=None):
                     help="bond strength sigma_U as a fraction of E (paper: 0.002 to 0.02)")
     ap.add_argument("--bond-springs", choices=("on", "off"), default="off",
                     help="bond shear/bending/twisting springs (pair keyword bond_springs)")
-    ap.add_argument("--nsteps", type=int, default=100000)
-    ap.add_argument("--thermo-every", type=int, default=1000)
-    ap.add_argument("--dump-every", type=int, default=100000)
+    ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
+    ap.add_argument("--thermo-every", type=int, default=1000, help="thermo interval in steps (default 1000)")
+    ap.add_argument("--dump-every", type=int, default=100000, help="grain dump interval in steps (default 100000)")
     a = ap.parse_args(argv)
+    for name in ("nsteps", "thermo_every", "dump_every"):
+        if getattr(a, name) < 1:
+            raise ValueError(f"--{name.replace('_', '-')} must be >= 1 (got {getattr(a, name)})")
     p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor,
                           max_melt_depth=a.max_melt_depth, bond_strength_fraction=a.bond_strength,
                           bond_springs=a.bond_springs)
@@ -128,4 +135,5 @@ def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
 
 
 if __name__ == "__main__":
-    main()
+    from .cliutil import guarded
+    guarded(main, prog="python -m meltable_post.params")

@@ -3,11 +3,12 @@ against t/t_gamma (t_gamma = h0/v_D, h0 the initial gap), with the melt
 fraction, from the thermo of
 examples/shear_cell/in.shear_cell; slip events marked.
 
-    python -m meltable_post.plot_cell log.cell params.in out.png
+    python -m meltable_post.plot_cell log.cell [log.resume1 ...] [--params params.in] [--out out.png]
+    meltable plot log.cell --out out.png
 """
 from __future__ import annotations
 
-import argparse
+from pathlib import Path
 
 import numpy as np
 
@@ -20,11 +21,20 @@ from .params import read_params
 HEAT, WALL = MELT_LAYER.of("heat"), WALL_SHEAR_SPRING.of("wall")
 
 
-def series(log):
-    """The thermo of the shear-cell runs of a log (the blocks with the wall's
-    outputs), joined: column name -> array."""
-    blocks = [b for b in read_thermo(log) if WALL("tau_over_sigma") in b]
-    return {k: np.concatenate([b[k] for b in blocks]) for k in blocks[0]}
+def series(logs):
+    """The thermo of the shear-cell runs of a log, or of several logs of one
+    run in order (a run and its continuations), joined: column name -> array.
+    Only the blocks with the wall's outputs count; a block starting at step s
+    replaces the rows at steps >= s before it (a continuation)."""
+    logs = [logs] if isinstance(logs, (str, Path)) else list(logs)
+    blocks = [b for log in logs for b in read_thermo(str(log)) if WALL("tau_over_sigma") in b and b.nrows]
+    if not blocks:
+        raise ValueError(f"no shear-cell thermo (column {WALL('tau_over_sigma')}) in {', '.join(map(str, logs))}")
+    out = {k: np.empty(0) for k in blocks[0]}
+    for b in blocks:
+        keep = out["Step"] < b["Step"][0]
+        out = {k: np.concatenate([v[keep], b[k]]) for k, v in out.items() if k in b}
+    return out
 
 
 def slip_events(s, p):
@@ -35,16 +45,33 @@ def slip_events(s, p):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="plot a shear-cell run")
-    ap.add_argument("log")
-    ap.add_argument("params")
-    ap.add_argument("png")
+    from .cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.plot_cell",
+                        description="plot a shear-cell run (examples/shear_cell/in.shear_cell): tau/sigma, "
+                                    "theta_hat and the melt fraction against t/t_gamma, slip events marked",
+                        epilog="example: meltable plot out/log.cell --out out/cell.png\n"
+                               "(other thermo columns: python -m meltable_post.plot_thermo)")
+    ap.add_argument("logs", nargs="+", metavar="LOG",
+                    help="LIGGGHTS log(s) of one run, in order (a run and its continuations)")
+    ap.add_argument("--params", help="deck variables file (kd, vd, sigma); default: params.in beside the first log")
+    ap.add_argument("--out", metavar="PNG", help="picture to write; default: the first log's path + .png")
     a = ap.parse_args(argv)
+    # the form before the options existed: plot_cell LOG PARAMS PNG
+    if a.params is None and a.out is None and len(a.logs) == 3 and a.logs[2].endswith(".png"):
+        a.logs, a.params, a.out = [a.logs[0]], a.logs[1], a.logs[2]
+    params = a.params or str(Path(a.logs[0]).parent / "params.in")
+    out = a.out or a.logs[0] + ".png"
+    for f in a.logs + [params]:
+        if not Path(f).is_file():
+            raise FileNotFoundError(f"no such file: {f}" + (" (--params)" if f == params else ""))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    p = read_params(a.params)
-    s = series(a.log)
+    p = read_params(params)
+    for k in ("kd", "vd", "sigma"):
+        if k not in p:
+            raise ValueError(f"{params} lacks 'variable {k} equal ...' (--params)")
+    s = series(a.logs)
     events, noise = slip_events(s, p)
     # t_gamma = h0 / v_D with h0 the gap at the start (the gap shrinks as melt compacts the gouge)
     t = s["Time"] * p["vd"] / s[WALL("gap")][0]
@@ -63,9 +90,10 @@ def main(argv=None):
     ax[2].set_xlabel(r"$t/t_\gamma$")
     fig.suptitle(f"{len(events)} slip events (stress drop > 3 x granular noise {noise:.3g})", fontsize=10)
     fig.tight_layout()
-    fig.savefig(a.png, dpi=110)
-    print(f"{len(events)} slip events; granular noise {noise:.4g}; plot {a.png}")
+    fig.savefig(out, dpi=110)
+    print(f"{len(events)} slip events; granular noise {noise:.4g}; plot {out}")
 
 
 if __name__ == "__main__":
-    main()
+    from .cliutil import guarded
+    guarded(main, prog="python -m meltable_post.plot_cell")

@@ -55,6 +55,7 @@ from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
 from .plot_cell import read_params
+from .cliutil import ArgumentParser
 
 UNDETERMINED = "undetermined"
 
@@ -293,7 +294,7 @@ def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m meltable_post.regime",
+    ap = ArgumentParser(prog="python -m meltable_post.regime",
                                  description="slip events and regime of a shear-cell run "
                                              "(writes OUT/events.csv and OUT/summary.json)")
     ap.add_argument("logs", nargs="+", metavar="LOG", help="LIGGGHTS log(s) of one run, in order")

@@ -63,6 +63,7 @@ from pathlib import Path
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
+from .cliutil import ArgumentParser
 
 REPO = Path(__file__).resolve().parents[2]
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
@@ -528,7 +529,7 @@ def _exe_args(p):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m meltable_post.sweep", formatter_class=argparse.RawDescriptionHelpFormatter,
+    ap = ArgumentParser(prog="python -m meltable_post.sweep", formatter_class=argparse.RawDescriptionHelpFormatter,
                                  description="resumable shear-cell sweeps over the (G, M) phase diagram",
                                  epilog="example: python -m meltable_post.sweep run --G 0.1 1 10 --M 0.05 0.3 0.8 "
                                         "--h-over-delta 0.1 --jobs 2 --out sweep\n"
