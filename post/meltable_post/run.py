@@ -3,16 +3,33 @@ tests, the benchmarks and the examples.
 
 Environment:
   MELTABLE_LMP      the executable (default <repository>/build/lmp_meltable)
-  MELTABLE_MPIEXEC  the MPI launcher, given `-np N` (default mpirun on PATH)
+  MELTABLE_MPIRUN   the launcher prefix, `{np}` replaced by the rank count,
+                    e.g. "mpirun -np {np}", "srun", "srun -n {np}"; "none"
+                    runs the executable directly (one process).  Without
+                    `{np}` the prefix is used as given (it fixes the ranks):
+                    `meltable run` and the examples take it so, while
+                    run_deck (the tests, which need their rank counts) uses
+                    it only when it holds `{np}`.
+  MELTABLE_MPIEXEC  else the MPI launcher given `-np N` (default mpirun on PATH)
 
-(The shell examples take a whole launcher prefix in MELTABLE_MPIRUN
-instead, e.g. "srun", default "mpirun --oversubscribe -np N".)
+Open MPI is allowed to run as root and to start more ranks than cores
+(mpi_env) unless the environment says otherwise.
+
+The command line (`meltable run`) runs one deck and prints a progress line
+every few seconds (step, t/t_gamma, tau/sigma, melt fraction, ETA) read by
+name from the thermo of its log:
+
+    meltable run examples/shear_cell/in.shear_cell --np 2 --log log.cell \
+        --var data prepared.data --var params params.in --var out cell
 """
 from __future__ import annotations
 
 import os
+import shlex
 import shutil
 import subprocess
+import sys
+import time
 from pathlib import Path
 
 from .logfile import read_thermo
@@ -39,6 +56,21 @@ def mpiexec() -> str:
     return os.environ.get("MELTABLE_MPIEXEC") or shutil.which("mpirun") or "mpirun"
 
 
+def launcher(nranks: int, fixed_ok: bool = True) -> list[str]:
+    """The launcher prefix for `nranks` ranks: MELTABLE_MPIRUN ({np} replaced;
+    "none" = no launcher, one process), else MELTABLE_MPIEXEC -np N.  With
+    fixed_ok=False a MELTABLE_MPIRUN without {np} is passed over (the rank
+    count must be honoured)."""
+    template = os.environ.get("MELTABLE_MPIRUN", "").strip()
+    if template == "none":
+        if nranks != 1:
+            raise ValueError(f"MELTABLE_MPIRUN=none runs one process; {nranks} ranks asked for")
+        return []
+    if template and ("{np}" in template or fixed_ok):
+        return shlex.split(template.replace("{np}", str(nranks)))
+    return [mpiexec(), "-np", str(nranks)]
+
+
 def mpi_env() -> dict:
     """The environment for an MPI run: Open MPI allowed as root and to oversubscribe."""
     env = dict(os.environ)
@@ -56,8 +88,8 @@ def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None =
     With check=False an error exit is returned, not raised (for bad-input tests).
     """
     screen = log + ".screen"
-    cmd = [mpiexec(), "-np", str(nranks), lmp or lmp_executable(), "-in", str(deck), "-log", log,
-           "-echo", "none", "-screen", screen]
+    cmd = launcher(nranks, fixed_ok=False) + [lmp or lmp_executable(), "-in", str(deck), "-log", log,
+                                               "-echo", "none", "-screen", screen]
     for k, v in (variables or {}).items():
         cmd += ["-var", k, str(v)]
     proc = subprocess.run(cmd, cwd=wdir, env=mpi_env(), capture_output=True, text=True,
@@ -86,3 +118,137 @@ def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = Non
     run_deck(STOCK_SHEAR / "in.prepare", nranks, wdir,
              dict(common, data="shear.data", prepared="prepared.data"), log=log, lmp=lmp)
     return geo, common
+
+
+# ---------------------------------------------------------------- progress
+
+def _duration(seconds: float) -> str:
+    seconds = int(round(max(seconds, 0)))
+    h, rem = divmod(seconds, 3600)
+    m, sec = divmod(rem, 60)
+    return f"{h}h{m:02d}m" if h else (f"{m}m{sec:02d}s" if m else f"{sec}s")
+
+
+class Progress:
+    """Progress lines of a running deck, from the thermo of its log, by
+    column name: the step (of the final step when known), and for the shear
+    cell (examples/shear_cell/in.shear_cell: fixes `wall` and `heat`)
+    t/t_gamma (time v_D / h0, h0 the first gap, as meltable_post.plot_cell),
+    tau/sigma and the melt fraction; the ETA from the steps per second seen
+    so far."""
+
+    def __init__(self, log: Path | str, nsteps: int | None = None, vd: float | None = None):
+        self.log, self.nsteps, self.vd = Path(log), nsteps, vd
+        self.first = None            # (step, wall clock) of the first row seen
+        self.start_step = None       # first step of the log
+
+    def line(self) -> str | None:
+        from .plot_cell import HEAT, WALL
+        if not self.log.exists():
+            return None
+        blocks = [b for b in read_thermo(str(self.log)) if "Step" in b and b.nrows]
+        if not blocks:
+            return None
+        b, now = blocks[-1], time.monotonic()
+        step = int(b["Step"][-1])
+        if self.start_step is None:
+            self.start_step = int(blocks[0]["Step"][0])
+        if self.first is None:
+            self.first = (step, now)
+        words = [f"step {step}"]
+        final = self.start_step + self.nsteps if self.nsteps else None
+        if final:
+            words[0] += f"/{final} ({100.0 * (step - self.start_step) / max(self.nsteps, 1):.0f} %)"
+        gap, tau = WALL("gap"), WALL("tau_over_sigma")
+        if self.vd and "Time" in b and gap in b:
+            words.append(f"t/t_gamma {b['Time'][-1] * self.vd / blocks[0][gap][0]:.3g}")
+        if tau in b:
+            words.append(f"tau/sigma {b[tau][-1]:.3f}")
+        if HEAT("melt_fraction") in b:
+            words.append(f"melt {b[HEAT('melt_fraction')][-1]:.4f}")
+        s0, w0 = self.first
+        if final and step > s0 and now > w0:
+            words.append(f"ETA {_duration((final - step) * (now - w0) / (step - s0))}")
+        return "  ".join(words)
+
+
+def main(argv=None):
+    from .cliutil import ArgumentParser
+    from .params import read_params
+    ap = ArgumentParser(prog="python -m meltable_post.run",
+                        description="run one LIGGGHTS deck with lmp_meltable under MPI, printing a progress "
+                                    "line (step, t/t_gamma, tau/sigma, melt fraction, ETA) every few seconds",
+                        epilog="example: meltable run examples/shear_cell/in.shear_cell --np 2 --log log.cell \\\n"
+                               "           --var data prepared.data --var params params.in --var out cell\n"
+                               "launcher: $MELTABLE_MPIRUN ({np} = ranks; e.g. srun), else mpirun -np N; "
+                               "executable: --lmp, else $MELTABLE_LMP, else build/lmp_meltable")
+    ap.add_argument("deck", metavar="DECK", help="LIGGGHTS input deck")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks (default 1)")
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                    help="deck variable (LIGGGHTS -var NAME VALUE); repeat for several")
+    ap.add_argument("--log", default="log.liggghts", help="log file, in --dir (default log.liggghts)")
+    ap.add_argument("--dir", default=".", help="folder to run in (default: here)")
+    ap.add_argument("--params", help="parameter file for the progress line (nsteps, vd); "
+                                     "default: the value of --var params")
+    ap.add_argument("--nsteps", type=int, help="steps of the deck, for the ETA (default: nsteps of the parameters)")
+    ap.add_argument("--every", type=float, default=10.0, help="seconds between progress lines (default 10)")
+    ap.add_argument("--quiet", action="store_true", help="no progress lines")
+    ap.add_argument("--lmp", help="executable (default $MELTABLE_LMP, else build/lmp_meltable)")
+    a = ap.parse_args(argv)
+    if a.np < 1:
+        raise ValueError(f"--np must be >= 1 (got {a.np})")
+    if a.every <= 0:
+        raise ValueError(f"--every must be > 0 (got {a.every})")
+    deck = Path(a.deck).resolve()
+    if not deck.is_file():
+        raise FileNotFoundError(f"deck {a.deck} not found")
+    wdir = Path(a.dir)
+    if not wdir.is_dir():
+        raise FileNotFoundError(f"--dir {a.dir}: no such folder")
+    exe = a.lmp or lmp_executable()
+    if not (Path(exe).is_file() or shutil.which(exe)):
+        raise FileNotFoundError(f"--lmp {exe}: executable not found")
+    variables = dict(a.var)
+    params_file = a.params or variables.get("params")
+    p = {}
+    if params_file:
+        path = Path(params_file) if Path(params_file).is_absolute() or a.params else wdir / params_file
+        if not path.is_file():
+            raise FileNotFoundError(f"parameter file {path} not found")
+        p = read_params(path)
+    nsteps = a.nsteps or (int(p["nsteps"]) if "nsteps" in p else None)
+    cmd = launcher(a.np) + [exe, "-in", str(deck), "-log", a.log, "-screen", "none"]
+    for k, v in a.var:
+        cmd += ["-var", k, v]
+    logpath = wdir / a.log
+    if logpath.exists():
+        logpath.unlink()             # the progress must not read an older run
+    print(f"{deck.name}: {' '.join(shlex.quote(c) for c in cmd)}", flush=True)
+    progress = Progress(logpath, nsteps, p.get("vd"))
+    t0 = time.monotonic()
+    proc = subprocess.Popen(cmd, cwd=wdir, env=mpi_env())
+    last = t0
+    try:
+        while proc.poll() is None:
+            time.sleep(min(1.0, a.every))
+            if not a.quiet and time.monotonic() - last >= a.every:
+                last = time.monotonic()
+                line = progress.line()
+                if line:
+                    print(f"  {line}", flush=True)
+    except KeyboardInterrupt:
+        proc.terminate()
+        proc.wait()
+        raise
+    text = logpath.read_text(errors="replace") if logpath.exists() else ""
+    errors = [l.strip() for l in text.splitlines() if l.startswith("ERROR")]
+    if proc.returncode != 0 or errors:
+        raise LammpsError(f"{deck.name} stopped (exit status {proc.returncode})"
+                          + (f": {errors[0]}" if errors else f"; see {logpath}"))
+    line = progress.line() if not a.quiet else None
+    print(f"  done in {_duration(time.monotonic() - t0)}" + (f": {line}" if line else ""), flush=True)
+
+
+if __name__ == "__main__":
+    from .cliutil import guarded
+    guarded(main, prog="python -m meltable_post.run")
