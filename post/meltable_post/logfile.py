@@ -2,6 +2,18 @@
 
 A LIGGGHTS log holds one thermo block per `run`: a header line of column
 names (starting with `Step`), numeric rows, and a `Loop time of ...` line.
+A log cut off mid-run (a killed run) ends its last block at the last
+complete row.
+
+Column names are the header's words.  LIGGGHTS prints only the first 8
+characters of a `c_`, `f_` or `v_` name (prefix dropped, index included:
+`v_theta_hat` -> `theta_ha`, `f_wall[6]` -> `wall[6]`), so two thermo
+quantities can print the same header word (`v_theta_hat` and
+`v_theta_hatmax` both as `theta_ha`).  Both columns are kept: the first
+under the word itself, the k-th repeat under `WORD#k` (`theta_ha`,
+`theta_ha#2`, in the order of the header, which is the order of
+`thermo_style`).  `ThermoBlock.header` keeps the header's words as
+printed.
 """
 from __future__ import annotations
 
@@ -9,11 +21,24 @@ import numpy as np
 
 
 class ThermoBlock(dict):
-    """Columns of one run's thermo output: name -> 1-d numpy array."""
+    """Columns of one run's thermo output: name -> 1-d numpy array (names
+    unique: see the module doc for repeated header words)."""
+
+    header: tuple[str, ...] = ()
 
     @property
     def nrows(self) -> int:
         return len(next(iter(self.values()))) if self else 0
+
+
+def column_keys(header) -> list[str]:
+    """Unique keys of the header words: the k-th repeat of WORD is `WORD#k`."""
+    seen: dict[str, int] = {}
+    keys = []
+    for word in header:
+        seen[word] = seen.get(word, 0) + 1
+        keys.append(word if seen[word] == 1 else f"{word}#{seen[word]}")
+    return keys
 
 
 def read_thermo(path: str) -> list[ThermoBlock]:
@@ -25,7 +50,9 @@ def read_thermo(path: str) -> list[ThermoBlock]:
     def close():
         if names is not None:
             data = np.array(rows, dtype=float).reshape(-1, len(names))
-            blocks.append(ThermoBlock({n: data[:, k] for k, n in enumerate(names)}))
+            block = ThermoBlock({n: data[:, k] for k, n in enumerate(column_keys(names))})
+            block.header = tuple(names)
+            blocks.append(block)
 
     with open(path, errors="replace") as fh:
         for line in fh:
