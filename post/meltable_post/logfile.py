@@ -78,3 +78,21 @@ def read_thermo(path: str) -> list[ThermoBlock]:
                 continue
     close()
     return blocks
+
+
+def join_blocks(blocks, names=None) -> dict:
+    """Thermo blocks of one run (a run and its continuations from restart
+    files, in order) joined into one series: a block starting at step s
+    replaces the rows at steps >= s before it.  `names`: the columns to keep
+    (default: those of the first block); a block lacking one is left out."""
+    blocks = [b for b in blocks if "Step" in b and b.nrows]
+    if not blocks:
+        return {}
+    names = list(names or blocks[0].keys())
+    out = {n: np.empty(0) for n in names}
+    for b in blocks:
+        if not all(n in b for n in names):
+            continue
+        keep = out["Step"] < b["Step"][0]
+        out = {n: np.concatenate([out[n][keep], b[n]]) for n in names}
+    return out

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .events import find_events
-from .logfile import read_thermo
+from .logfile import join_blocks, read_thermo
 from .outputs import MELT_LAYER, WALL_SHEAR_SPRING
 from .params import read_params
 
@@ -30,11 +30,7 @@ def series(logs):
     blocks = [b for log in logs for b in read_thermo(str(log)) if WALL("tau_over_sigma") in b and b.nrows]
     if not blocks:
         raise ValueError(f"no shear-cell thermo (column {WALL('tau_over_sigma')}) in {', '.join(map(str, logs))}")
-    out = {k: np.empty(0) for k in blocks[0]}
-    for b in blocks:
-        keep = out["Step"] < b["Step"][0]
-        out = {k: np.concatenate([v[keep], b[k]]) for k, v in out.items() if k in b}
-    return out
+    return join_blocks(blocks)
 
 
 def slip_events(s, p):
