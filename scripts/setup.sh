@@ -1,75 +1,148 @@
 #!/usr/bin/env bash
-# Set up a machine for meltable and build lmp_meltable.
-#   - installs what a Debian 12 machine lacks (compilers, cmake, ninja, ccache,
-#     Open MPI, GoogleTest; Python packages numpy, h5py, matplotlib, pytest,
-#     scipy, networkx), only when something is missing;
+# Set up a machine for meltable and build lmp_meltable (docs/building.md).
+#   - checks the tools: a C++17 compiler, make, CMake, MPI (mpicxx, mpirun),
+#     xz, Python 3 with venv; ninja and ccache are used when present, never
+#     required; GoogleTest only when the tests are built;
+#   - installs what is missing with apt-get, only on Debian/Ubuntu and only
+#     when something is missing (as root, or through sudo); anywhere else
+#     (a cluster login node with modules) it names what is missing and stops;
+#   - makes a Python virtual environment (default .venv in the repository,
+#     with the system's site packages visible) and installs into it, with
+#     pip, the Python packages that are missing (numpy, h5py, matplotlib,
+#     scipy, pytest, networkx) and meltable_post itself (editable: the
+#     `meltable` command, .venv/bin/meltable);
 #   - configures and builds in ./build (incremental: a second run recompiles
-#     nothing that did not change).
+#     nothing that did not change); the ctest Python tests run with the
+#     virtual environment's python.
 # Idempotent; quick when all is there.  Environment:
-#   MELTABLE_BUILD_DIR (default build), MELTABLE_JOBS (default nproc),
-#   MELTABLE_CMAKE_ARGS (extra cmake arguments, e.g. -DLIGGGHTS_SOURCE_DIR=...)
+#   MELTABLE_BUILD_DIR    build folder (default build)
+#   MELTABLE_JOBS         parallel compile jobs (default nproc)
+#   MELTABLE_CMAKE_ARGS   extra cmake arguments (e.g. -DLIGGGHTS_SOURCE_DIR=...)
+#   MELTABLE_VENV         the virtual environment (default <repository>/.venv)
+#   MELTABLE_PIP_ARGS     extra pip arguments (e.g. --index-url URL, --find-links DIR)
+#   MELTABLE_TESTS        1: the tests are needed (GoogleTest installed or an
+#                         error); 0: build no tests; default: build them when
+#                         GoogleTest is there or can be installed
+#   MELTABLE_PREFIX       after the build, cmake --install into this prefix
+#                         (bin/lmp_meltable)
+#   MELTABLE_CONFIGURE_ONLY=1  stop after the configure
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 build_dir="${MELTABLE_BUILD_DIR:-build}"
-jobs="${MELTABLE_JOBS:-$(nproc)}"
+jobs="${MELTABLE_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+venv="${MELTABLE_VENV:-$here/.venv}"
+tests="${MELTABLE_TESTS:-auto}"
 
 say() { printf '[setup] %s\n' "$*"; }
+die() { printf '[setup] error: %s\n' "$*" >&2; exit 1; }
 
-as_root() {
-  if [ "$(id -u)" = 0 ]; then "$@"
-  elif command -v sudo >/dev/null; then sudo "$@"
-  else echo "[setup] need root (or sudo) to run: $*" >&2; exit 1; fi
+can_root() { [ "$(id -u)" = 0 ] || command -v sudo >/dev/null; }
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+have_gtest() {
+  local d
+  for d in /usr/include /usr/local/include ${GTEST_ROOT:+"$GTEST_ROOT/include"}; do
+    [ -f "$d/gtest/gtest.h" ] && return 0
+  done
+  return 1
 }
 
-# --- system packages -----------------------------------------------------------
+# --- system tools ------------------------------------------------------------------
 need_pkgs=()
-command -v g++      >/dev/null || need_pkgs+=(g++)
-command -v make     >/dev/null || need_pkgs+=(make)
-command -v cmake    >/dev/null || need_pkgs+=(cmake)
-command -v ninja    >/dev/null || need_pkgs+=(ninja-build)
-command -v ccache   >/dev/null || need_pkgs+=(ccache)
-command -v mpicxx   >/dev/null || need_pkgs+=(libopenmpi-dev)
-command -v mpirun   >/dev/null || need_pkgs+=(openmpi-bin)
-command -v xz       >/dev/null || need_pkgs+=(xz-utils)
-[ -f /usr/include/gtest/gtest.h ] || need_pkgs+=(libgtest-dev)
-command -v python3  >/dev/null || need_pkgs+=(python3 python3-pip)
-if [ ${#need_pkgs[@]} -gt 0 ]; then
-  if ! command -v apt-get >/dev/null; then
-    echo "[setup] missing: ${need_pkgs[*]}; install them with your package manager" >&2; exit 1
+missing_tools=()
+want() { command -v "$1" >/dev/null || { missing_tools+=("$1"); need_pkgs+=("$2"); }; }
+want g++     g++
+want make    make
+want cmake   cmake
+want mpicxx  libopenmpi-dev
+want mpirun  openmpi-bin
+want xz      xz-utils
+want python3 python3
+if ! command -v python3 >/dev/null; then need_pkgs+=(python3-venv)
+elif ! python3 -c "import ensurepip, venv" 2>/dev/null; then
+  missing_tools+=("python3 venv module"); need_pkgs+=(python3-venv)
+fi
+case "$tests" in
+  0|1|auto) ;;
+  *) die "MELTABLE_TESTS='$tests': allowed 0, 1 or unset (auto)" ;;
+esac
+if [ "$tests" != 0 ] && ! have_gtest; then
+  if [ "$tests" = 1 ] || { command -v apt-get >/dev/null && can_root; }; then
+    missing_tools+=(GoogleTest); need_pkgs+=(libgtest-dev)
+  else
+    say "GoogleTest not found (and no apt-get/root to install it): building without the tests"
+    tests=0
   fi
-  say "installing ${need_pkgs[*]}"
+fi
+if [ ${#need_pkgs[@]} -gt 0 ]; then
+  if ! command -v apt-get >/dev/null || ! can_root; then
+    die "missing: ${missing_tools[*]}. Install or load them (e.g. 'module load gcc cmake openmpi python'), then run this again; see docs/building.md, 'On a cluster'."
+  fi
+  # when apt-get runs anyway, take the optional build speed-ups too
+  command -v ninja  >/dev/null || need_pkgs+=(ninja-build)
+  command -v ccache >/dev/null || need_pkgs+=(ccache)
+  [ -f /etc/ssl/certs/ca-certificates.crt ] || need_pkgs+=(ca-certificates)
+  say "installing with apt-get: ${need_pkgs[*]}"
   export DEBIAN_FRONTEND=noninteractive
   as_root apt-get update -q
   as_root apt-get install -y -q --no-install-recommends "${need_pkgs[@]}"
 fi
+[ "$tests" = auto ] && tests=1
 
-# --- Python packages -------------------------------------------------------------
-py_missing=()
-for mod in numpy h5py matplotlib pytest scipy networkx; do
-  python3 -c "import $mod" 2>/dev/null || py_missing+=("$mod")
-done
-if [ ${#py_missing[@]} -gt 0 ]; then
-  say "installing Python packages ${py_missing[*]}"
-  if ! python3 -m pip install -q "${py_missing[@]}" 2>/dev/null; then
-    # Debian's own python3 refuses pip by default; use Debian's packages there.
-    debs=(); for m in "${py_missing[@]}"; do debs+=("python3-$m"); done
-    as_root apt-get install -y -q --no-install-recommends "${debs[@]}" \
-      || python3 -m pip install -q --break-system-packages "${py_missing[@]}"
+# --- Python: a virtual environment ---------------------------------------------------
+py="$venv/bin/python"
+if ! "$py" -m pip --version >/dev/null 2>&1; then
+  say "making the Python virtual environment $venv"
+  if ! python3 -m venv --clear --system-site-packages "$venv"; then
+    command -v apt-get >/dev/null && can_root \
+      || die "python3 -m venv $venv failed (Debian: apt-get install python3-venv; elsewhere a Python with venv and ensurepip)"
+    say "installing python3-venv with apt-get"
+    as_root apt-get install -y -q --no-install-recommends python3-venv
+    python3 -m venv --clear --system-site-packages "$venv" || die "python3 -m venv $venv failed"
   fi
+fi
+py_missing=()
+for mod in numpy h5py matplotlib scipy pytest networkx; do
+  "$py" -c "import $mod" 2>/dev/null || py_missing+=("$mod")
+done
+# shellcheck disable=SC2086
+pip_install() { "$py" -m pip install --disable-pip-version-check -q ${MELTABLE_PIP_ARGS:-} "$@"; }
+if [ ${#py_missing[@]} -gt 0 ]; then
+  say "installing Python packages into $venv: ${py_missing[*]}"
+  pip_install "${py_missing[@]}" \
+    || die "pip could not install ${py_missing[*]} into $venv (offline? set MELTABLE_PIP_ARGS, e.g. --find-links DIR)"
+fi
+if [ ! -x "$venv/bin/meltable" ] || ! "$py" -c "import meltable_post.cli" 2>/dev/null; then
+  say "installing meltable_post (editable) into $venv: the meltable command"
+  pip_install -e "$here/post" || pip_install --no-build-isolation -e "$here/post" \
+    || die "pip could not install $here/post into $venv"
 fi
 
 # --- configure and build -----------------------------------------------------------
 generator=()
-command -v ninja >/dev/null && generator=(-G Ninja)
-if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+if command -v ninja >/dev/null; then generator=(-G Ninja)
+else say "ninja not found: using make"; fi
+command -v ccache >/dev/null || say "ccache not found: compiling without it"
+cache="$build_dir/CMakeCache.txt"
+configure_args=("-DPython3_EXECUTABLE=$py" "-DMELTABLE_BUILD_TESTS=$([ "$tests" = 1 ] && echo ON || echo OFF)")
+if [ ! -f "$cache" ]; then
   say "configuring $build_dir"
   # shellcheck disable=SC2086
-  cmake -S . -B "$build_dir" "${generator[@]}" ${MELTABLE_CMAKE_ARGS:-}
-elif [ -n "${MELTABLE_CMAKE_ARGS:-}" ]; then
+  cmake -S . -B "$build_dir" "${generator[@]}" "${configure_args[@]}" ${MELTABLE_CMAKE_ARGS:-}
+elif [ -n "${MELTABLE_CMAKE_ARGS:-}" ] || ! grep -qxF "Python3_EXECUTABLE:FILEPATH=$py" "$cache" \
+     || ! grep -qx "MELTABLE_BUILD_TESTS:BOOL=$([ "$tests" = 1 ] && echo ON || echo OFF)" "$cache"; then
+  say "reconfiguring $build_dir"
   # shellcheck disable=SC2086
-  cmake -S . -B "$build_dir" ${MELTABLE_CMAKE_ARGS}
+  cmake -S . -B "$build_dir" "${configure_args[@]}" ${MELTABLE_CMAKE_ARGS:-}
 fi
-say "building lmp_meltable and the tests in $build_dir ($jobs jobs)"
+if [ "${MELTABLE_CONFIGURE_ONLY:-0}" = 1 ]; then
+  say "configured $build_dir (MELTABLE_CONFIGURE_ONLY=1: not built)"
+  exit 0
+fi
+say "building lmp_meltable$([ "$tests" = 1 ] && echo ' and the tests') in $build_dir ($jobs jobs)"
 cmake --build "$build_dir" -j "$jobs"
-say "ready: $build_dir/lmp_meltable"
+if [ -n "${MELTABLE_PREFIX:-}" ]; then
+  cmake --install "$build_dir" --prefix "$MELTABLE_PREFIX"
+  say "installed $MELTABLE_PREFIX/bin/lmp_meltable"
+fi
+say "ready: $build_dir/lmp_meltable; Python tools: $venv/bin/meltable (or: source $venv/bin/activate)"

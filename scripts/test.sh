@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Set up, build, and run every test (C++ unit tests and MPI deck tests) with ctest.
 # Extra arguments go to ctest (e.g. -L unit, -R deck.test_stock, -j2).
+# The Python tests run with the virtual environment setup.sh makes (.venv).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
-bash scripts/setup.sh
+MELTABLE_TESTS=1 bash scripts/setup.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 exec ctest --test-dir "${MELTABLE_BUILD_DIR:-build}" --output-on-failure "$@"

@@ -7,6 +7,7 @@ if(NOT GTest_FOUND)
   message(FATAL_ERROR "meltable: GoogleTest not found.\n"
     "Fix: apt-get install libgtest-dev (or run scripts/setup.sh), or configure with -DMELTABLE_BUILD_TESTS=OFF.")
 endif()
+# scripts/setup.sh passes -DPython3_EXECUTABLE=<its virtual environment>/bin/python
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 
 file(GLOB _unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
@@ -34,6 +35,6 @@ foreach(kind_dir deck:decks build:build post:post)
              COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${t}"
              WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     set_tests_properties("${kind}.${_name}" PROPERTIES LABELS ${kind} TIMEOUT 1800
-      ENVIRONMENT "MELTABLE_LMP=$<TARGET_FILE:lmp_meltable>;MELTABLE_MPIEXEC=${MELTABLE_MPIEXEC};MELTABLE_WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/deck-runs;PYTHONPATH=${PROJECT_SOURCE_DIR}/post:${CMAKE_CURRENT_SOURCE_DIR}/decks")
+      ENVIRONMENT "MELTABLE_LMP=$<TARGET_FILE:lmp_meltable>;MELTABLE_PYTHON=${Python3_EXECUTABLE};MELTABLE_MPIEXEC=${MELTABLE_MPIEXEC};MELTABLE_WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/deck-runs;PYTHONPATH=${PROJECT_SOURCE_DIR}/post:${CMAKE_CURRENT_SOURCE_DIR}/decks")
   endforeach()
 endforeach()
