@@ -4,30 +4,37 @@
 # plot of tau/sigma and (theta_mean - theta_0)/dtheta_m against t/t_gamma.
 # Output in examples/quick/out/: log.cell, params.in, quick.png.
 # About 2-3 minutes on 2 cores; QUICK_NSTEPS changes the length.  See docs/shear-cell.md.
-# The launcher: MELTABLE_MPIRUN (default "mpirun --oversubscribe -np N"; e.g. "srun").
+# The runs print a progress line every 10 s (step, t/t_gamma, tau/sigma, melt
+# fraction, ETA: meltable_post.run).  The launcher: MELTABLE_MPIRUN ({np} =
+# ranks; e.g. "srun"; default "mpirun -np N", allowed to oversubscribe).
+# Python: MELTABLE_PYTHON, else .venv/bin/python (scripts/setup.sh), else python3.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 np="${1:-2}"
 lmp="${MELTABLE_LMP:-$repo/build/lmp_meltable}"
-mpirun_cmd="${MELTABLE_MPIRUN:-mpirun --oversubscribe -np $np}"
+py="${MELTABLE_PYTHON:-}"
+if [ -z "$py" ]; then
+  if [ -x "$repo/.venv/bin/python" ]; then py="$repo/.venv/bin/python"; else py=python3; fi
+fi
 out="${MELTABLE_QUICK_OUT:-$here/out}"; mkdir -p "$out"; cd "$out"
 export PYTHONPATH="$repo/post${PYTHONPATH:+:$PYTHONPATH}"
 export OMPI_ALLOW_RUN_AS_ROOT="${OMPI_ALLOW_RUN_AS_ROOT:-1}" OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}"
 # shellcheck source=/dev/null
 source "$here/settings.sh"
-read -r area ntop < <(python3 -c "
+read -r area ntop < <("$py" -c "
 from meltable_post.packing import shear_cell
 g = shear_cell('shear.data', seed=$QUICK_SEED)
 print(g['area'], g['n_wall'])")
 stock="$repo/examples/stock_shear"
-$mpirun_cmd "$lmp" -in "$stock/in.prepare" -log log.prepare -screen none \
-  -var deckdir "$stock" -var area "$area" -var ntop "$ntop" -var data shear.data -var prepared prepared.data
-python3 -m meltable_post.params --G "$QUICK_G" --M "$QUICK_M" --h-over-delta "$QUICK_H_OVER_DELTA" \
+echo "quick example: 604 grains, G=$QUICK_G M=$QUICK_M h/Delta=$QUICK_H_OVER_DELTA, $QUICK_NSTEPS steps on $np ranks"
+"$py" -m meltable_post.run "$stock/in.prepare" --np "$np" --lmp "$lmp" --log log.prepare --nsteps 36000 \
+  --var deckdir "$stock" --var area "$area" --var ntop "$ntop" --var data shear.data --var prepared prepared.data
+"$py" -m meltable_post.params --G "$QUICK_G" --M "$QUICK_M" --h-over-delta "$QUICK_H_OVER_DELTA" \
   --h "$QUICK_H" --latent-factor "$QUICK_LATENT_FACTOR" --max-melt-depth "$QUICK_MAX_MELT_DEPTH" \
   --nsteps "$QUICK_NSTEPS" \
   --thermo-every "$QUICK_THERMO_EVERY" --dump-every "$QUICK_NSTEPS" > params.in
-$mpirun_cmd "$lmp" -in "$repo/examples/shear_cell/in.shear_cell" -log log.cell \
-  -screen none -var data prepared.data -var params params.in -var out quick
-python3 -m meltable_post.plot_cell log.cell params.in quick.png
+"$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
+  --var data prepared.data --var params params.in --var out quick
+"$py" -m meltable_post.plot_cell log.cell --params params.in --out quick.png
 echo "wrote $out/log.cell and $out/quick.png"

@@ -13,6 +13,8 @@
 # on a laptop, minutes on a cluster node), REGIME_PREP_STEPS (compression
 # steps, default 30000), MELTABLE_REGIME_OUT (output folder, default
 # examples/regimes/out/<regime>).  With srun: MELTABLE_MPIRUN="srun".
+# Progress lines every 60 s (step, t/t_gamma, tau/sigma, melt fraction, ETA).
+# Python: MELTABLE_PYTHON, else .venv/bin/python (scripts/setup.sh), else python3.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
@@ -27,21 +29,25 @@ esac
 nsteps="${REGIME_NSTEPS:-3000000}"
 prep="${REGIME_PREP_STEPS:-30000}"
 lmp="${MELTABLE_LMP:-$repo/build/lmp_meltable}"
-mpirun_cmd="${MELTABLE_MPIRUN:-mpirun --oversubscribe -np $np}"
+py="${MELTABLE_PYTHON:-}"
+if [ -z "$py" ]; then
+  if [ -x "$repo/.venv/bin/python" ]; then py="$repo/.venv/bin/python"; else py=python3; fi
+fi
 out="${MELTABLE_REGIME_OUT:-$here/out/$regime}"; mkdir -p "$out"; cd "$out"
 export PYTHONPATH="$repo/post${PYTHONPATH:+:$PYTHONPATH}"
 export OMPI_ALLOW_RUN_AS_ROOT="${OMPI_ALLOW_RUN_AS_ROOT:-1}" OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}"
-read -r area ntop natoms < <(python3 -c "
+read -r area ntop natoms < <("$py" -c "
 from meltable_post.packing import shear_cell
 g = shear_cell('shear.data', nx=24, nz=12, layers=21, seed=11)
 print(g['area'], g['n_wall'], g['n_atoms'])")
 echo "regime $regime: $natoms grains, G=$G M=$M, $nsteps steps on $np ranks"
 stock="$repo/examples/stock_shear"
-$mpirun_cmd "$lmp" -in "$stock/in.prepare" -log log.prepare -screen none -var deckdir "$stock" \
-  -var area "$area" -var ntop "$ntop" -var data shear.data -var prepared prepared.data \
-  -var ncompress "$prep" -var nrelax "$((prep / 2))"
-python3 -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.3 --h 10 --latent-factor 2 \
+"$py" -m meltable_post.run "$stock/in.prepare" --np "$np" --lmp "$lmp" --log log.prepare \
+  --nsteps "$((prep + prep / 2))" --every 60 --var deckdir "$stock" \
+  --var area "$area" --var ntop "$ntop" --var data shear.data --var prepared prepared.data \
+  --var ncompress "$prep" --var nrelax "$((prep / 2))"
+"$py" -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.3 --h 10 --latent-factor 2 \
   --max-melt-depth 0.5 --nsteps "$nsteps" --thermo-every 1000 --dump-every 100000 > params.in
-$mpirun_cmd "$lmp" -in "$repo/examples/shear_cell/in.shear_cell" -log log.cell -screen none \
-  -var data prepared.data -var params params.in -var out "$regime"
-python3 -m meltable_post.plot_cell log.cell params.in "$regime.png"
+"$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
+  --every 60 --var data prepared.data --var params params.in --var out "$regime"
+"$py" -m meltable_post.plot_cell log.cell --params params.in --out "$regime.png"
