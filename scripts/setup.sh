@@ -122,9 +122,11 @@ fi
 generator=()
 if command -v ninja >/dev/null; then generator=(-G Ninja)
 else say "ninja not found: using make"; fi
-command -v ccache >/dev/null || say "ccache not found: compiling without it"
+use_ccache=ON
+command -v ccache >/dev/null || { use_ccache=OFF; say "ccache not found: compiling without it"; }
 cache="$build_dir/CMakeCache.txt"
-configure_args=("-DPython3_EXECUTABLE=$py" "-DMELTABLE_BUILD_TESTS=$([ "$tests" = 1 ] && echo ON || echo OFF)")
+configure_args=("-DPython3_EXECUTABLE:FILEPATH=$py" "-DMELTABLE_BUILD_TESTS=$([ "$tests" = 1 ] && echo ON || echo OFF)"
+                "-DMELTABLE_USE_CCACHE=$use_ccache")
 if [ ! -f "$cache" ]; then
   say "configuring $build_dir"
   # shellcheck disable=SC2086
