@@ -7,7 +7,6 @@ row, read here by header name."""
 import os
 import subprocess
 import sys
-import tomllib
 from pathlib import Path
 
 import pytest
@@ -37,6 +36,7 @@ def one_error_line(proc, prog):
 
 
 def test_pyproject_installs_the_command():
+    tomllib = pytest.importorskip("tomllib")                 # Python >= 3.11
     meta = tomllib.loads((POST / "pyproject.toml").read_text())
     assert meta["project"]["scripts"]["meltable"] == "meltable_post.cli:main"
     deps = {d.split(">")[0].split("=")[0].strip() for d in meta["project"]["dependencies"]}
