@@ -227,14 +227,15 @@ def main(argv=None):
     progress = Progress(logpath, nsteps, p.get("vd"))
     t0 = time.monotonic()
     proc = subprocess.Popen(cmd, cwd=wdir, env=mpi_env())
-    last = t0
+    last, shown = t0, None
     try:
         while proc.poll() is None:
             time.sleep(min(1.0, a.every))
             if not a.quiet and time.monotonic() - last >= a.every:
                 last = time.monotonic()
                 line = progress.line()
-                if line:
+                if line and line.split("  ")[0] != shown:        # a new step only
+                    shown = line.split("  ")[0]
                     print(f"  {line}", flush=True)
     except KeyboardInterrupt:
         proc.terminate()
@@ -246,6 +247,7 @@ def main(argv=None):
         raise LammpsError(f"{deck.name} stopped (exit status {proc.returncode})"
                           + (f": {errors[0]}" if errors else f"; see {logpath}"))
     line = progress.line() if not a.quiet else None
+    line = line.split("  ETA")[0] if line else line
     print(f"  done in {_duration(time.monotonic() - t0)}" + (f": {line}" if line else ""), flush=True)
 
 

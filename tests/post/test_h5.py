@@ -176,3 +176,29 @@ def test_cli_one_line_errors(run_dir, tmp_path):
         assert bad.returncode == 1
         lines = [l for l in bad.stderr.splitlines() if not l.startswith("[h5] ")]    # less the progress bar
         assert len(lines) == 1 and lines[0].startswith("meltable h5: error:") and text in lines[0], bad.stderr
+
+
+def test_vtk_xdmf_reader_reads_the_grains(run_dir):
+    """VTK's XDMF reader (the one behind ParaView's "XDMF Reader") gives the
+    snapshots' times and, at each, the points and fields of the HDF5 file.
+    Runs where the optional vtk package is installed."""
+    xdmf2 = pytest.importorskip("vtkmodules.vtkIOXdmf2")
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+    out, xmf = convert(run_dir, quiet=True)
+    reader = xdmf2.vtkXdmfReader()
+    reader.SetFileName(str(xmf))
+    reader.UpdateInformation()
+    times = reader.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    with h5py.File(out, "r") as h5:
+        np.testing.assert_array_equal(times, h5["grains/time"][:])
+        for step, t in zip(h5["grains/steps"][:], times):
+            reader.UpdateTimeStep(t)
+            data = reader.GetOutputDataObject(0)
+            grains = data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data
+            g = h5[f"grains/{step:012d}"]
+            assert grains.GetNumberOfPoints() == N
+            np.testing.assert_array_equal(vtk_to_numpy(grains.GetPoints().GetData()), g["position"][:])
+            pd = grains.GetPointData()
+            for name in ("temperature", "melt_thickness", "radius", "velocity", "cluster_id"):
+                np.testing.assert_array_equal(vtk_to_numpy(pd.GetArray(name)), g[name][:])
