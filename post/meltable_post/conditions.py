@@ -26,7 +26,6 @@ point is flagged `ambiguous`.
 """
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 from dataclasses import asdict, dataclass, field

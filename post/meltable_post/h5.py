@@ -336,7 +336,7 @@ def _write(tmp, run_dir, kinds, logs, grains, local, thermo, p, params_in, steps
 
 def convert(run_dir, out=None, logs=None, cluster_column=None, quiet=False) -> tuple[Path, Path]:
     """Write RUN_DIR's HDF5 file and its XDMF file; returns their paths."""
-    import h5py
+    import h5py  # noqa: F401  (fails early, before any reading, when h5py is missing)
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise H5Error(f"run folder {run_dir} not found")

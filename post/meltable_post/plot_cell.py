@@ -10,8 +10,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from .events import find_events
 from .logfile import join_blocks, read_thermo
 from .outputs import MELT_LAYER, WALL_SHEAR_SPRING

@@ -40,7 +40,6 @@ names).  Writes DIR/events.csv and DIR/summary.json.
 """
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import math
