@@ -18,6 +18,16 @@ import sys
 _prog_override: list[str] = []
 
 
+class LineFormatter(argparse.HelpFormatter):
+    """Descriptions and epilogs wrapped line by line: a line break in the
+    text stays a line break, a long line is wrapped to the terminal."""
+
+    def _fill_text(self, text, width, indent):
+        import textwrap
+        return "\n".join(textwrap.fill(line, width, initial_indent=indent, subsequent_indent=indent + "  ")
+                         if line.strip() else "" for line in text.splitlines())
+
+
 class ArgumentParser(argparse.ArgumentParser):
     """argparse.ArgumentParser with one-line errors:
     `PROG: error: MESSAGE (PROG --help lists the options)`, exit status 2."""
@@ -25,7 +35,7 @@ class ArgumentParser(argparse.ArgumentParser):
     def __init__(self, *args, **kwargs):
         if _prog_override:
             kwargs["prog"] = _prog_override.pop()
-        kwargs.setdefault("formatter_class", argparse.RawDescriptionHelpFormatter)
+        kwargs.setdefault("formatter_class", LineFormatter)
         super().__init__(*args, **kwargs)
 
     def error(self, message):
