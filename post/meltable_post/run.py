@@ -177,8 +177,8 @@ def main(argv=None):
     ap = ArgumentParser(prog="python -m meltable_post.run",
                         description="run one LIGGGHTS deck with lmp_meltable under MPI, printing a progress "
                                     "line (step, t/t_gamma, tau/sigma, melt fraction, ETA) every few seconds",
-                        epilog="example: meltable run examples/shear_cell/in.shear_cell --np 2 --log log.cell \\\n"
-                               "           --var data prepared.data --var params params.in \\\n"
+                        epilog="example: meltable run examples/shear_cell/in.shear_cell --np 2 \\\n"
+                               "           --log log.cell --var data prepared.data --var params params.in \\\n"
                                "           --var out cell\n"
                                "launcher: $MELTABLE_MPIRUN ({np} = ranks; e.g. srun), else mpirun -np N; "
                                "executable: --lmp, else $MELTABLE_LMP, else build/lmp_meltable")
