@@ -61,7 +61,7 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
     else if (key == "gouge") gouge_bit_ = group_bit();
     else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
     else if (key == "heat_loss_temperature")
-      heat_loss_temperature_ = kw.choice({"mean", "face"}) == 0 ? LOSS_FROM_MEAN : LOSS_FROM_FACE;
+      heat_loss_temperature_ = kw.choice({"mean", "face", "layer"});
     else kw.unknown();
   }
   if (!have_sigma || !have_kd || !have_vd || !bottom_bit_ || !gouge_bit_)
@@ -192,6 +192,26 @@ void FixWallShearSpring::initial_integrate(int)
   xd_ += vd_ * dt;
 }
 
+/* A gouge grain beyond the centre plane of a wall's grains has passed
+ * through the wall (a molten grain with a small solid core slips between
+ * the wall grains): stop with an error that names it, before LIGGGHTS loses
+ * it at the box boundary. */
+void FixWallShearSpring::check_escaped_grains()
+{
+  const double y_top = y_bottom_ + gap_;
+  double **x = atom->x;
+  int mine = 0, escaped = 0;
+  for (int i = 0; i < atom->nlocal && !mine; i++)
+    if ((atom->mask[i] & gouge_bit_) && (x[i][1] > y_top || x[i][1] < y_bottom_)) mine = atom->tag[i];
+  MPI_Allreduce(&mine, &escaped, 1, MPI_INT, MPI_MAX, world);
+  if (!escaped) return;
+  char buf[400];
+  snprintf(buf, sizeof(buf), "%s: gouge grain %d passed through a wall at step " BIGINT_FORMAT " (gap %g): a molten "
+           "grain's solid core is smaller than the openings between the wall grains (fix melt/layer "
+           "max_melt_depth: keep a larger core, or lower M)", kStyle, escaped, update->ntimestep, gap_);
+  error->all(FLERR, buf);
+}
+
 void FixWallShearSpring::post_force(int)
 {
   if (heat_loss_) wall_heat_loss();
@@ -218,6 +238,7 @@ void FixWallShearSpring::final_integrate()
              kStyle, gap_, min_gap_);
     error->all(FLERR, buf);
   }
+  check_escaped_grains();
   driver_work_ += drive_force_ * vd_ * dt;
   /* dashpot dissipation, trapezoid over the step (second order) */
   const double u = v_[0] - vd_;
@@ -236,13 +257,13 @@ void FixWallShearSpring::final_integrate()
  * q_b A = k_s (theta - theta_0)/h A, h = the gap, never cooling a grain
  * below theta_0, through fix melt/layer's heatSink.
  *   heat_loss_temperature mean (default, the paper's rule): theta is the
- *     fault average theta_bar (the mean over the N gouge grains), and the
- *     loss is a sink of the whole layer, as in the paper's cell, which has
- *     no walls: grain i gives 2 k_s (theta_i - theta_0)/h A/N, which sums to
- *     2 q_b(theta_bar) A;
- *   face: each wall takes its q_b A from the gouge grains touching it,
- *     A/n_face each, with theta each grain's own temperature (the face loss
- *     follows the mean of the face layer). */
+ *     fault average theta_bar (the mean over the gouge grains), and each
+ *     wall takes its q_b A from the gouge grains touching it, A/n_face each;
+ *   face: the same grains, each with its own temperature (the loss follows
+ *     the mean of the face layer);
+ *   layer: theta_bar, from the whole layer (the paper's cell has no walls):
+ *     grain i of N gives 2 k_s (theta_i - theta_0)/h A/N, summing to
+ *     2 q_b(theta_bar) A. */
 void FixWallShearSpring::wall_heat_loss()
 {
   FixPropertyAtom *ftemp = static_cast<FixPropertyAtom *>(
@@ -252,13 +273,28 @@ void FixWallShearSpring::wall_heat_loss()
   const double *T = ftemp->vector_atom;
   double *sink = fsink->vector_atom;
   double lost = 0., lost_all = 0.;
-  if (heat_loss_temperature_ == LOSS_FROM_MEAN) loss_from_mean(T, sink, lost);
+  if (heat_loss_temperature_ == LOSS_FROM_LAYER) loss_from_layer(T, sink, lost);
   else loss_from_face_grains(T, sink, lost);
   MPI_Allreduce(&lost, &lost_all, 1, MPI_DOUBLE, MPI_SUM, world);
   heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
 }
 
-void FixWallShearSpring::loss_from_mean(const double *T, double *sink, double &lost)
+/* Mean temperature of the gouge grains fix melt/layer integrates: the
+ * paper's fault-average theta_bar (the same set as its output 1). */
+double FixWallShearSpring::gouge_mean_temperature(const double *T) const
+{
+  const int heat_bits = gouge_bit_ | melt_->groupbit;
+  double s[2] = {0., 0.}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & heat_bits) == heat_bits) {
+      s[0] += T[i];
+      s[1] += 1.;
+    }
+  MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[1] > 0. ? all[0] / all[1] : melt_->theta0();
+}
+
+void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &lost)
 {
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -310,10 +346,12 @@ void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, do
   }
   MPI_Allreduce(n, nall, 2, MPI_DOUBLE, MPI_SUM, world);
   const double theta0 = melt_->theta0();
+  const bool from_mean = heat_loss_temperature_ == LOSS_FROM_MEAN;
+  const double theta_bar = from_mean ? gouge_mean_temperature(T) : 0.;
   for (int i = 0; i < nlocal; i++) {
     if (!face[i]) continue;
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
-    const double q = meltable::heat::wall_heat_flux(k, T[i], theta0, gap_);
+    const double q = meltable::heat::wall_heat_flux(k, from_mean ? theta_bar : T[i], theta0, gap_);
     double p = 0.;
     if (face[i] & 1) p += q * area_ / nall[0];
     if (face[i] & 2) p += q * area_ / nall[1];
@@ -343,18 +381,28 @@ double FixWallShearSpring::compute_vector(int k)
   }
 }
 
+/* restart: the wall and driver state and the cumulative work and heat,
+ * after a version and a count (checked on reading) */
+static const double kRestartVersion = 2.;   /* 1: unversioned (session 1-2), refused */
+static const int kRestartValues = 8;
+
 void FixWallShearSpring::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double s[8] = {xw_, yw_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, heat_lost_};
+  double s[kRestartValues + 2] = {kRestartVersion, double(kRestartValues), xw_, yw_, xd_, v_[0], v_[1],
+                                  driver_work_, dashpot_heat_, heat_lost_};
   int size = sizeof(s);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(s, sizeof(double), 8, fp);
+  fwrite(s, sizeof(double), kRestartValues + 2, fp);
 }
 
 void FixWallShearSpring::restart(char *buf)
 {
   const double *s = reinterpret_cast<const double *>(buf);
+  if (s[0] != kRestartVersion || s[1] != kRestartValues)
+    fail(error, "the restart file holds another version of this fix's state (written by another meltable "
+                "version; rerun from the data file)");
+  s += 2;
   xw_ = s[0]; yw_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
   driver_work_ = s[5]; dashpot_heat_ = s[6]; heat_lost_ = s[7];
 }

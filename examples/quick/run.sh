@@ -31,8 +31,7 @@ echo "quick example: 604 grains, G=$QUICK_G M=$QUICK_M h/Delta=$QUICK_H_OVER_DEL
 "$py" -m meltable_post.run "$stock/in.prepare" --np "$np" --lmp "$lmp" --log log.prepare --nsteps 36000 \
   --var deckdir "$stock" --var area "$area" --var ntop "$ntop" --var data shear.data --var prepared prepared.data
 "$py" -m meltable_post.params --G "$QUICK_G" --M "$QUICK_M" --h-over-delta "$QUICK_H_OVER_DELTA" \
-  --h "$QUICK_H" --latent-factor "$QUICK_LATENT_FACTOR" --max-melt-depth "$QUICK_MAX_MELT_DEPTH" \
-  --nsteps "$QUICK_NSTEPS" \
+  --h "$QUICK_H" --nsteps "$QUICK_NSTEPS" \
   --thermo-every "$QUICK_THERMO_EVERY" --dump-every "$QUICK_NSTEPS" > params.in
 "$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
   --var data prepared.data --var params params.in --var out quick
