@@ -61,6 +61,10 @@ def guarded(main, argv=None, prog: str | None = None) -> None:
     except KeyboardInterrupt:
         print(f"{name}: interrupted", file=sys.stderr)
         sys.exit(130)
+    except BrokenPipeError:                  # output piped into e.g. head: stop quietly
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(141)
     except USER_ERRORS as err:
         msg = one_line(err)
         sys.exit(msg if msg.startswith("error:") or ": error:" in msg else f"{name}: error: {msg}")
