@@ -16,7 +16,6 @@ preset (constants below, each traced in docs/shear-cell.md).
 """
 from __future__ import annotations
 
-import argparse
 import math
 import re
 
@@ -152,12 +151,16 @@ def read_params(path) -> dict:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m meltable_post.params",
-                                 description="shear-cell deck variables from G, M, h/Delta (the paper preset; "
-                                             "docs/shear-cell.md)")
-    ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number")
-    ap.add_argument("--M", type=float, required=True, help="meltability")
-    ap.add_argument("--h-over-delta", type=float, required=True, help="h/Delta, Delta = tau_p/K_D")
+    from .cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.params",
+                        description="shear-cell deck variables from G, M, h/Delta (the paper preset; "
+                                    "docs/shear-cell.md), printed as LIGGGHTS variable lines, then C1-C3 as "
+                                    "comments",
+                        epilog="example: meltable params --G 1 --M 0.3 --h-over-delta 0.1 --h 6.6 > params.in")
+    ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number sigma v_D h/(k_s dtheta_m)")
+    ap.add_argument("--M", type=float, required=True, help="meltability sigma/(rho c_p dtheta_m)")
+    ap.add_argument("--h-over-delta", type=float, required=True,
+                    help="gouge thickness over the slip of a full stress drop, Delta = tau_p/K_D")
     ap.add_argument("--h", type=float, default=8.0, help="gouge thickness in grain diameters (default 8)")
     ap.add_argument("--vd", type=float, default=0.1, help="driver velocity v_D (default 0.1)")
     ap.add_argument("--latent-factor", type=float, default=1.0,
@@ -183,10 +186,13 @@ def main(argv=None):
                     help="wall loss from the fault mean (paper) or the face grains (fix wall/shear/spring)")
     ap.add_argument("--edge-contact-heat", choices=("inside", "split"), default="inside",
                     help="heat of gouge-wall contacts to the gouge grain or split (fix melt/layer)")
-    ap.add_argument("--nsteps", type=int, default=100000)
-    ap.add_argument("--thermo-every", type=int, default=1000)
-    ap.add_argument("--dump-every", type=int, default=100000)
+    ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
+    ap.add_argument("--thermo-every", type=int, default=1000, help="thermo interval in steps (default 1000)")
+    ap.add_argument("--dump-every", type=int, default=100000, help="grain dump interval in steps (default 100000)")
     a = ap.parse_args(argv)
+    for name in ("nsteps", "thermo_every", "dump_every"):
+        if getattr(a, name) < 1:
+            ap.error(f"--{name.replace('_', '-')} must be >= 1 (got {getattr(a, name)})")
     try:
         p = shear_cell_params(a.G, a.M, a.h_over_delta, a.h, a.vd, latent_factor=a.latent_factor,
                               max_melt_depth=a.max_melt_depth, bond_strength_bulk_fraction=a.bond_strength_bulk,
@@ -195,7 +201,7 @@ def main(argv=None):
                               tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
                               edge_contact_heat=a.edge_contact_heat)
     except ValueError as err:
-        ap.exit(2, f"meltable_post.params: error: {err}\n")
+        ap.error(str(err))
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
     print(conditions_comments(p), end="")
 
@@ -212,4 +218,5 @@ def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
 
 
 if __name__ == "__main__":
-    main()
+    from .cliutil import guarded
+    guarded(main, prog="python -m meltable_post.params")
