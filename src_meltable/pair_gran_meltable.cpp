@@ -75,7 +75,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
     tangential_damping_(true), bond_damping_(true), bond_springs_(true), broken_bond_frozen_(false),
     viscosity_law_(VISCOSITY_CONSTANT),
-    bond_strength_given_(false), bonds_(lmp), heat_group_bit_(0), edge_heat_inside_(false),
+    bonds_(lmp), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_temp_(NULL)
@@ -264,7 +264,6 @@ void GranularMeltable::read_bond_parameters()
   bond_shear_ratio_.assign(ntypes + 1, std::vector<double>(ntypes + 1, 0.));
   FixPropertyGlobal *fs = static_cast<FixPropertyGlobal *>(
       modify->find_fix_property("bondStrength", "property/global", "peratomtypepair", ntypes, ntypes, kCaller, false));
-  bond_strength_given_ = fs != NULL;
   double ratio = 0.;
   if (Fix *f = modify->find_fix_property("bondShearStiffnessRatio", "property/global", "scalar", 0, 0, kCaller, false)) {
     ratio = static_cast<FixPropertyGlobal *>(f)->compute_scalar();

@@ -114,7 +114,6 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* bonds: strength sigma_U and shear-to-normal stiffness ratio per type
    * pair (1-based, [i][j]); +inf strength = never breaks */
   std::vector<std::vector<double> > bond_strength_, bond_shear_ratio_;
-  bool bond_strength_given_;
   MeltableBonds bonds_;
   int heat_group_bit_;            /* set by fix melt/layer; 0: none */
   bool edge_heat_inside_;
