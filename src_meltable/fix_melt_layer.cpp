@@ -17,6 +17,7 @@
 #include "meltable_contact_kernel.h"
 #include "meltable_heat_kernel.h"
 #include "meltable_history.h"
+#include "meltable_timestep_check.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -175,9 +176,33 @@ void FixMeltLayer::init()
     }
   }
   connect_properties();
+  check_time_step();
 
   /* collective; the bonds' owner writes the events */
   meltable_->bonds().open_event_file(events_path_, id);
+}
+
+/* The time step against the viscous time m* / zeta of the melt drag and the
+ * conduction time m c_p/(2 k_s R) of the smallest group grain
+ * (docs/model.md section 10.28); the viscosity at theta_m, the coldest melt. */
+void FixMeltLayer::check_time_step()
+{
+  namespace mt = meltable::timestep;
+  mt::Smallest viscous, conduction;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int t = atom->type[i];
+    const double R = atom->radius[i];
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
+    const double zeta = meltable::contact::melt_viscous_coefficient(meltable_->melt_viscosity_at(t, theta_m_[t]),
+                                                                    0.5 * R, meltable_->viscous_factor());
+    viscous.offer(mt::viscous_time(0.5 * m, zeta), atom->tag[i]);
+    conduction.offer(mt::conduction_time(m, capacity_[t], conductivity_[t], R), atom->tag[i]);
+  }
+  viscous.reduce(world);
+  conduction.reduce(world);
+  mt::check(error, comm->me, kStyle, update->dt, viscous, mt::kViscousGuard);
+  mt::check(error, comm->me, kStyle, update->dt, conduction, mt::kConductionGuard);
 }
 
 /* The deck may have set meltThickness (set ... property/atom): the molten

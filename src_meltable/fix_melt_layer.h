@@ -66,6 +66,7 @@ class FixMeltLayer : public Fix {
 
  private:
   void connect_properties();
+  void check_time_step();
   void sync_melt_volume_with_thickness();
   void conduction_pass();
   void melt_contact_pass(bool update_bonds);

@@ -27,6 +27,7 @@
 #include "meltable_contact_kernel.h"
 #include "meltable_contact_models.h"
 #include "meltable_history.h"
+#include "meltable_timestep_check.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -161,6 +162,7 @@ void GranularMeltable::init_granular()
   check_type_pair_tables();
   read_viscosity_parameters();
   read_bond_parameters();
+  check_time_step();
 
   fix_melt_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false));
@@ -246,6 +248,25 @@ void GranularMeltable::read_viscosity_parameters()
                         "temperature 'Temp' (fix melt/layer, fix heat/gran, or fix property/atom Temp "
                         "scalar yes yes no <theta0>)");
   }
+}
+
+/* The time step against the Rayleigh time of the smallest grain
+ * (docs/model.md section 10.28): it bounds the Hertz contact time. */
+void GranularMeltable::check_time_step()
+{
+  PropertyRegistry &registry = force->registry;
+  const double *E = registry.getVectorProperty("youngsModulus", kCaller)->data;
+  const double *nu = registry.getVectorProperty("poissonsRatio", kCaller)->data;
+  meltable::timestep::Smallest smallest;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double R = atom->radius[i];
+    const int t = atom->type[i];
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
+    const double rho = meltable::timestep::sphere_density(m, R);
+    smallest.offer(meltable::timestep::rayleigh_time(R, rho, E[t], nu[t]), atom->tag[i]);
+  }
+  smallest.reduce(world);
+  meltable::timestep::check(error, comm->me, kCaller, update->dt, smallest, meltable::timestep::kHertzGuard);
 }
 
 double GranularMeltable::effective_modulus(int itype, int jtype) const
@@ -337,6 +358,12 @@ bool GranularMeltable::contact_match(const std::string mtype, const std::string 
   return false;
 }
 
+double GranularMeltable::melt_viscosity_at(int type, double theta) const
+{
+  if (viscosity_law_ == VISCOSITY_CONSTANT) return melt_viscosity_[type];
+  return mc::arrhenius_viscosity(melt_viscosity_[type], activation_temp_[type], theta, reference_temp_[type]);
+}
+
 double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) const
 {
   /* mean of the two types' melt viscosity (docs: "mixing") */
@@ -354,8 +381,7 @@ double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) c
     if (!(theta > 0.))
       error->one(FLERR, "pair_style gran model meltable: viscosity arrhenius needs temperatures > 0 "
                         "(absolute temperature) on molten grains");
-    sum += mc::arrhenius_viscosity(melt_viscosity_[types[k]], activation_temp_[types[k]], theta,
-                                   reference_temp_[types[k]]);
+    sum += melt_viscosity_at(types[k], theta);
     n += 1.;
   }
   return n > 0. ? sum / n : 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);

@@ -74,6 +74,11 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     edge_heat_inside_ = edge_heat_inside;
   }
   double heat_share_of_i(int i, int j) const;
+  /* melt viscosity of a grain of this type at temperature theta (the
+   * type's meltViscosity, or its Arrhenius value under viscosity
+   * arrhenius), and the factor c_vis of zeta = c_vis 6 pi eta R* */
+  double melt_viscosity_at(int type, double theta) const;
+  double viscous_factor() const { return viscous_factor_; }
   /* a copy of a pair that another rank found broken (MeltableBonds::
    * synchronise_breaks): removes the bond by this style's rule and returns
    * the energy that becomes heat (springs, and the tension a frozen
@@ -86,6 +91,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void check_type_pair_tables();
   void read_viscosity_parameters();
   void read_bond_parameters();
+  void check_time_step();
   double contact_viscosity(int i, int j, int itype, int jtype) const;
   meltable::model::PairParams pair_params(int itype, int jtype) const;
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s);

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+D_MIN, D_MAX = 0.8, 1.0   # gouge grain diameters, uniform in [D_MIN, D_MAX] (the grain's d = 1 is the unit)
+
 
 @dataclass
 class Grain:
@@ -61,7 +63,7 @@ def read_atoms(path: str) -> dict:
 
 
 def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: float = 1.0,
-               d_min: float = 0.8, d_max: float = 1.0, density: float = 1.0,
+               d_min: float = D_MIN, d_max: float = D_MAX, density: float = 1.0,
                spacing: float = 1.1, seed: int = 1) -> dict:
     """A gouge of polydisperse grains (diameters uniform in [d_min, d_max]) on a
     loose cubic lattice of cell `spacing`, each shifted at random inside its

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import re
+from .packing import D_MIN
 
 
 # ---- the paper preset (docs/shear-cell.md "The paper preset"; docs/model.md section 10) --------------
@@ -37,6 +38,7 @@ MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell
                              # paper's cell has no walls; docs/model.md section 10)
 BROKEN_BOND = "hertz"        # a broken bond returns to Hertz (the paper's literal rule); the option
                              # frozen_reference locks in the melt compaction (measured: docs/model.md 10.10)
+CONDUCTION_DT_FRACTION = 0.1  # dt <= 0.1 of the conduction time of a grain of diameter D_MIN (fix melt/layer warns above)
 
 
 def bulk_modulus(E: float, sigma: float = 1.0) -> float:
@@ -68,7 +70,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     tau_p_over_sigma: the one peak stress: K_D = tau_p/Delta, so Delta = tau_p/K_D is the Delta of C1-C3.
     latent_factor: L_m = latent_factor * c_p dtheta_m (paper: 1).
     etad: dashpot (stress per velocity); default 0.1 * sqrt(K_D) (documented, small).
-    dt_fraction: time step as a fraction of the Hertz collision time of two unit grains at speed 1.
+    dt_fraction: time step as a fraction of the Hertz collision time of two unit grains at speed 1,
+    at most CONDUCTION_DT_FRACTION of the conduction time of the smallest grain (docs/model.md 10.28).
     max_melt_depth: meltable shell depth as a fraction of the radius (fix melt/layer keyword; 1 = the
     whole grain, as in the paper's wall-less cell).
     bond_strength_bulk_fraction: sigma_U as a fraction of the gouge's Young's modulus (bulk_modulus);
@@ -103,6 +106,10 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     e_star = 4.0 / 3.0 * E / (2 * (1 - nu * nu))
     m_eff = 0.5 * math.pi / 6
     t_hertz = 2.87 * (m_eff**2 / (0.25 * e_star**2 * 1.0)) ** 0.2
+    # the conduction time m c_p / (2 k_s R) of the packing's smallest grain (rho = 1), whose
+    # 0.05 is fix melt/layer's time-step warning (docs/model.md 10.28)
+    r_min = 0.5 * D_MIN
+    t_conduction = (math.pi / 6 * D_MIN**3) * cp / (2 * ks * r_min)
     return {
         "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
         "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
@@ -110,7 +117,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "sigma_u": sigma_u, "bond_springs": bond_springs, "broken_bond": broken_bond,
         "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
-        "dt": dt_fraction * t_hertz,
+        "dt": min(dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction),
         # for information
         "t_gamma": h / vd, "Delta": delta, "G": G, "M": M, "h_over_delta": h_over_delta,
         "tau_p_over_sigma": tau_p_over_sigma,

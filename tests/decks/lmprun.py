@@ -36,22 +36,41 @@ def workdir(name: str) -> Path:
     return d
 
 
-def expect_error(name: str, deck_text: str, expected: list, variables: dict | None = None,
-                 nranks: int = 1, setup=None):
-    """Run a deck that must fail: a non-zero exit and a LIGGGHTS ERROR line
-    containing every word of `expected` (the first ERROR line).  `setup(wd)`
-    may write input files first."""
+def first_error(name: str, deck_text: str, variables: dict | None = None, nranks: int = 1, setup=None):
+    """Run a deck that must fail in MELTABLE_WORKDIR/name; return (completed
+    process, its first LIGGGHTS ERROR line or None, log + screen text).
+    `setup(wd)` may write input files first."""
     wd = workdir(name)
     if setup:
         setup(wd)
     deck = wd / "in.deck"
     deck.write_text(deck_text)
     _, text, proc = run_deck(deck, nranks, wd, variables, timeout=120, check=False)
-    assert proc.returncode != 0, f"{name}: deck ran to the end"
     errors = [l for l in text.splitlines() if "ERROR" in l]
-    assert errors, f"{name}: no ERROR line (crash?):\n{text[-2000:]}\n{proc.stderr[-2000:]}"
+    return proc, (errors[0] if errors else None), text
+
+
+def expect_error(name: str, deck_text: str, expected: list, variables: dict | None = None,
+                 nranks: int = 1, setup=None):
+    """Run a deck that must fail: a non-zero exit and a LIGGGHTS ERROR line
+    containing every word of `expected` (the first ERROR line)."""
+    proc, error, text = first_error(name, deck_text, variables, nranks, setup)
+    assert proc.returncode != 0, f"{name}: deck ran to the end"
+    assert error, f"{name}: no ERROR line (crash?):\n{text[-2000:]}\n{proc.stderr[-2000:]}"
     for word in expected:
-        assert word in errors[0], f"{name}: '{word}' not in {errors[0]!r}"
+        assert word in error, f"{name}: '{word}' not in {error!r}"
+
+
+def expect_warning(name: str, deck_text: str, expected: list, nsteps: int):
+    """Run a deck that must work but warn: exit 0, the last thermo row at step
+    `nsteps`, and a LIGGGHTS WARNING line containing every word of `expected`."""
+    wd = workdir(name)
+    deck = wd / "in.deck"
+    deck.write_text(deck_text)
+    blocks, text, proc = run_deck(deck, 1, wd, timeout=120, check=False)
+    assert proc.returncode == 0 and blocks[-1]["Step"][-1] == nsteps, text[-2000:]
+    warnings = [l for l in text.splitlines() if "WARNING" in l and all(w in l for w in expected)]
+    assert warnings, f"{name}: no WARNING with {expected}:\n{text[-3000:]}"
 
 
 def expect_good_deck_runs(name: str, deck_text: str, nsteps: int):

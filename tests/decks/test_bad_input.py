@@ -3,7 +3,7 @@ that names the command, the keyword and what is allowed; never a crash,
 a hang or a silently ignored argument."""
 import pytest
 
-from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs
+from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning
 
 BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype {E}
 fix m2 all property/global poissonsRatio peratomtype 0.3
@@ -13,13 +13,13 @@ fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
 pair_style gran model meltable {model_args}
 pair_coeff * *
 {extra}
-timestep 1e-4
+timestep {dt}
 fix integrate all nve/sphere
 run 10
 """
 
 GOOD = dict(newton="newton off", E="1.0e4", e="0.5", visc="fix m5 all property/global meltViscosity peratomtype 1.0",
-            model_args="tangential history", extra="")
+            model_args="tangential history", extra="", dt="1e-4")
 
 CASES = {
     "missing_viscosity": (dict(visc=""), ["meltViscosity"]),
@@ -58,9 +58,22 @@ CASES = {
                                        ["bondShearStiffnessRatio is -1", "allowed: > 0"]),
     "bad_bond_damping": (dict(model_args="tangential history bond_damping sometimes"),
                          ["bond_damping 'sometimes'", "allowed: on, off"]),
+    # Rayleigh time of the grains (d = 1, rho = 1, E = 1e4, nu = 0.3): 0.0274 (docs/model.md 10.28)
+    "timestep_beyond_rayleigh_time": (dict(dt="0.02"), ["pair_style gran model meltable", "timestep 0.02",
+                                                         "Rayleigh time", "allowed: timestep <= 0.5 x"]),
     "wall_gran": (dict(extra="fix wall all wall/gran model meltable tangential history primitive type 1 xplane -1.5"),
                   ["wall/gran", "meltable", "not available for walls"]),
 }
+
+
+
+def catalogue():
+    """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
+    good = BASE.format(**GOOD)
+    for name in sorted(CASES):
+        changes, expected = CASES[name]
+        yield dict(command="pair_style gran model meltable", case=name, deck=BASE.format(**dict(GOOD, **changes)), good=good,
+                   expected=expected, variables=None, setup=None)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
@@ -71,3 +84,9 @@ def test_error(name):
 
 def test_good_deck_runs():
     expect_good_deck_runs("bad_input/good", BASE.format(**GOOD), 10)
+
+
+def test_timestep_warning():
+    """dt = 0.3 t_R: a warning naming the Rayleigh time, and the run goes on."""
+    expect_warning("bad_input/timestep_warning", BASE.format(**dict(GOOD, dt="0.008")),
+                   ["pair_style gran model meltable", "timestep 0.008", "Rayleigh time", "warning above 0.2 x"], 10)

@@ -2,13 +2,13 @@
 keyword or property, and what is allowed."""
 import pytest
 
-from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs
+from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning
 
 BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype 1.0e4
 fix m2 all property/global poissonsRatio peratomtype 0.3
 fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
 fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-fix m5 all property/global meltViscosity peratomtype 1.0
+{visc}
 {k}
 {cp}
 {tm}
@@ -16,7 +16,7 @@ fix m5 all property/global meltViscosity peratomtype 1.0
 pair_style gran model {model} tangential history
 pair_coeff * *
 fix heat all melt/layer {fixargs}
-timestep 1e-4
+timestep {dt}
 fix integrate all nve/sphere
 run 10
 """
@@ -24,7 +24,8 @@ run 10
 GOOD = dict(k="fix t1 all property/global thermalConductivity peratomtype 1.0",
             cp="fix t2 all property/global thermalCapacity peratomtype 1.0",
             tm="fix t3 all property/global meltingTemperature peratomtype 2.0",
-            latent="", model="meltable", fixargs="theta0 1.0", newton="newton off")
+            latent="", model="meltable", fixargs="theta0 1.0", newton="newton off",
+            visc="fix m5 all property/global meltViscosity peratomtype 1.0", dt="1e-4")
 
 CASES = {
     "melting_below_theta0": (dict(tm="fix t3 all property/global meltingTemperature peratomtype 0.5"),
@@ -52,7 +53,24 @@ CASES = {
     "bond_events_no_file": (dict(fixargs="theta0 1.0 bond_events"), ["fix melt/layer", "'bond_events' needs a value"]),
     "bond_events_unwritable": (dict(fixargs="theta0 1.0 bond_events /nonexistent/dir/events.txt"),
                                ["fix melt/layer", "bond_events", "cannot open", "/nonexistent/dir/events.txt"]),
+    # grains of d = 1, rho = 1 (docs/model.md 10.28): conduction time m c_p / (2 k_s R) = 5.2e-5 at k_s = 1e4;
+    # viscous time m*/zeta = 0.0556/eta = 5.6e-6 at eta = 1e4
+    "timestep_beyond_conduction_time": (dict(k="fix t1 all property/global thermalConductivity peratomtype 1.0e4"),
+                                        ["fix melt/layer", "timestep 0.0001", "conduction time",
+                                         "allowed: timestep <= 0.5 x"]),
+    "timestep_beyond_viscous_time": (dict(visc="fix m5 all property/global meltViscosity peratomtype 1.0e4"),
+                                     ["fix melt/layer", "timestep 0.0001", "viscous time", "allowed: timestep <= 1 x"]),
 }
+
+
+
+def catalogue():
+    """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
+    good = BASE.format(**GOOD)
+    for name in sorted(CASES):
+        changes, expected = CASES[name]
+        yield dict(command="fix melt/layer", case=name, deck=BASE.format(**dict(GOOD, **changes)), good=good,
+                   expected=expected, variables=None, setup=None)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
@@ -63,3 +81,13 @@ def test_error(name):
 
 def test_good_deck_runs():
     expect_good_deck_runs("melt_layer_bad_input/good", BASE.format(**GOOD), 10)
+
+
+@pytest.mark.parametrize("what,changes", [
+    ("conduction", dict(k="fix t1 all property/global thermalConductivity peratomtype 1.5e3")),  # 0.29 t_k
+    ("viscous", dict(visc="fix m5 all property/global meltViscosity peratomtype 200.0")),        # 0.36 t_v
+])
+def test_timestep_warning(what, changes):
+    """Between the warning and the error: a warning naming the time, and the run goes on."""
+    expect_warning(f"melt_layer_bad_input/timestep_warning_{what}", BASE.format(**dict(GOOD, **changes)),
+                   ["fix melt/layer", "timestep 0.0001", f"{what} time", "warning above"], 10)

@@ -47,6 +47,21 @@ def check(name, text, expected):
     expect_error(f"wall_bad_input/{name}", text, expected, VARS, setup=write_inputs)
 
 
+
+PERIODIC_NORMAL = ["periodic in x (shear) and z", "bounded in y"]
+
+
+def catalogue():
+    """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
+    good = deck_with(GOOD)
+    for name in sorted(CASES):
+        line, expected = CASES[name]
+        yield dict(command="fix wall/shear/spring", case=name, deck=deck_with(line), good=good, expected=expected,
+                   variables=VARS, setup=write_inputs)
+    yield dict(command="fix wall/shear/spring", case="periodic_normal", deck=deck_with(GOOD, boundary="p p p"),
+               good=good, expected=PERIODIC_NORMAL, variables=VARS, setup=write_inputs)
+
+
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_error(name):
     line, expected = CASES[name]
@@ -55,7 +70,7 @@ def test_error(name):
 
 def test_normal_must_be_the_bounded_direction():
     # periodic in y: the normal is not the non-periodic direction
-    check("periodic_normal", deck_with(GOOD, boundary="p p p"), ["periodic in x (shear) and z", "bounded in y"])
+    check("periodic_normal", deck_with(GOOD, boundary="p p p"), PERIODIC_NORMAL)
 
 
 def test_good_deck_runs():

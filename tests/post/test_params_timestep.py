@@ -1,0 +1,33 @@
+"""The parameter helper's time step stays below fix melt/layer's conduction
+warning over the paper's range (docs/model.md section 10.28), and is the
+Hertz-based step wherever conduction does not limit it."""
+import math
+
+import pytest
+
+from meltable_post.params import shear_cell_params
+
+
+def conduction_time(d, cp, ks, rho=1.0):
+    """m c_p / (2 k_s R) of a sphere of diameter d (independent of the helper)."""
+    m = rho * math.pi * d**3 / 6
+    return m * cp / (2 * ks * d / 2)
+
+
+@pytest.mark.parametrize("G,M", [(1e-3, 1.0), (1e-3, 0.05), (0.02, 0.8), (1.0, 0.5), (100.0, 0.01)])
+def test_conduction_ratio_below_the_warning(G, M):
+    p = shear_cell_params(G=G, M=M, h_over_delta=0.1, h=6.6)
+    ratio = p["dt"] / conduction_time(0.8, p["cp"], p["ks"])   # the packing's smallest grains
+    assert ratio <= 0.1 * (1 + 1e-12)
+
+
+def test_hertz_step_where_conduction_does_not_limit():
+    base = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6)
+    capped = shear_cell_params(G=1e-3, M=1.0, h_over_delta=0.1, h=6.6)
+    # M/G = 0.5: the step of every earlier measured run (0.02 of the unit-grain Hertz time at unit speed)
+    e_star = 4 / 3 * 1e4 / (2 * (1 - 0.3**2))
+    t_hertz = 2.87 * ((math.pi / 12) ** 2 / (0.25 * e_star**2)) ** 0.2
+    assert base["dt"] == pytest.approx(0.02 * t_hertz, rel=1e-12)
+    # M/G = 1000: conduction limits, dt = 0.1 t_k exactly
+    assert capped["dt"] == pytest.approx(0.1 * conduction_time(0.8, capped["cp"], capped["ks"]), rel=1e-12)
+    assert capped["dt"] < base["dt"]
