@@ -31,6 +31,7 @@ import sys
 from dataclasses import asdict, dataclass, field
 
 from .cliutil import ArgumentParser
+from .params import TAU_P_OVER_SIGMA
 
 NON_MELTING = "non_melting"
 CYCLIC = "cyclic"
@@ -63,6 +64,9 @@ class Conditions:
     predicted: str
     ambiguous: bool
     warnings: list = field(default_factory=list)
+    # the fault's heating time (docs/phase-diagram.md), not part of C1-C3: the drive's work, at most
+    # tau_p v_D per unit wall area, heats the gouge by dtheta_m in no less than sigma/(tau_p M) t_gamma
+    heating_time_t_gamma: float = math.nan
 
     @property
     def line_distance(self) -> float:
@@ -101,10 +105,22 @@ def cell_warnings(G: float, M: float, h_over_delta: float) -> list[str]:
     return out
 
 
+def heating_time(M: float, tau_p_over_sigma: float = TAU_P_OVER_SIGMA) -> float:
+    """The least time, in t_gamma, in which the drive can heat the fault by dtheta_m.
+
+    The work of the drive is at most tau_p v_D per unit wall area, and the gouge
+    holds rho c_p h dtheta_m per unit area: with no loss and no latent heat the
+    time is rho c_p h dtheta_m/(tau_p v_D) = sigma/(tau_p M) t_gamma (t_gamma = h/v_D).
+    A fully melting point can show itself only in a longer run.
+    """
+    return 1.0 / (tau_p_over_sigma * M)
+
+
 def conditions(G: float, M: float, h_over_delta: float, v_ratio: float = V_RATIO_PAPER,
                cell: bool = True) -> Conditions:
     """C1-C3 (Eqs. 6-8) and the predicted regime of a point (see module doc);
-    cell=True adds the shear cell's warnings (cell_warnings)."""
+    cell=True adds the shear cell's warnings (cell_warnings) and, where C3
+    predicts fully melting, whether the fault can heat up within a long run (heating_time)."""
     _check_point(G, M, h_over_delta, v_ratio)
     m1 = M / (2.0 * h_over_delta)           # C1: M >= 2 h/Delta
     m2 = G * v_ratio                        # C2: G >= v_D/v*
@@ -116,9 +132,14 @@ def conditions(G: float, M: float, h_over_delta: float, v_ratio: float = V_RATIO
         predicted = NON_MELTING
     else:
         predicted = CYCLIC
+    heating = heating_time(M)
+    warnings = cell_warnings(G, M, h_over_delta) if cell else []
+    if cell and predicted == FULLY_MELTING and heating > LONG_STICK_T_GAMMA:
+        warnings.append(f"fully melting by C3, but the drive heats the fault by dtheta_m in no less than "
+                        f"{heating:.3g} t_gamma (sigma/(tau_p M)): a run must be longer than that")
     return Conditions(G, M, h_over_delta, v_ratio, c1, c2, c3, m1, m2, m3, predicted,
-                      ambiguous=(not c3) and not (c1 and c2),
-                      warnings=cell_warnings(G, M, h_over_delta) if cell else [])
+                      ambiguous=(not c3) and not (c1 and c2), warnings=warnings,
+                      heating_time_t_gamma=heating)
 
 
 def lines(h_over_delta: float, v_ratio: float = V_RATIO_PAPER) -> dict:

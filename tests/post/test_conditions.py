@@ -82,3 +82,18 @@ def test_conditions_cli_bad_input_one_line():
     p = _cli("meltable_post.conditions", "--G", "1", "--M", "-1", "--h-over-delta", "0.1")
     assert p.returncode != 0 and "Traceback" not in p.stderr
     assert p.stderr.strip().count("\n") == 0 and "M must be" in p.stderr
+
+
+
+def test_heating_time_by_hand():
+    # tau_p = 0.44 sigma, M = 0.05: 1/(0.44 * 0.05) = 45.45 t_gamma
+    c = conditions(2.0, 0.05, 0.1)
+    assert c.heating_time_t_gamma == pytest.approx(45.4545, rel=1e-4)
+    assert c.predicted == "fully_melting"                  # the paper's rule is kept
+    assert any("no less than 45.5 t_gamma" in w for w in c.warnings)
+    # M = 0.8: 2.84 t_gamma, a short run can show it: no warning
+    c = conditions(30.0, 0.8, 0.1)
+    assert c.predicted == "fully_melting" and c.heating_time_t_gamma == pytest.approx(2.8409, rel=1e-4)
+    assert not any("fully melting by C3" in w for w in c.warnings)
+    # only where C3 predicts fully melting
+    assert not any("fully melting by C3" in w for w in conditions(0.02, 0.05, 0.1).warnings)
