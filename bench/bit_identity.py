@@ -80,8 +80,9 @@ def run_cases(exe: str, wd: Path, steps: int, cell_deck: Path = CELL) -> list[st
     (cell / "params.in").write_text(deck_variables(p, steps, 1000, steps))
     for n in (1, 2):
         tag = f"shear_cell.np{n}"
-        run_deck(cell_deck, n, cell, {"data": "prepared.data", "params": "params.in", "out": tag},
-                 log=f"{tag}.log")
+        # restart_every 0: one run, as the deck ran before it had restart files
+        run_deck(cell_deck, n, cell, {"data": "prepared.data", "params": "params.in", "out": tag,
+                                      "restart_every": 0}, log=f"{tag}.log")
         names.append("cell/" + tag)
     return names
 

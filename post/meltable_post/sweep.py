@@ -112,6 +112,8 @@ def _pairs(items, option):
 # ---------------------------------------------------------------- decks
 
 CHUNK_MARK = "# --- meltable_post.sweep: the run in chunks, each ending with a restart file ---"
+# where examples/shear_cell/in.shear_cell starts its own (chunked) run; the sweep cuts it there
+DECK_RUN_MARK = "# ---- the run:"
 
 
 def chunked_run(final: str) -> list[str]:
@@ -133,8 +135,12 @@ def chunked_run(final: str) -> list[str]:
 
 
 def restart_deck(deck_text: str) -> str:
-    """The shear-cell deck with its final `run N` split by chunked_run."""
+    """The shear-cell deck with its run split by chunked_run: from the deck's
+    DECK_RUN_MARK on (its own run and its `resume 1` branch), else its final `run N`."""
     lines_ = deck_text.rstrip("\n").split("\n")
+    marks = [k for k, l in enumerate(lines_) if l.startswith(DECK_RUN_MARK)]
+    if marks:
+        return "\n".join(lines_[:marks[0]] + chunked_run("${nsteps}")) + "\n"
     runs = [k for k, l in enumerate(lines_) if re.match(r"\s*run\s", l)]
     if not runs:
         raise SweepError("sweep: the shear-cell deck has no run command")

@@ -23,5 +23,10 @@ def write_params(path, overrides, nsteps, thermo_every, dump_every, **targets):
     return p
 
 
-def run_cell(wd, nranks, params="params.in", deck=DECK, log="log.cell", out="cell"):
-    return run_deck(deck, nranks, wd, {"data": "prepared.data", "params": params, "out": out}, log=log)
+def run_cell(wd, nranks, params="params.in", deck=DECK, log="log.cell", out="cell", restart_every=0,
+             data="prepared.data", **variables):
+    """Run the deck in wd.  restart_every=0 (the default here): one run, no
+    restart files, one thermo block; None: the deck's own default.  Other
+    keywords are deck variables (None leaves one out)."""
+    v = {"data": data, "params": params, "out": out, "restart_every": restart_every, **variables}
+    return run_deck(deck, nranks, wd, {k: x for k, x in v.items() if x is not None}, log=log)

@@ -8,17 +8,18 @@ import numpy as np
 
 from meltable_post.dump import read_last
 from meltable_post.run import run_deck
+from meltable_post.sweep import DECK_RUN_MARK
 from shear_cell import DECK, HEAT, WALL, prepare, write_params
 
 N1, N2 = 3000, 2000
 
 
 def split_deck():
+    """The deck before read_data, and its body from read_data to its own run."""
     text = DECK.read_text()
     head, body = text.split("read_data       ${data}\n")
-    body = body.rstrip("\n")
-    body, last = body.rsplit("\n", 1)
-    assert last.startswith("run")
+    body, run = body.split("\n" + DECK_RUN_MARK, 1)
+    assert "\nrun " in run and "\nrun " not in body
     return head, body + "\n"
 
 

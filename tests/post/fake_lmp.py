@@ -7,7 +7,10 @@ constructed cyclic series (synthetic.py) as the thermo of the log.
 - `include ${params}`: reads kd, vd, nsteps, thermo_every from it;
 - the sweep's chunked run (step+N up to final, write_restart prefix.${sweep_now}):
   writes prefix.<step> (holding the step) every N steps and at the end;
-- `read_restart F`: starts at the step held in F ("ERROR: Invalid restart file" if unreadable);
+- examples/shear_cell/in.shear_cell's own chunks (restart_every, default nsteps/4
+  in thermo rows): writes ${out}.restart.<step> likewise, up to nsteps;
+- `read_restart F`: starts at the step held in F ("ERROR: Invalid restart file" if unreadable;
+  in examples/shear_cell/in.shear_cell only with `-var resume 1`);
 - `run N` / `run N upto`.
 Environment: FAKE_LMP_DIE_POINT (folder name) + FAKE_LMP_DIE_AT_STEP: that point
 is killed (SIGKILL) once at that step (marker file .died); FAKE_LMP_ERROR_POINT
@@ -61,7 +64,9 @@ def main(argv):
             var.setdefault(m.group(1), m.group(2))
     nsteps, every = int(float(var["nsteps"])), int(float(var["thermo_every"]))
     start = 0
-    m = re.search(r"read_restart\s+(\S+)", deck)
+    m = re.search(r"^\s*read_restart\s+(\S+)", deck, re.M)
+    if m and re.search(r"^\s*label\s+resume_from_restart", deck, re.M) and int(float(var.get("resume", 0))) <= 0:
+        m = None                   # examples/shear_cell/in.shear_cell reads a restart file only with resume 1
     if m:
         try:
             start = int(Path(subst(m.group(1))).read_text())
@@ -72,6 +77,13 @@ def main(argv):
     if chunked:
         r_every, final = int(float(subst(chunked.group(1)))), int(float(subst(chunked.group(2))))
         r_prefix = subst(re.search(r"write_restart\s+(\S+)", deck).group(1).replace("${sweep_now}", "*"))
+    elif "chunk_end equal step+${restart_every}" in deck:          # the deck's own chunks, up to nsteps
+        final = nsteps
+        try:
+            r_every = int(float(var["restart_every"]))
+        except ValueError:                                           # its default: nsteps/4, thermo rows
+            r_every = nsteps // 4 // every * every
+        r_prefix = subst("${out}.restart.*")
     else:
         run = re.findall(r"^\s*run\s+(\S+)(\s+upto)?", deck, re.M)[-1]
         final = int(float(subst(run[0]))) if run[1] else start + int(float(subst(run[0])))

@@ -18,7 +18,7 @@ import pytest
 
 import synthetic
 from meltable_post.regime import read_series
-from meltable_post.sweep import DECK, resume_deck, restart_deck
+from meltable_post.sweep import DECK, DECK_RUN_MARK, resume_deck, restart_deck
 
 HERE = Path(__file__).resolve().parent
 POST = HERE.parents[1] / "post"
@@ -177,7 +177,8 @@ def test_collect(tmp_path):
 
 def test_resume_deck_of_the_shear_cell():
     cell = restart_deck(DECK.read_text())
-    assert cell.startswith(DECK.read_text().rsplit("\nrun", 1)[0])       # the deck up to its final run
+    assert cell.startswith(DECK.read_text().split("\n" + DECK_RUN_MARK, 1)[0])     # the deck up to its own run
+    assert "label           resume_from_restart" not in cell and "run             ${nsteps}" not in cell
     lines = [l.split() for l in cell.splitlines() if l.strip() and not l.startswith("#")]
     words = [l[0] for l in lines]
     assert "run" in words and lines[words.index("run")] == ["run", "${sweep_end}", "upto"]
