@@ -41,6 +41,7 @@ from meltable_post.packing import shear_cell
 g = shear_cell('shear.data', nx=24, nz=12, layers=21, seed=11)
 print(g['area'], g['n_wall'], g['n_atoms'])")
 echo "regime $regime: $natoms grains, G=$G M=$M, $nsteps steps on $np ranks"
+echo "if the shear run stops, continue it in $out: $py -m meltable_post.run $repo/examples/shear_cell/in.shear_cell --np $np --lmp $lmp --log log.resume1 --var params params.in --var out $regime --var resume 1"
 stock="$repo/examples/stock_shear"
 "$py" -m meltable_post.run "$stock/in.prepare" --np "$np" --lmp "$lmp" --log log.prepare \
   --nsteps "$((prep + prep / 2))" --every 60 --var deckdir "$stock" \

@@ -134,10 +134,11 @@ class Progress:
     cell (examples/shear_cell/in.shear_cell: fixes `wall` and `heat`)
     t/t_gamma (time v_D / h0, h0 the first gap, as meltable_post.plot_cell),
     tau/sigma and the melt fraction; the ETA from the steps per second seen
-    so far."""
+    so far.  upto: the run goes up to step nsteps (a continuation,
+    examples/shear_cell/in.shear_cell with resume 1), not nsteps past its first step."""
 
-    def __init__(self, log: Path | str, nsteps: int | None = None, vd: float | None = None):
-        self.log, self.nsteps, self.vd = Path(log), nsteps, vd
+    def __init__(self, log: Path | str, nsteps: int | None = None, vd: float | None = None, upto: bool = False):
+        self.log, self.nsteps, self.vd, self.upto = Path(log), nsteps, vd, upto
         self.first = None            # (step, wall clock) of the first row seen
         self.start_step = None       # first step of the log
 
@@ -155,9 +156,10 @@ class Progress:
         if self.first is None:
             self.first = (step, now)
         words = [f"step {step}"]
-        final = self.start_step + self.nsteps if self.nsteps else None
+        first = 0 if self.upto else self.start_step
+        final = first + self.nsteps if self.nsteps else None
         if final:
-            words[0] += f"/{final} ({100.0 * (step - self.start_step) / max(self.nsteps, 1):.0f} %)"
+            words[0] += f"/{final} ({100.0 * (step - first) / max(self.nsteps, 1):.0f} %)"
         gap, tau = WALL("gap"), WALL("tau_over_sigma")
         if self.vd and "Time" in b and gap in b:
             words.append(f"t/t_gamma {b['Time'][-1] * self.vd / blocks[0][gap][0]:.3g}")
@@ -224,7 +226,11 @@ def main(argv=None):
     if logpath.exists():
         logpath.unlink()             # the progress must not read an older run
     print(f"{deck.name}: {' '.join(shlex.quote(c) for c in cmd)}", flush=True)
-    progress = Progress(logpath, nsteps, p.get("vd"))
+    try:
+        upto = float(variables.get("resume", 0)) > 0         # the shear-cell deck resumed: up to nsteps
+    except ValueError:
+        upto = False
+    progress = Progress(logpath, nsteps, p.get("vd"), upto)
     t0 = time.monotonic()
     proc = subprocess.Popen(cmd, cwd=wdir, env=mpi_env())
     last, shown = t0, None
