@@ -34,6 +34,6 @@ echo "quick example: 604 grains, G=$QUICK_G M=$QUICK_M h/Delta=$QUICK_H_OVER_DEL
   --h "$QUICK_H" --nsteps "$QUICK_NSTEPS" \
   --thermo-every "$QUICK_THERMO_EVERY" --dump-every "$QUICK_NSTEPS" > params.in
 "$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
-  --var data prepared.data --var params params.in --var out quick
+  --var data prepared.data --var params params.in --var out quick --var restart_every "$QUICK_RESTART_EVERY"
 "$py" -m meltable_post.plot_cell log.cell --params params.in --out quick.png
 echo "wrote $out/log.cell and $out/quick.png"

@@ -8,3 +8,5 @@ QUICK_H_OVER_DELTA=0.1
 QUICK_H=6.6
 QUICK_NSTEPS=${QUICK_NSTEPS:-1600000}
 QUICK_THERMO_EVERY=1000
+# one run, no restart files (the run of docs/shear-cell.md; -var restart_every of in.shear_cell)
+QUICK_RESTART_EVERY=${QUICK_RESTART_EVERY:-0}
