@@ -31,6 +31,11 @@ meltable_post.events.find_events, describes each one and classifies the run:
     cyclic         most are refrozen_cooled
     undetermined   the run melts but no interval after a melting slip can be
                    judged (e.g. it ended during or just after the slip)
+  A run that the wall fix stopped because the gouge melted through
+  (MELT_THROUGH_ERRORS: a molten grain passed through a wall, or the gap fell
+  below a wall-grain diameter) with melt above `refrozen_max` at its end
+  ends molten: its last interval is judged not_refrozen whatever its length
+  (and with no melting slip at all the run is fully_melting).
   A tie goes to the label of the later interval.
 
 The thresholds are the fields of `Thresholds` (CLI options of the same
@@ -97,6 +102,23 @@ class RegimeError(ValueError):
     pass
 
 
+# The wall fix's errors when the gouge melts through (src_meltable/fix_wall_shear_spring.cpp): a
+# molten grain's core passes between the wall grains, or the gap falls below a wall-grain diameter.
+# A run stopped by one of them with melt present ends molten: its last interval is not_refrozen.
+MELT_THROUGH_ERRORS = ("passed through a wall", "fell below a wall-grain diameter")
+
+
+def melt_through_error(logs) -> str | None:
+    """The wall fix's melt-through ERROR line of the last log, if the run ended with one."""
+    if not logs:
+        return None
+    text = Path(logs[-1]).read_text(errors="replace")
+    for line in text.splitlines():
+        if line.startswith("ERROR: fix wall/shear/spring:") and any(m in line for m in MELT_THROUGH_ERRORS):
+            return line.strip()
+    return None
+
+
 def read_series(logs, columns=None) -> dict:
     """Join the shear-cell thermo blocks of `logs` (in order) into one series
     keyed by logical name.  A block starting at step s replaces the rows at
@@ -138,8 +160,12 @@ def _f(x):
     return None if not math.isfinite(x) else x
 
 
-def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: Thresholds | None = None) -> dict:
-    """Events and class of one run (module doc).  Returns {"events": [...], "summary": {...}}."""
+def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: Thresholds | None = None,
+            melted_through: str | None = None) -> dict:
+    """Events and class of one run (module doc).  Returns {"events": [...], "summary": {...}}.
+
+    melted_through: the wall fix's melt-through error that ended the run (melt_through_error);
+    with melt above refrozen_max at the end, the run's last interval is judged not_refrozen."""
     th = thresholds or Thresholds()
     t, step = series["time"], series["step"]
     n = len(t)
@@ -195,8 +221,13 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
             cooled = row["theta_hat_min_before_next"] <= th.theta_cooled
             label = "not_refrozen" if not refrozen else ("refrozen_cooled" if cooled else "refrozen_hot")
             tail = nxt_melt is None
-            judged = (not tail or tn[-1] - tn[ev.end] >= th.tail_min_t_gamma or label == "refrozen_cooled")
-            row["interval"] = label if judged else f"{label} (tail too short, not judged)"
+            through = tail and melted_through is not None and melt[-1] > th.refrozen_max
+            if through:
+                label = "not_refrozen"
+            judged = (not tail or through or tn[-1] - tn[ev.end] >= th.tail_min_t_gamma
+                      or label == "refrozen_cooled")
+            row["interval"] = (f"{label} (melted through)" if through else
+                               label if judged else f"{label} (tail too short, not judged)")
             if judged:
                 labels.append(label)
         rows.append(row)
@@ -224,9 +255,16 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
             regime = FULLY_MELTING
             reasons.append(f"melt persists (> {th.refrozen_max:g}) over the last {th.tail_min_t_gamma:g} t_gamma "
                            "without melting slips")
+        elif not melting_rows and melted_through is not None and melt[-1] > th.refrozen_max:
+            regime = FULLY_MELTING
+            reasons.append("the gouge melted through before a melting slip")
         else:
             regime = UNDETERMINED
             reasons.append("the run melts but no interval after a melting slip can be judged")
+
+    if melted_through is not None:
+        reasons.append(f"the run ended as the gouge melted through (melt fraction {float(melt[-1]):.3g}): "
+                       f"{melted_through}")
 
     def median(key, only_melting):
         vals = [r[key] for r in rows if r[key] is not None and (r["melts"] or not only_melting)]
@@ -250,6 +288,7 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
         "first_step": int(step[0]), "last_step": int(step[-1]),
         "thresholds": asdict(th),
         "has_clusters": "largest_cluster" in series,
+        "melted_through": melted_through,
     }
     return {"events": rows, "summary": summary}
 
@@ -289,7 +328,7 @@ def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
     if missing:
         raise RegimeError(f"regime: parameter file '{params_path}' lacks 'variable {missing[0]} equal ...'")
     series = read_series(logs, columns)
-    return analyse(series, p["kd"], p["vd"], p.get("sigma", 1.0), thresholds)
+    return analyse(series, p["kd"], p["vd"], p.get("sigma", 1.0), thresholds, melt_through_error(logs))
 
 
 def main(argv=None):

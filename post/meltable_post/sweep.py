@@ -345,16 +345,7 @@ def run_point(pdir: Path, cfg: dict) -> dict:
              "size": settings["size"], "nsteps": nsteps, "predicted_regime": pj["predicted_regime"],
              "conditions": pj["conditions"], "status": "error" if error else "ok", "error": error,
              "logs": [f.name for f in logs], "wall_s": wall, "np": cfg["np"], "how": how}
-    try:
-        result = analyse_logs(logs, pdir / "params.in", cfg.get("thresholds"))
-        v = result["summary"]["v_star_over_v_D"]
-        if v:
-            extra["predicted_regime_measured_v"] = conditions(settings["G"], settings["M"],
-                                                              settings["h_over_delta"], v).predicted
-    except RegimeError as err:
-        result = {"events": [], "summary": {"regime": None, "events": 0, "recurrence_t_gamma": None,
-                                            "reasons": [str(err)]}}
-    s = write_outputs(result, pdir, extra)
+    s = analyse_point(pdir, logs, extra, cfg.get("thresholds"))
     for step, f in restart_files(pdir)[1:]:            # keep the newest restart file only
         f.unlink()
     rec = s.get("recurrence_t_gamma")
@@ -362,6 +353,38 @@ def run_point(pdir: Path, cfg: dict) -> dict:
             f"{s['events']} slip events, recurrence {'-' if rec is None else f'{rec:.3g}'} t_gamma"
             + (f"; {error}" if error else ""))
     return {"status": "error" if error else "done", "line": line}
+
+
+def analyse_point(pdir: Path, logs: list[Path], extra: dict, thresholds=None) -> dict:
+    """The regime of a point from its logs (meltable_post.regime), written with `extra` (the
+    sweep's own fields) to events.csv and summary.json; returns the summary."""
+    extra = dict(extra)
+    try:
+        result = analyse_logs(logs, pdir / "params.in", thresholds)
+        v = result["summary"]["v_star_over_v_D"]
+        if v:
+            extra["predicted_regime_measured_v"] = conditions(extra["G"], extra["M"], extra["h_over_delta"],
+                                                              v).predicted
+    except RegimeError as err:
+        result = {"events": [], "summary": {"regime": None, "events": 0, "recurrence_t_gamma": None,
+                                            "reasons": [str(err)]}}
+    return write_outputs(result, pdir, extra)
+
+
+# the fields of a point's summary.json that the sweep writes (the rest comes from meltable_post.regime)
+SWEEP_FIELDS = ("G", "M", "h_over_delta", "size", "nsteps", "predicted_regime", "conditions", "status", "error",
+                "logs", "wall_s", "np", "how")
+
+
+def reanalyse(sweep_dir: Path) -> int:
+    """Classify every finished point again from its logs (after a change of the classifier)."""
+    n = 0
+    for sj in sorted(sweep_dir.glob("*/summary.json")):
+        old = json.loads(sj.read_text())
+        analyse_point(sj.parent, [sj.parent / f for f in old.get("logs", [])] or point_logs(sj.parent),
+                      {k: old[k] for k in SWEEP_FIELDS if k in old})
+        n += 1
+    return n
 
 
 # ---------------------------------------------------------------- slurm
@@ -571,12 +594,16 @@ def main(argv=None):
     c = sub.add_parser("collect", help="table, phase_diagram.png and typical_runs.png of a sweep")
     c.add_argument("dir")
     c.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the C2 line")
+    c.add_argument("--reanalyse", action="store_true",
+                   help="classify every finished point again from its logs first (rewrites its summary.json)")
     st = sub.add_parser("status", help="where each point of a sweep stands")
     st.add_argument("dir")
     a = ap.parse_args(argv)
     try:
         if a.cmd == "collect":
             d = Path(a.dir)
+            if a.reanalyse:
+                print(f"reanalysed {reanalyse(d)} points")
             rows = table(d)
             if not rows:
                 raise SweepError(f"sweep collect: no */summary.json in {d}")

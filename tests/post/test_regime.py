@@ -103,6 +103,41 @@ def test_short_tail_is_undetermined(tmp_path):
     assert "not judged" in r["events"][0]["interval"]
 
 
+MELT_THROUGH = ("ERROR: fix wall/shear/spring: gouge grain 169 passed through a wall at step 518319 (gap 3.3): "
+                "a molten grain's solid core is smaller than the openings between the wall grains")
+
+
+def test_melt_through_ends_the_run_molten(tmp_path):
+    """The short molten tail of test_short_tail_is_undetermined, ended by the wall fix's melt-through
+    error: the last interval is not_refrozen, the run fully melting."""
+    write_run(tmp_path, "fully_melting", nrows=800)
+    log = tmp_path / "log.cell"
+    log.write_text(log.read_text() + MELT_THROUGH + "\n")
+    r = analyse_logs([log], tmp_path / "params.in")
+    assert r["summary"]["regime"] == "fully_melting"
+    assert r["events"][0]["interval"] == "not_refrozen (melted through)"
+    assert r["summary"]["melted_through"].startswith("ERROR: fix wall/shear/spring: gouge grain 169")
+
+
+def test_melt_through_of_a_refrozen_run_changes_nothing(tmp_path):
+    """A cyclic run whose last interval has refrozen keeps its labels: the error needs melt at the end."""
+    write_run(tmp_path, "cyclic")
+    ref = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    log = tmp_path / "log.cell"
+    log.write_text(log.read_text() + MELT_THROUGH + "\n")
+    r = analyse_logs([log], tmp_path / "params.in")
+    assert r["summary"]["regime"] == ref["summary"]["regime"] == "cyclic"
+    assert [e["interval"] for e in r["events"]] == [e["interval"] for e in ref["events"]]
+
+
+def test_melt_through_messages_are_the_wall_fix_errors():
+    """One owner of the message: the fragments the classifier looks for are in the wall fix's source."""
+    from meltable_post.regime import MELT_THROUGH_ERRORS
+    src = (POST.parent / "src_meltable" / "fix_wall_shear_spring.cpp").read_text()
+    for fragment in MELT_THROUGH_ERRORS:
+        assert fragment in src
+
+
 def test_no_slip_yet_is_undetermined(tmp_path):
     write_run(tmp_path, "non_melting", nrows=400)           # the first slip would come at row ~495
     r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")

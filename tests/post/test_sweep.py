@@ -175,6 +175,24 @@ def test_collect(tmp_path):
         assert (out / png).stat().st_size > 10000
 
 
+def test_collect_reanalyse_classifies_again_and_keeps_the_sweep_fields(tmp_path):
+    out = tmp_path / "sw"
+    assert sweep(out, M=("0.5",)).returncode == 0
+    sj = out / "G1_M0.5_r0.1" / "summary.json"
+    before = json.loads(sj.read_text())
+    stale = dict(before, regime="stale", events=-1)       # as left by an older classifier
+    sj.write_text(json.dumps(stale))
+    env = dict(os.environ, PYTHONPATH=str(POST))
+    p = subprocess.run([sys.executable, "-m", "meltable_post.sweep", "collect", str(out), "--reanalyse"],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "reanalysed 1 points" in p.stdout
+    after = json.loads(sj.read_text())
+    assert after["regime"] == before["regime"] == "cyclic" and after["events"] == before["events"]
+    for k in ("G", "M", "h_over_delta", "predicted_regime", "conditions", "wall_s", "status", "logs"):
+        assert after[k] == before[k]
+
+
 def test_resume_deck_of_the_shear_cell():
     cell = restart_deck(DECK.read_text())
     assert cell.startswith(DECK.read_text().split("\n" + DECK_RUN_MARK, 1)[0])     # the deck up to its own run
