@@ -506,8 +506,8 @@ def plot_typical_runs(rows, sweep_dir: Path, png):
     picks = []
     for regime in REGIMES:
         cands = [r for r in rows if r["regime"] == regime]
-        if cands:   # the point farthest from the C1-C3 lines, agreeing ones first
-            picks.append(max(cands, key=lambda r: (bool(r["agrees"]), r["line_distance"] or 0)))
+        if cands:   # runs that reached their end first, then agreeing ones, then the farthest from the lines
+            picks.append(max(cands, key=lambda r: (r["status"] == "ok", bool(r["agrees"]), r["line_distance"] or 0)))
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
     for r in picks:
         pdir = sweep_dir / r["point"]
