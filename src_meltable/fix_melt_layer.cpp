@@ -500,7 +500,8 @@ double FixMeltLayer::compute_vector(int k)
 }
 
 /* restart: the cumulative counters (summed over ranks; rank 0 keeps them
- * after reading) */
+ * after reading), after a version and a count (checked on reading) */
+static const double kRestartVersion = 2.;   /* 1: the count alone (sessions 1-3), refused */
 static const int kRestartValues = 10;
 
 void FixMeltLayer::write_restart(FILE *fp)
@@ -508,23 +509,24 @@ void FixMeltLayer::write_restart(FILE *fp)
   double mine[kRestartValues] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
                                  heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
                                  break_elastic_release_};
-  double all[kRestartValues + 1];
-  MPI_Allreduce(mine, all + 1, kRestartValues, MPI_DOUBLE, MPI_SUM, world);
-  all[0] = kRestartValues;  /* the count, checked on reading */
+  double all[kRestartValues + 2];
+  MPI_Allreduce(mine, all + 2, kRestartValues, MPI_DOUBLE, MPI_SUM, world);
+  all[0] = kRestartVersion;
+  all[1] = kRestartValues;
   if (comm->me == 0) {
-    int size = (kRestartValues + 1) * sizeof(double);
+    int size = (kRestartValues + 2) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), kRestartValues + 1, fp);
+    fwrite(all, sizeof(double), kRestartValues + 2, fp);
   }
 }
 
 void FixMeltLayer::restart(char *buf)
 {
   const double *v = reinterpret_cast<const double *>(buf);
-  if (v[0] != kRestartValues)
+  if (v[0] != kRestartVersion || v[1] != kRestartValues)
     error->all(FLERR, "fix melt/layer: the restart file holds another version of this fix's state "
-                      "(written by another meltable version)");
-  v += 1;
+                      "(written by another meltable version; rerun from the data file)");
+  v += 2;
   const bool keep = comm->me == 0;
   heat_generated_ = keep ? v[0] : 0.;
   heat_removed_ = keep ? v[1] : 0.;
