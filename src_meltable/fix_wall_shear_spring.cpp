@@ -16,10 +16,12 @@
 #include "force.h"
 #include "group.h"
 #include "meltable_args.h"
+#include "meltable_contact_kernel.h"
 #include "meltable_heat_kernel.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "pair_gran.h"
+#include "pair_gran_meltable.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -37,12 +39,14 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), sigma_(-1.), kd_(0.), vd_(0.), etad_(0.), mass_(0.), mass_given_(false),
     bottom_bit_(0), gouge_bit_(0), heat_loss_(false), heat_loss_temperature_(LOSS_FROM_MEAN), ks_(0.), ks_given_(false),
     xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
+    contain_(false), melt_thickness_(NULL), contain_reaction_y_(0.), contained_(0.), contain_energy_(0.),
     area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
   bool have_kd = false, have_vd = false, have_sigma = false;
   meltable::KeywordArgs kw(error, kStyle, narg, arg, 3,
-                           "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, heat_loss_temperature, ks");
+                           "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, heat_loss_temperature, ks, "
+                           "contain");
   auto group_bit = [&]() {
     const std::string name = kw.value("a group ID");
     const int g = group->find(name.c_str());
@@ -60,6 +64,7 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
     else if (key == "bottom") bottom_bit_ = group_bit();
     else if (key == "gouge") gouge_bit_ = group_bit();
     else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
+    else if (key == "contain") contain_ = kw.flag("yes", "no");
     else if (key == "heat_loss_temperature")
       heat_loss_temperature_ = kw.choice({"mean", "face", "layer"});
     else kw.unknown();
@@ -132,6 +137,13 @@ void FixWallShearSpring::init()
     MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
     min_gap_ = all[0] / all[1];
   }
+  melt_thickness_ = NULL;
+  if (contain_) {
+    if (!LIGGGHTS::PairStyles::GranularMeltable::instance(lmp))
+      fail(error, "contain yes needs pair_style gran model meltable (the grains' solid cores and moduli)");
+    melt_thickness_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("meltThickness", "property/atom", "scalar", 0, 0, kStyle, false));
+  }
   melt_ = NULL;
   if (heat_loss_) {
     melt_ = static_cast<FixMeltLayer *>(modify->find_fix_style("melt/layer", 0));
@@ -146,6 +158,7 @@ void FixWallShearSpring::grain_force(double *fg)
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) { s[0] += atom->f[i][0]; s[1] += atom->f[i][1]; }
   MPI_Allreduce(s, fg, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (contain_) fg[1] += contain_reaction_y_;   /* the top plane's push on the wall (contain_grains) */
 }
 
 void FixWallShearSpring::setup(int)
@@ -159,6 +172,8 @@ void FixWallShearSpring::setup(int)
   MPI_Allreduce(s, all, 3, MPI_DOUBLE, MPI_SUM, world);
   v_[0] = all[0] / all[2];
   v_[1] = all[1] / all[2];
+  gap_ = mean_y(groupbit) - y_bottom_;
+  if (contain_) contain_grains();
   grain_force(fg_);
   const double fs = area_ * kd_ * (xd_ - xw_);
   const double fd = -etad_ * area_ * (v_[0] - vd_);
@@ -166,7 +181,6 @@ void FixWallShearSpring::setup(int)
   f_prev_[0] = fg_[0] + fs + fd;
   f_prev_[1] = fg_[1] - sigma_ * area_;
   u_prev_ = v_[0] - vd_;
-  gap_ = mean_y(groupbit) - y_bottom_;
   have_state_ = true;
 }
 
@@ -214,7 +228,46 @@ void FixWallShearSpring::check_escaped_grains()
 
 void FixWallShearSpring::post_force(int)
 {
+  if (contain_) contain_grains();
   if (heat_loss_) wall_heat_loss();
+}
+
+/* contain yes (docs/fix_wall_shear_spring.md, docs/model.md section 10.21):
+ * the centre plane of each wall's grains pushes on the solid core (radius
+ * R - D) of a gouge grain that reaches it, F = E* sqrt(R - D) delta^(3/2)
+ * (Hertz, sphere on plane, E* of the grain's own type pair), frictionless and
+ * without damping; the top plane's reaction acts on the wall.  A dry grain
+ * never reaches the plane: it rests on the wall grains first. */
+void FixWallShearSpring::contain_grains()
+{
+  namespace mc = meltable::contact;
+  LIGGGHTS::PairStyles::GranularMeltable *pair = LIGGGHTS::PairStyles::GranularMeltable::instance(lmp);
+  const double y_top = y_bottom_ + gap_;
+  const double *D = melt_thickness_ ? melt_thickness_->vector_atom : NULL;
+  double **x = atom->x, **f = atom->f;
+  double mine[3] = {0., 0., 0.}, all[3];   /* reaction on the top wall, grains touching, elastic energy */
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & gouge_bit_)) continue;
+    const double core = atom->radius[i] - (D ? D[i] : 0.);
+    const double over_top = x[i][1] + core - y_top, over_bottom = y_bottom_ - (x[i][1] - core);
+    if (!(over_top > 0. || over_bottom > 0.)) continue;
+    const int t = atom->type[i];
+    const double e_star = pair->effective_modulus(t, t);
+    const double delta = over_top > 0. ? over_top : over_bottom;
+    const double fn = mc::normal_elastic_force(e_star, core, delta, 0.);
+    if (over_top > 0.) {
+      f[i][1] -= fn;
+      mine[0] += fn;
+    } else {
+      f[i][1] += fn;
+    }
+    mine[1] += 1.;
+    mine[2] += mc::normal_elastic_energy(e_star, core, delta, 0.);
+  }
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  contain_reaction_y_ = all[0];
+  contained_ = all[1];
+  contain_energy_ = all[2];
 }
 
 void FixWallShearSpring::final_integrate()
@@ -377,6 +430,8 @@ double FixWallShearSpring::compute_vector(int k)
     case OUT_LOAD_WORK: return -sigma_ * area_ * yw_;
     case OUT_HEAT_LOST: return heat_lost_;
     case OUT_DASHPOT_HEAT: return dashpot_heat_;
+    case OUT_CONTAINED: return contained_;
+    case OUT_CONTAIN_ENERGY: return contain_energy_;
     default: return 0.;
   }
 }

@@ -4,6 +4,7 @@
  *
  *   fix ID topwall wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP
  *       [etad eta] [mass M] [heat_loss yes|no] [heat_loss_temperature mean|face|layer] [ks k]
+ *       [contain yes|no]
  *
  * The group (glued grains) moves as one rigid body, free in x (shear) and y
  * (normal), never rotating; z is held.  Forces on it: the grains' contact
@@ -38,7 +39,7 @@ class FixWallShearSpring : public Fix {
   enum Output {
     OUT_DRIVER_X = 0, OUT_WALL_X, OUT_WALL_VX, OUT_DRIVE_FORCE, OUT_TAU, OUT_TAU_OVER_SIGMA,
     OUT_SIGMA_YY, OUT_GAP, OUT_DRIVER_WORK, OUT_WALL_VY, OUT_WALL_Y, OUT_LOAD_WORK,
-    OUT_HEAT_LOST, OUT_DASHPOT_HEAT, OUT_COUNT
+    OUT_HEAT_LOST, OUT_DASHPOT_HEAT, OUT_CONTAINED, OUT_CONTAIN_ENERGY, OUT_COUNT
   };
 
  private:
@@ -47,6 +48,7 @@ class FixWallShearSpring : public Fix {
   double group_count(int groupbit_of) const;
   void wall_heat_loss();
   void check_escaped_grains();
+  void contain_grains();
   void loss_from_layer(const double *T, double *sink, double &lost);
   void loss_from_face_grains(const double *T, double *sink, double &lost);
   double gouge_mean_temperature(const double *T) const;
@@ -63,6 +65,12 @@ class FixWallShearSpring : public Fix {
   int heat_loss_temperature_;
   double ks_;
   bool ks_given_;
+  /* contain yes: the centre planes of the two walls' grains repel the solid
+   * core of a gouge grain (Hertz, sphere on plane): a molten grain cannot
+   * pass between the wall grains */
+  bool contain_;
+  class FixPropertyAtom *melt_thickness_;
+  double contain_reaction_y_, contained_, contain_energy_;  /* this step */
 
   /* state (restart) */
   double xw_, yw_, xd_;       /* wall and driver displacements since the fix was defined */

@@ -99,6 +99,8 @@ WALL_SHEAR_SPRING = FixOutputs("wall/shear/spring", "src_meltable/fix_wall_shear
     "load_work",                 # -sigma A y_w
     "heat_lost",                 # through the walls (cumulative)
     "dashpot_heat",              # (cumulative)
+    "contained",                 # gouge grains pressing the walls' centre planes this step (contain yes)
+    "contain_energy",            # elastic energy of those contacts this step
 ))
 
 FIX_STYLES = (MELT_LAYER, WALL_SHEAR_SPRING)
