@@ -2,8 +2,10 @@
 
 Modules:
   logfile    - read thermo blocks of a LIGGGHTS log into numpy arrays
+  avetime    - read a fix ave/time file by the names of its header
   outputs    - the names of the fixes' global outputs (thermo columns by name)
   dump       - read dump custom / dump local files by column name
+  contacts   - dump local of compute pair/gran/local by the meaning of its columns
   packing    - write rank-independent LIGGGHTS data files (shear cells, pairs), read them back
   params     - shear-cell deck variables from G, M, h/Delta; read a parameter file
   run        - run lmp_meltable decks under MPI (launcher MELTABLE_MPIRUN), progress lines
@@ -13,4 +15,4 @@ Modules:
   plot_cell, plot_thermo - plots
   cli        - the `meltable` command (pip install -e ./post); cliutil: its parser and errors
 """
-__all__ = ["dump", "events", "h5", "logfile", "outputs", "packing", "params", "run"]
+__all__ = ["avetime", "contacts", "dump", "events", "h5", "logfile", "outputs", "packing", "params", "run"]

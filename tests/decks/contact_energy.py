@@ -2,12 +2,11 @@
 the contacts, from the dumped per-contact state (numpy, independent of the
 pair style's code).  Grains of E = 1e4, nu = 0.3 (the shear-cell decks).
 
-Contact rows: the dump local columns c_contacts[1] c_contacts[2]
-c_contacts[10] ... c_contacts[17] of compute pair/gran/local id ...
-history (in.closure, in.ledger): tags (0, 1), tangential spring (2:5),
-delta_b (5; < 0: a broken bond's frozen reference), contact radius (6), delta_s (7), melt flag (8), dissipated
-power (9); then, from the 17-column dumps, the bond's shear (10:13),
-bending (13:16) and twisting (16) springs.
+The contacts are a dump local of compute pair/gran/local ... id ...
+history, read by meaning (meltable_post.contacts): the tags id_i, id_j, the
+tangential spring shear, delta_b (< 0: a broken bond's frozen reference)
+and delta_s; and, when the dump has them (in.ledger), the bond's shear,
+bending (bond_roll) and twisting springs.
 """
 import numpy as np
 
@@ -17,16 +16,16 @@ G_EFF = E / (4 * (2 - NU) * (1 + NU))
 
 
 def elastic_energy(c, atoms):
-    """Elastic energy of the contacts `c` (rows as above) between grains
+    """Elastic energy of the contacts `c` (meltable_post.contacts.Contacts) between grains
     atoms = {id: (radius, melt thickness)}: Eq. 3 integrated over delta_s
     on the solid cores, the tangential springs k_t |xi|^2 / 2 (k_t = 8 G_eff
     a_s), and the bond springs when dumped."""
     if len(c) == 0:
         return 0.0
-    rs_i = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c[:, 0]])
-    rs_j = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c[:, 1]])
+    rs_i = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c["id_i"]])
+    rs_j = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c["id_j"]])
     rs = np.where(rs_i + rs_j > 0, rs_i * rs_j / np.maximum(rs_i + rs_j, 1e-300), 0.0)
-    ds, db = c[:, 7], c[:, 5]
+    ds, db = c["delta_s"], c["delta_b"]
     u = np.zeros(len(c))
     for m in range(len(c)):
         s, b, r = ds[m], db[m], rs[m]
@@ -42,15 +41,15 @@ def elastic_energy(c, atoms):
             bb = max(b, 0.0)
             u[m] = E_STAR * np.sqrt(r) * (0.4 * (s**2.5 - bb**2.5) - bb**1.5 * (s - bb))
     a_s = np.sqrt(rs * np.clip(ds, 0, None))
-    u_t = 0.5 * 8 * G_EFF * a_s * (c[:, 2:5] ** 2).sum(axis=1)
+    u_t = 0.5 * 8 * G_EFF * a_s * (c.vector("shear") ** 2).sum(axis=1)
     # bond springs over the disc a_b (docs/model.md section 3): shear K_s = lambda 3/2 E* a_b,
     # bending K_b = 3/8 E* a_b^3, twisting K_w = lambda 3/4 E* a_b^3, lambda = 4 G_eff / Y_eff
-    if c.shape[1] < 17:                  # dump without the bond springs (no bonds)
+    if "bond_shearx" not in c:           # dump without the bond springs (no bonds)
         assert not (db > 0).any()
         return float(u.sum() + u_t.sum())
     lam = 4 * G_EFF / (0.75 * E_STAR)
     a_b = np.sqrt(rs * np.clip(db, 0, None))
-    u_b = 0.5 * (lam * 1.5 * E_STAR * a_b * (c[:, 10:13] ** 2).sum(axis=1)
-                 + 3 / 8 * E_STAR * a_b**3 * (c[:, 13:16] ** 2).sum(axis=1)
-                 + lam * 3 / 4 * E_STAR * a_b**3 * c[:, 16] ** 2)
+    u_b = 0.5 * (lam * 1.5 * E_STAR * a_b * (c.vector("bond_shear") ** 2).sum(axis=1)
+                 + 3 / 8 * E_STAR * a_b**3 * (c.vector("bond_roll") ** 2).sum(axis=1)
+                 + lam * 3 / 4 * E_STAR * a_b**3 * c["bond_twist"] ** 2)
     return float(u.sum() + u_t.sum() + u_b.sum())

@@ -33,12 +33,15 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
+from meltable_post.contacts import deck_keywords, read_contact_steps
 from meltable_post.dump import read_steps
+from meltable_post.h5 import read_bond_events
 from meltable_post.outputs import MELT_LAYER
 from meltable_post.packing import Grain, write_data
 from meltable_post.run import REPO, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.bond"
+CONTACTS = deck_keywords(DECK)      # compute pair/gran/local of in.bond's dump local
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.bond
 R, DELTA, D0 = 0.5, 0.03, 0.005
 E, NU, MU, SIGMA_U = 1.0e4, 0.3, 0.5, 100.0
@@ -69,13 +72,10 @@ F_REST = eq3(DELTA)        # compression of the fresh bond
 
 
 def read_events(path):
-    rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        w = line.split()
-        rows.append((int(w[0]), int(w[2]), int(w[3]), w[7]))
-    return rows
+    """[(step, tag1, tag2, mode)] of a bond events file (read by its header's names)."""
+    ev = read_bond_events(path)
+    return [(int(step), int(t1), int(t2), mode.decode()) for step, t1, t2, mode
+            in zip(ev["step"], ev["tag1"], ev["tag2"], ev["mode"])]
 
 
 def run_bond(name, grains, load, nload, nranks, strength, rest=1.0, every=1, box=1.5):
@@ -86,8 +86,8 @@ def run_bond(name, grains, load, nload, nranks, strength, rest=1.0, every=1, box
              s11=strength[0], s12=strength[1], s21=strength[2], s22=strength[3], rest=rest, mu=MU, load="load.in",
              state="state", contacts="contacts", events="events")
     blocks, text, _ = run_deck(DECK, nranks, wd, v)
-    # contacts: {step: array} of the dump local columns of in.bond
-    contacts = {step: snap.data for step, snap in read_steps(wd / "contacts").items()}
+    # contacts: {step: Contacts} of the dump local of in.bond
+    contacts = read_contact_steps(wd / "contacts", CONTACTS)
     return dict(dir=wd, blocks=blocks, state=read_steps(wd / "state"), contacts=contacts,
                 events=read_events(wd / "events"))
 
@@ -151,19 +151,19 @@ def predicted_break(case, nload):
 
 
 def normal_force(c, s):
-    """Signed normal force of a contact row (> 0 repulsive) from its force_normal vector."""
+    """Signed normal force of the one contact of `c` (> 0 repulsive) from its force_normal vector."""
     x = s.cols("x", "y", "z")                    # rows sorted by id
-    d = x[int(c[0]) - 1] - x[int(c[1]) - 1]
-    return float(np.dot(c[2:5], d / np.linalg.norm(d)))
+    d = x[int(c["id_i"][0]) - 1] - x[int(c["id_j"][0]) - 1]
+    return float(np.dot(c.vector("force_normal")[0], d / np.linalg.norm(d)))
 
 
 def test_bond_formed_by_freezing(run):
     case, r = run
     c = r["contacts"][NFREEZE + 1]
     assert len(c) == 1
-    assert c[0, 5] == pytest.approx(DB, rel=1e-9)      # delta_b = D_1 + D_2
+    assert c["delta_b"][0] == pytest.approx(DB, rel=1e-9)      # delta_b = D_1 + D_2
     # all melt frozen: delta_s is the whole overlap (after the first load step)
-    assert c[0, 6] == pytest.approx(load_of_step(case, 1)[0], rel=1e-9)
+    assert c["delta_s"][0] == pytest.approx(load_of_step(case, 1)[0], rel=1e-9)
     formed = [e for e in r["events"] if e[3] == "formed"]
     assert len(formed) == 1 and formed[0][1:3] == (1, 2) and formed[0][0] <= NFREEZE
 
@@ -188,8 +188,8 @@ def test_breaks_within_one_step_of_closed_form(run):
         return
     # the failure index rose towards 1 and the bond is gone after the break
     before = r["contacts"][step - 1]
-    assert 0.98 < before[0, 14] < 1.0
-    assert r["contacts"][step + 1][0, 5] == 0.0
+    assert 0.98 < before["bond_failure_index"][0] < 1.0
+    assert r["contacts"][step + 1]["delta_b"][0] == 0.0
 
 
 def test_loads_follow_closed_form_until_break(run):
@@ -201,21 +201,21 @@ def test_loads_follow_closed_form_until_break(run):
         if len(r["contacts"][step]) == 0:          # tension_apart beyond touching: see below
             assert case == "tension_apart" and ds < 0
             continue
-        c, s = r["contacts"][step][0], r["state"][step]
+        c, s = r["contacts"][step], r["state"][step]            # c: the one contact
         fn_code = normal_force(c, s)
         assert fn_code == pytest.approx(fn, rel=1e-9, abs=1e-9)
         if case == "shear":
             # the bond spring is the imposed displacement (to O(angle^2))
-            assert np.linalg.norm(c[7:10]) == pytest.approx(SPEED * k * DT, rel=1e-3)
+            assert np.linalg.norm(c.vector("bond_shear")[0]) == pytest.approx(SPEED * k * DT, rel=1e-3)
         if case == "bending":
             theta = OMEGA * k * DT
-            assert np.linalg.norm(c[10:13]) == pytest.approx(theta, rel=1e-9)
+            assert np.linalg.norm(c.vector("bond_roll")[0]) == pytest.approx(theta, rel=1e-9)
             # moment on grain 1 about z: the bending spring alone (no shear: vtr = 0)
             assert abs(s["tqz"][0]) == pytest.approx(K_BEND * theta, rel=1e-9)
             assert abs(s["tqx"][0]) < 1e-9 * K_BEND * theta and abs(s["tqy"][0]) < 1e-9 * K_BEND * theta
         if case == "twisting":
             theta = OMEGA * k * DT
-            assert abs(c[13]) == pytest.approx(theta, rel=1e-9)
+            assert abs(c["bond_twist"][0]) == pytest.approx(theta, rel=1e-9)
             assert abs(s["tqx"][0]) == pytest.approx(K_TWIST * theta, rel=1e-9)
             assert abs(s["tqx"][1]) == pytest.approx(K_TWIST * theta, rel=1e-9)
 
@@ -242,7 +242,7 @@ def test_tension_force_continuous_through_crossover(run):
         pytest.skip("tension run only")
     k_cross = (DELTA - DB) / (SPEED * DT)                     # delta_s = delta_b here
     ks = range(int(k_cross) - 30, int(k_cross) + 30)
-    f = np.array([normal_force(r["contacts"][NFREEZE + k][0], r["state"][NFREEZE + k]) for k in ks])
+    f = np.array([normal_force(r["contacts"][NFREEZE + k], r["state"][NFREEZE + k]) for k in ks])
     expect = np.array([eq3(DELTA - SPEED * k * DT) for k in ks])
     assert np.allclose(f, expect, rtol=1e-9, atol=1e-9)
     # no jump: each step changes the force by at most the stiffness times the step
@@ -265,7 +265,7 @@ def test_broken_contact_bonds_again_at_next_freezing():
     assert modes == ["formed", "tension", "formed"], r["events"]
     assert r["events"][2][0] > NFREEZE + 2600 + 3000             # during the last freezing
     c = r["contacts"][max(r["contacts"])]
-    assert len(c) == 1 and c[0, 5] > 0                            # bonded again at the end
+    assert len(c) == 1 and c["delta_b"][0] > 0                    # bonded again at the end
 
 
 def test_unbreakable_bond_stretched_past_half_skin_breaks_with_warning():

@@ -15,15 +15,16 @@ import math
 import pytest
 
 from lmprun import workdir
-from meltable_post.dump import read_last
+from meltable_post.contacts import deck_keywords, read_last_contacts
 from meltable_post.outputs import MELT_LAYER
 from meltable_post.packing import Grain
-from thermal import run_thermal
+from thermal import DECK, run_thermal
 
 R, DELTA, D0, E, NU = 0.5, 0.03, 0.02, 1.0e4, 0.3
 E_STAR = 4 / 3 * E / (2 * (1 - NU**2))
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.thermal
 PULLS = [0.005, 0.010, 0.015, 0.020, 0.025, 0.029]
+CONTACTS = deck_keywords(DECK)       # compute pair/gran/local of in.thermal
 
 
 def eq3(delta_s, delta_b, rs):
@@ -51,7 +52,7 @@ def result(request):
         nsteps=20000, every=20000)
     pulls = []
     for k in range(len(PULLS)):
-        pulls.append(read_last(wd / f"pull.{k}").data[0])    # the one contact
+        pulls.append(read_last_contacts(wd / f"pull.{k}", CONTACTS))    # the one contact
     return blocks, dumps, pulls
 
 
@@ -67,21 +68,22 @@ def test_melt_froze_and_bond_formed(result):
 def test_bond_overlap_is_eq5(result):
     _, _, pulls = result
     # delta_b stays D0 through all pulls (no melt change any more)
-    for row in pulls:
-        assert row[3] == pytest.approx(D0, rel=1e-12)
+    for c in pulls:
+        assert c["delta_b"][0] == pytest.approx(D0, rel=1e-12)
 
 
 @pytest.mark.parametrize("k", range(len(PULLS)))
 def test_force_follows_eq3_on_both_branches(result, k):
     _, _, pulls = result
-    row = pulls[k]
+    c = pulls[k]
     delta_s = DELTA - PULLS[k]
     rs = R * R / (2 * R)
     expected = eq3(delta_s, D0, rs)
-    # c_contacts[4] = x component of the normal force on the pair's first
+    # force_normalx: x component of the normal force on the pair's first
     # grain; repulsion pushes grain 1 to -x and grain 2 to +x
-    repulsion = -row[2] if int(row[0]) == 1 else row[2]
+    fx = c["force_normalx"][0]
+    repulsion = -fx if int(c["id_i"][0]) == 1 else fx
     assert repulsion == pytest.approx(expected, rel=1e-9, abs=1e-12)
     if delta_s < D0:
         assert expected < 0                                 # held in tension by the bond
-    assert row[4] == pytest.approx(math.sqrt(rs * (DELTA - PULLS[k])), rel=1e-9)
+    assert c["contact_radius"][0] == pytest.approx(math.sqrt(rs * (DELTA - PULLS[k])), rel=1e-9)

@@ -10,6 +10,7 @@ import networkx as nx
 import pytest
 
 from lmprun import workdir
+from meltable_post.contacts import deck_keywords, read_last_contacts
 from meltable_post.dump import read_last
 from meltable_post.run import REPO, run_deck
 from test_restart_continuity import prepared  # noqa: F401  (fixture)
@@ -22,7 +23,7 @@ def test_clusters_are_connected_components(prepared, nranks):
     wd = workdir(f"clusters.{nranks}")
     blocks, _, _ = run_deck(HERE / "in.clusters", nranks, wd, {"deckdir": HERE, "data": prepared, "n1": 4000})
     th = blocks[-1]
-    bonds = read_last(wd / "bonds.local").cols("c_contacts[1]", "c_contacts[2]", "c_contacts[7]")  # tags, delta_b
+    bonds = read_last_contacts(wd / "bonds.local", deck_keywords(HERE / "in.clusters")).cols("id_i", "id_j", "delta_b")
     grains = read_last(wd / "grains.dump")
     gouge = {int(t) for t, typ in grains.cols("id", "type") if typ == 1}
     g = nx.Graph()

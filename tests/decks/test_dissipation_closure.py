@@ -28,11 +28,12 @@ import pytest
 
 from contact_energy import elastic_energy
 from lmprun import workdir
-from meltable_post.dump import read_dump
+from meltable_post.contacts import deck_keywords, read_contacts
 from meltable_post.packing import read_atoms
-from meltable_post.run import REPO, prepare_shear_cell, run_deck
+from meltable_post.run import REPO, STOCK_SHEAR, prepare_shear_cell, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.closure"
+CONTACTS = deck_keywords(STOCK_SHEAR / "in.common")   # the compute of in.closure's dump local
 D_MELT, TIME = 0.02, 1.0
 
 
@@ -54,11 +55,11 @@ def closure(dt):
     # trapezoid over steps; the sample at step 0 is the setup pass (no heat), skip it
     w_in = dt * (0.5 * p_in[1] + p_in[2:-1].sum() + 0.5 * p_in[-1])
     heat = dt * (0.5 * power[1] + power[2:-1].sum() + 0.5 * power[-1])
-    c0, c1 = (snap.data for snap in read_dump(wd / "contacts"))
+    c0, c1 = read_contacts(wd / "contacts", CONTACTS)
     grains = {t: (radius[t], melt.get(t, 0.0)) for t in radius}     # no melt/layer: D stays
     u0, u1 = elastic_energy(c0, grains), elastic_energy(c1, grains)
     removed = w_in - (ke[-1] - ke[1]) - (u1 - u0)
-    melt_contacts = int((c1[:, 8] > 0).sum())
+    melt_contacts = int((c1["melt_involved"] > 0).sum())
     return {"heat": heat, "removed": removed, "w_in": w_in, "melt_contacts": melt_contacts,
             "dke": ke[-1] - ke[1], "du": u1 - u0}
 

@@ -37,11 +37,13 @@ import pytest
 
 from contact_energy import elastic_energy
 from lmprun import workdir
+from meltable_post.contacts import deck_keywords, read_contact_steps
 from meltable_post.dump import read_steps
 from meltable_post.outputs import MELT_LAYER
-from meltable_post.run import REPO, prepare_shear_cell, run_deck
+from meltable_post.run import REPO, STOCK_SHEAR, prepare_shear_cell, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.ledger"
+CONTACTS = deck_keywords(STOCK_SHEAR / "in.common")   # the compute of in.ledger's dump local
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.ledger
 TIME1, TIME2 = 1.5, 4.5
 PARAMS = dict(cp=0.03, k=0.3, theta_m=1.0, latent=0.3, eta=0.05)
@@ -70,12 +72,12 @@ def ledger(dt, nranks=1, keep=None, broken_bond="hertz"):
     sensible, latent, generated = HEAT("sensible"), HEAT("latent"), HEAT("heat_generated")
     heat0 = s1[sensible][1] + s1[latent][1] - s1[generated][1]   # content before any generation
     heat1 = s2[sensible][-1] + s2[latent][-1]
-    local = read_steps(wd / "contacts")
+    local = read_contact_steps(wd / "contacts", CONTACTS)
     atoms = read_steps(wd / "contacts.atoms")
     first, last = min(local), max(local)
     assert last == n1 + n2
-    u0 = elastic_energy(local[first].data, grain_sizes(atoms[first]))
-    u1 = elastic_energy(local[last].data, grain_sizes(atoms[last]))
+    u0 = elastic_energy(local[first], grain_sizes(atoms[first]))
+    u1 = elastic_energy(local[last], grain_sizes(atoms[last]))
     melt = np.concatenate([s1[HEAT("melt_fraction")], s2[HEAT("melt_fraction")]])
     return {"work": work, "dke": ke1 - ke0, "du": u1 - u0, "dheat": heat1 - heat0,
             "generated": s2[generated][-1], "heat_content": heat1, "melt": melt,

@@ -11,10 +11,14 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
+from meltable_post.contacts import deck_keywords, read_last_contacts
 from meltable_post.dump import read_last
 from meltable_post.run import REPO, STOCK_SHEAR, prepare_shear_cell, run_deck
 
 FINAL = REPO / "tests" / "decks" / "in.final_state"
+# the compute whose ids and forces in.final_state dumps (in.shear includes in.common); only the
+# columns before the history are dumped, the same for the stock and the meltable contact
+CONTACTS = deck_keywords(STOCK_SHEAR / "in.common")
 NSHEAR = 4000
 MU = 0.5
 
@@ -30,8 +34,8 @@ def runs():
                                          model=model, nshear=NSHEAR, thermo_every=500,
                                          state=f"state.{tag}", contacts=f"contacts.{tag}"),
                  log=f"log.{tag}")
-        # state: in.final_state's per-atom dump; contacts: its dump local columns (tags, forces)
-        out[tag] = (read_last(wd / f"state.{tag}"), read_last(wd / f"contacts.{tag}").data)
+        # state: in.final_state's per-atom dump; contacts: its dump local (tags, forces)
+        out[tag] = (read_last(wd / f"state.{tag}"), read_last_contacts(wd / f"contacts.{tag}", CONTACTS))
     out["geo"] = geo
     return out
 
@@ -39,8 +43,8 @@ def runs():
 def test_deck_is_dense_sheared_and_sliding(runs):
     state, contacts = runs["hertz.1"]
     assert runs["geo"]["n_atoms"] >= 500
-    fn = np.linalg.norm(contacts[:, 2:5], axis=1)
-    ft = np.linalg.norm(contacts[:, 5:8], axis=1)
+    fn = np.linalg.norm(contacts.vector("force_normal"), axis=1)
+    ft = np.linalg.norm(contacts.vector("force_tangential"), axis=1)
     at_limit = np.abs(ft - MU * fn) <= 1e-9 * fn
     assert len(contacts) > runs["geo"]["n_atoms"]        # dense: > 1 contact per grain
     assert at_limit.sum() >= 50, f"only {at_limit.sum()} sliding contacts"
@@ -63,8 +67,9 @@ def test_same_trajectories_as_stock(runs, tag):
 def test_same_contact_forces_as_stock(runs):
     ref = runs["hertz.1"][1]
     got = runs["meltable.1"][1]
-    key = lambda c: np.lexsort((c[:, 1], c[:, 0]))
-    ref, got = ref[key(ref)], got[key(got)]
-    np.testing.assert_array_equal(ref[:, :2], got[:, :2])
-    scale = np.abs(ref[:, 2:8]).max()
-    assert np.abs(ref[:, 2:8] - got[:, 2:8]).max() <= 1e-9 * scale
+    ref, got = ref.sorted_by_pair(), got.sorted_by_pair()
+    pair = ("id_i", "id_j")
+    np.testing.assert_array_equal(ref.cols(*pair), got.cols(*pair))
+    forces = lambda c: np.hstack([c.vector("force_normal"), c.vector("force_tangential")])
+    scale = np.abs(forces(ref)).max()
+    assert np.abs(forces(ref) - forces(got)).max() <= 1e-9 * scale

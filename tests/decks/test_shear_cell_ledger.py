@@ -26,6 +26,7 @@ import math
 import pytest
 
 from contact_energy import elastic_energy
+from meltable_post.contacts import deck_keywords, read_contact_steps
 from meltable_post.dump import read_steps
 from meltable_post.packing import read_atoms
 from shear_cell import DECK, HEAT, WALL, prepare, run_cell, write_params
@@ -68,10 +69,10 @@ def ledger(dt, edge="inside"):
         spring = 0.5 * area * p["kd"] * (th[WALL("driver_x")][k] - th[WALL("wall_x")][k]) ** 2
         return ke + ke_wall + spring
 
-    local = read_steps(wd / "cell.contacts")
+    local = read_contact_steps(wd / "cell.contacts", deck_keywords(wd / "in.ledger"))
     melt = read_steps(wd / "cell.contacts.atoms")
-    du = (elastic_energy(local[n].data, grain_sizes(melt[n]))
-          - elastic_energy(local[0].data, grain_sizes(melt[0])))
+    du = (elastic_energy(local[n], grain_sizes(melt[n]))
+          - elastic_energy(local[0], grain_sizes(melt[0])))
     driver_work, load_work = th[WALL("driver_work")], th[WALL("load_work")]
     work = driver_work[-1] + load_work[-1] - load_work[0]
     heat = th[HEAT("latent")] + th[HEAT("sensible")]

@@ -19,11 +19,13 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
+from meltable_post.contacts import deck_keywords, read_last_contacts
 from meltable_post.dump import read_last
 from meltable_post.packing import Grain, write_data
 from meltable_post.run import REPO, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.pairs"
+CONTACTS = deck_keywords(DECK)       # compute pair/gran/local of in.pairs
 E, NU, REST, MU, ETA, DT, RHO = 1.0e4, 0.3, 0.5, 0.5, 0.7, 1.0e-4, 1.0
 
 # (R1, R2, D1, D2, delta, v_t of grain 2 along y)
@@ -93,7 +95,7 @@ def run(request):
     (wd / "extra.in").write_text("")
     run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
                            "contacts": "contacts", "extra": "extra.in"})
-    return read_last(wd / "state"), read_last(wd / "contacts").data
+    return read_last(wd / "state"), read_last_contacts(wd / "contacts", CONTACTS)
 
 
 @pytest.fixture(scope="module")
@@ -133,15 +135,16 @@ def test_per_contact_output(run):
     _, c = run
     touching = [k for k in range(len(PAIRS))]
     assert len(c) == len(touching)                       # one row per contact
-    for row in c:
-        k = int(min(row[0], row[1]) - 1) // 2
+    for id_i, id_j, delta_b, radius, delta_s, melt, power in c.cols(
+            "id_i", "id_j", "delta_b", "contact_radius", "delta_s", "melt_involved", "dissipated_power"):
+        k = int(min(id_i, id_j) - 1) // 2
         R1, R2, D1, D2, delta, vt = PAIRS[k]
-        assert {int(row[0]), int(row[1])} == {2 * k + 1, 2 * k + 2}
-        assert row[5] == 0.0                                         # delta_b: no bond
-        assert row[6] == pytest.approx(math.sqrt(R1 * R2 / (R1 + R2) * delta), rel=1e-12)
-        assert row[7] == pytest.approx(delta - D1 - D2, rel=1e-9, abs=1e-15)
-        assert row[8] == (1.0 if D1 + D2 > 0 else 0.0)
-        assert row[9] == pytest.approx(2 * expected(*PAIRS[k])[3], rel=1e-12, abs=1e-15)
+        assert {int(id_i), int(id_j)} == {2 * k + 1, 2 * k + 2}
+        assert delta_b == 0.0                                        # no bond
+        assert radius == pytest.approx(math.sqrt(R1 * R2 / (R1 + R2) * delta), rel=1e-12)
+        assert delta_s == pytest.approx(delta - D1 - D2, rel=1e-9, abs=1e-15)
+        assert melt == (1.0 if D1 + D2 > 0 else 0.0)
+        assert power == pytest.approx(2 * expected(*PAIRS[k])[3], rel=1e-12, abs=1e-15)
 
 
 def test_arrhenius_viscosity():

@@ -1,0 +1,72 @@
+"""meltable_post.contacts: the history slot names are those of
+src_meltable/meltable_history.h (name for name, in slot order), the column
+layout of compute pair/gran/local follows its keywords, and a dump local is
+read by meaning."""
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from meltable_post import contacts
+from meltable_post.contacts import HISTORY, columns, deck_keywords, read_contacts, read_last_contacts
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_history_is_the_cpp_table():
+    text = (REPO / "src_meltable" / "meltable_history.h").read_text()
+    table = text[text.index("#define MELTABLE_HISTORY_TABLE"):text.index("enum Slot")]
+    names = re.findall(r"X\(\s*\w+\s*,\s*\"(\w+)\"", table)
+    assert tuple(names) == HISTORY
+
+
+def test_layout_follows_the_keywords():
+    c = columns("id force_normal force_tangential history")
+    assert [c[n] for n in ("id_i", "id_j", "periodic")] == ["c_contacts[1]", "c_contacts[2]", "c_contacts[3]"]
+    assert c["force_normalx"] == "c_contacts[4]" and c["force_tangentialz"] == "c_contacts[9]"
+    assert c["shearx"] == "c_contacts[10]" and c["delta_b"] == "c_contacts[13]"
+    assert c["bond_failure_index"] == "c_contacts[26]" and c["bond_energy"] == "c_contacts[27]"
+    # the compute's order, not the deck's: history after the ids
+    assert columns("history id", "pairs")["delta_b"] == "c_pairs[7]"
+    after = columns("id history heatFlux contactArea", history=("shearx", "sheary", "shearz"))
+    assert after["contact_area"] == "c_contacts[7]" and after["heat_flux"] == "c_contacts[8]"
+    with pytest.raises(ValueError, match="unknown keyword"):
+        columns("id colour")
+
+
+def test_decks_comments_agree():
+    # the layouts the decks' comments spell out
+    stock = columns(deck_keywords(REPO / "examples" / "stock_shear" / "in.common"))
+    assert stock["shearx"] == "c_contacts[10]"
+    assert columns(deck_keywords(REPO / "tests" / "decks" / "in.pairs"))["shearx"] == "c_contacts[4]"
+
+
+def test_deck_keywords(tmp_path):
+    deck = tmp_path / "in.deck"
+    deck.write_text("compute ke all ke\ncompute contacts all pair/gran/local id &\n  history # comment\n")
+    assert deck_keywords(deck) == "id history"
+    with pytest.raises(ValueError, match="no 'compute other"):
+        deck_keywords(deck, "other")
+
+
+def test_read_by_meaning(tmp_path):
+    path = tmp_path / "contacts"
+    rows = [[3, 1, 0.5, 0.01], [1, 2, -0.25, 0.0], [1, 1, 0.0, 0.02]]
+    body = "\n".join(" ".join(str(v) for v in r) for r in rows)
+    path.write_text("ITEM: TIMESTEP\n7\nITEM: NUMBER OF ENTRIES\n3\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+                    "ITEM: ENTRIES c_contacts[1] c_contacts[2] c_contacts[4] c_contacts[13]\n" + body + "\n")
+    kw = "id force_normal force_tangential history"
+    (c,) = read_contacts(path, kw)
+    assert c.step == 7 and len(c) == 3
+    np.testing.assert_array_equal(c["delta_b"], [0.01, 0.0, 0.02])
+    np.testing.assert_array_equal(c.cols("id_i", "force_normalx"), [[3, 0.5], [1, -0.25], [1, 0.0]])
+    s = c.sorted_by_pair()
+    np.testing.assert_array_equal(s.cols("id_i", "id_j"), [[1, 1], [1, 2], [3, 1]])
+    assert "delta_b" in c and "delta_s" not in c
+    with pytest.raises(KeyError, match="c_contacts\\[15\\]"):
+        c["delta_s"]                                   # the dump left it out
+    with pytest.raises(KeyError, match="no column 'colour'"):
+        c["colour"]
+    assert read_last_contacts(path, kw).step == 7
+    assert contacts.read_contact_steps(path, kw)[7].step == 7
