@@ -63,7 +63,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       bond_strength_bulk_fraction: float = BOND_STRENGTH_BULK_FRACTION,
                       bond_strength_fraction: float | None = None, bond_springs: str = "on",
                       broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
-                      edge_contact_heat: str = "inside") -> dict:
+                      edge_contact_heat: str = "inside", wall_contain: str = "no") -> dict:
     """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
 
     eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
@@ -79,12 +79,15 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     bond_springs: "on" (paper) gives bonds shear, bending and twisting springs; "off" keeps Eq. 3's
     bonded branch alone.
     broken_bond: pair keyword (frozen_reference | hertz); heat_loss_temperature: fix wall/shear/spring
-    keyword (mean | face); edge_contact_heat: fix melt/layer keyword (inside | split).
+    keyword (mean | face | layer); edge_contact_heat: fix melt/layer keyword (inside | split);
+    wall_contain: fix wall/shear/spring keyword contain (no | yes: the walls' centre planes hold
+    the solid cores of molten grains, docs/model.md 10.21).
     """
     for name, value, allowed in (("bond_springs", bond_springs, ("on", "off")),
                                  ("broken_bond", broken_bond, ("frozen_reference", "hertz")),
-                                 ("heat_loss_temperature", heat_loss_temperature, ("mean", "face")),
-                                 ("edge_contact_heat", edge_contact_heat, ("inside", "split"))):
+                                 ("heat_loss_temperature", heat_loss_temperature, ("mean", "face", "layer")),
+                                 ("edge_contact_heat", edge_contact_heat, ("inside", "split")),
+                                 ("wall_contain", wall_contain, ("no", "yes"))):
         if value not in allowed:
             raise ValueError(f"{name} must be one of {', '.join(allowed)} (got {value!r})")
     if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
@@ -116,6 +119,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
         "sigma_u": sigma_u, "bond_springs": bond_springs, "broken_bond": broken_bond,
         "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
+        "wall_contain": wall_contain,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
         "dt": min(dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction),
         # for information
@@ -126,7 +130,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
 
 # deck variables that are words (index style), with the default a parameter file without them gets
 WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_temperature": "mean",
-                  "edge_contact_heat": "inside"}
+                  "edge_contact_heat": "inside", "wall_contain": "no"}
 
 
 def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
@@ -189,10 +193,14 @@ def main(argv=None):
     ap.add_argument("--eta", type=float, default=None, help="melt viscosity (overrides --viscous-number)")
     ap.add_argument("--tau-p-over-sigma", type=float, default=TAU_P_OVER_SIGMA,
                     help="the one peak stress tau_p/sigma: K_D = tau_p/Delta (default %(default)g, measured)")
-    ap.add_argument("--heat-loss-temperature", choices=("mean", "face"), default="mean",
-                    help="wall loss from the fault mean (paper) or the face grains (fix wall/shear/spring)")
+    ap.add_argument("--heat-loss-temperature", choices=("mean", "face", "layer"), default="mean",
+                    help="wall loss of the fault mean from the face grains (paper's q_b, default), of the face "
+                         "grains' own temperatures, or from the whole layer (fix wall/shear/spring)")
     ap.add_argument("--edge-contact-heat", choices=("inside", "split"), default="inside",
                     help="heat of gouge-wall contacts to the gouge grain or split (fix melt/layer)")
+    ap.add_argument("--wall-contain", choices=("no", "yes"), default="no",
+                    help="the walls' centre planes hold the solid cores of molten grains (fix wall/shear/spring "
+                         "contain; default no)")
     ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
     ap.add_argument("--thermo-every", type=int, default=1000, help="thermo interval in steps (default 1000)")
     ap.add_argument("--dump-every", type=int, default=100000, help="grain dump interval in steps (default 100000)")
@@ -206,7 +214,7 @@ def main(argv=None):
                               bond_strength_fraction=a.bond_strength, bond_springs=a.bond_springs,
                               broken_bond=a.broken_bond, viscous_number=a.viscous_number, eta=a.eta,
                               tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
-                              edge_contact_heat=a.edge_contact_heat)
+                              edge_contact_heat=a.edge_contact_heat, wall_contain=a.wall_contain)
     except ValueError as err:
         ap.error(str(err))
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
