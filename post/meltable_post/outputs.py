@@ -25,6 +25,7 @@ class FixOutputs:
     style: str
     header: str              # the C++ header that holds the enum, relative to the repository
     names: tuple[str, ...]
+    prefix: str = "f"        # deck reference f_ID[n] (a fix) or c_ID[n] (a compute)
 
     def index(self, name: str) -> int:
         """1-based position n of output `name` (f_ID[n])."""
@@ -50,8 +51,8 @@ class FixColumns:
         return f"{self.fix_id}[{self.outputs.index(name)}]"
 
     def ref(self, name: str) -> str:
-        """Deck reference of output `name`: 'f_ID[n]'."""
-        return f"f_{self(name)}"
+        """Deck reference of output `name`: 'f_ID[n]' ('c_ID[n]' for a compute)."""
+        return f"{self.outputs.prefix}_{self(name)}"
 
     def refs(self, *names: str) -> str:
         """Deck references of several outputs, space separated (for thermo_style)."""
@@ -104,6 +105,16 @@ WALL_SHEAR_SPRING = FixOutputs("wall/shear/spring", "src_meltable/fix_wall_shear
 ))
 
 FIX_STYLES = (MELT_LAYER, WALL_SHEAR_SPRING)
+
+# enum ComputeClusterBond::Output (docs/compute_cluster_bond.md): the counts, then the size
+# histogram, bin k holding the clusters of 2^(k+1) to 2^(k+2) - 1 grains (OUT_HIST0 + k)
+CLUSTER_HISTOGRAM_BINS = 16      # ComputeClusterBond::NBINS
+CLUSTER_BOND = FixOutputs("cluster/bond", "src_meltable/compute_cluster_bond.h", (
+    "clusters",                  # clusters of two grains or more
+    "largest",                   # grains in the largest cluster
+    "in_clusters",               # grains in clusters
+) + tuple(f"hist{k}" for k in range(CLUSTER_HISTOGRAM_BINS)), prefix="c")
+COMPUTE_STYLES = (CLUSTER_BOND,)
 
 
 def style_of(name: str) -> FixOutputs:

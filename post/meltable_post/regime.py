@@ -58,6 +58,7 @@ import numpy as np
 from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
+from .outputs import CLUSTER_BOND
 from .plot_cell import read_params
 from .cliutil import ArgumentParser
 
@@ -79,11 +80,12 @@ COLUMNS = {
     "melt_fraction": "heat[3]",   # output 3
     "bonds": "heat[9]",           # output 9
 }
+CLUSTER_IDS = ("cl", "clus", "cb")
 # Read when present: compute cluster/bond outputs 1 and 2 under a few short IDs
 # (c_cl[1] prints as "cl[1]"; an ID longer than 4 characters would be cut off with its index).
 OPTIONAL_COLUMNS = {
-    "clusters": ("cl[1]", "clus[1]", "cb[1]"),
-    "largest_cluster": ("cl[2]", "clus[2]", "cb[2]"),
+    "clusters": tuple(CLUSTER_BOND.of(i)("clusters") for i in CLUSTER_IDS),
+    "largest_cluster": tuple(CLUSTER_BOND.of(i)("largest") for i in CLUSTER_IDS),
 }
 
 

@@ -12,10 +12,12 @@ import pytest
 from lmprun import workdir
 from meltable_post.contacts import deck_keywords, read_last_contacts
 from meltable_post.dump import read_last
+from meltable_post.outputs import CLUSTER_BOND
 from meltable_post.run import REPO, run_deck
 from test_restart_continuity import prepared  # noqa: F401  (fixture)
 
 HERE = REPO / "tests" / "decks"
+CL = CLUSTER_BOND.of("cl")               # compute cluster/bond of in.clusters
 
 
 @pytest.mark.parametrize("nranks", [1, 2])
@@ -36,9 +38,9 @@ def test_clusters_are_connected_components(prepared, nranks):
     assert got == expected
     sizes = [len(c) for c in comps if len(c) >= 2]
     assert len(sizes) > 3 and max(sizes) > 3                 # a deck with real clusters
-    assert th["cl[1]"][-1] == len(sizes)
-    assert th["cl[2]"][-1] == max(sizes)
-    assert th["cl[3]"][-1] == sum(sizes)
-    assert th["cl[4]"][-1] == sum(1 for s in sizes if s < 4)        # sizes 2-3
-    assert th["cl[5]"][-1] == sum(1 for s in sizes if 4 <= s < 8)   # sizes 4-7
-    assert th["cl[6]"][-1] == sum(1 for s in sizes if 8 <= s < 16)  # sizes 8-15
+    assert th[CL("clusters")][-1] == len(sizes)
+    assert th[CL("largest")][-1] == max(sizes)
+    assert th[CL("in_clusters")][-1] == sum(sizes)
+    assert th[CL("hist0")][-1] == sum(1 for s in sizes if s < 4)        # sizes 2-3
+    assert th[CL("hist1")][-1] == sum(1 for s in sizes if 4 <= s < 8)   # sizes 4-7
+    assert th[CL("hist2")][-1] == sum(1 for s in sizes if 8 <= s < 16)  # sizes 8-15

@@ -25,11 +25,13 @@ import subprocess
 import pytest
 
 from lmprun import workdir
+from meltable_post.outputs import CLUSTER_BOND
 from meltable_post.params import read_params
 from meltable_post.plot_cell import HEAT, series, slip_events
 from meltable_post.run import REPO, lmp_executable, mpi_env
 
 SETTINGS = REPO / "examples" / "quick" / "settings.sh"
+CLUSTERS = CLUSTER_BOND.of("cl")         # compute cluster/bond of in.shear_cell
 NRANKS = 2
 
 
@@ -84,7 +86,7 @@ def test_freezes_and_cools_between_slips(run):
 
 def test_welds_form_as_the_melt_freezes(run):
     s, _, events, _ = run
-    bonds, largest = s[HEAT("bonds")], s["cl[2]"]
+    bonds, largest = s[HEAT("bonds")], s[CLUSTERS("largest")]
     formed = s[HEAT("bonds_formed")]
     for k, e in enumerate(events):
         stop = events[k + 1].start if k + 1 < len(events) else len(bonds)

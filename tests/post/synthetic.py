@@ -13,6 +13,10 @@ After each slip the melt fraction jumps to `melt_peak` and relaxes toward
 from __future__ import annotations
 
 import numpy as np
+from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING
+
+W = WALL_SHEAR_SPRING.of("wall")         # the thermo names of examples/shear_cell/in.shear_cell
+H = MELT_LAYER.of("heat")
 
 GAP = 6.6
 VD = 0.1
@@ -29,8 +33,8 @@ KINDS = {
                           theta_jump=0.5, theta_floor=0.95, t_cool=60.0),
 }
 
-HEADERS = ["Step", "Time", "t_norm", "wall[1]", "wall[2]", "wall[3]", "wall[5]", "wall[6]", "wall[7]",
-           "wall[8]", "theta_ha", "heat[2]", "heat[3]", "heat[9]", "heat[10]"]
+HEADERS = ["Step", "Time", "t_norm", W("driver_x"), W("wall_x"), W("wall_vx"), W("tau"), W("tau_over_sigma"), W("sigma_yy"),
+           W("gap"), "theta_ha", H("max_temp"), H("melt_fraction"), H("bonds"), H("bonds_formed")]
 
 
 def series(kind, nrows, kd, vd=VD, row_dt=1.0, slip_rows=4, seed=1, sigma=1.0):
@@ -72,10 +76,10 @@ def series(kind, nrows, kd, vd=VD, row_dt=1.0, slip_rows=4, seed=1, sigma=1.0):
         bonds[k] = b
     drive = kd * (xd - xw)
     tau = drive + 0.002 * rng.standard_normal(nrows)
-    return {"Step": np.arange(nrows, dtype=float), "Time": t, "t_norm": t * vd / GAP, "wall[1]": xd,
-            "wall[2]": xw, "wall[3]": vw, "wall[5]": tau, "wall[6]": tau / sigma, "wall[7]": np.full(nrows, sigma),
-            "wall[8]": np.full(nrows, GAP), "theta_ha": theta, "heat[2]": theta + 0.1, "heat[3]": melt,
-            "heat[9]": bonds, "heat[10]": np.cumsum(bonds > 0)}
+    return {"Step": np.arange(nrows, dtype=float), "Time": t, "t_norm": t * vd / GAP, W("driver_x"): xd,
+            W("wall_x"): xw, W("wall_vx"): vw, W("tau"): tau, W("tau_over_sigma"): tau / sigma, W("sigma_yy"): np.full(nrows, sigma),
+            W("gap"): np.full(nrows, GAP), "theta_ha": theta, H("max_temp"): theta + 0.1, H("melt_fraction"): melt,
+            H("bonds"): bonds, H("bonds_formed"): np.cumsum(bonds > 0)}
 
 
 def log_text(cols, rows=None, order=None):

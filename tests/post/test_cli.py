@@ -14,6 +14,7 @@ import pytest
 import synthetic
 from meltable_post.cli import SUBCOMMANDS
 from meltable_post.sweep import DECK
+from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 POST = HERE.parents[1] / "post"
@@ -109,7 +110,7 @@ def test_run_prints_progress_from_the_log(tmp_path):
     assert "step 400/400 (100 %)" in last, last
     assert f"tau/sigma {block['wall[6]'][-1]:.3f}" in last
     assert f"melt {block['heat[3]'][-1]:.4f}" in last
-    gap0 = block["wall[8]"][0]
+    gap0 = block[WALL_SHEAR_SPRING.of("wall")("gap")][0]
     assert f"t/t_gamma {block['Time'][-1] * 0.1 / gap0:.3g}" in last
 
 

@@ -18,6 +18,7 @@ import pytest
 
 from meltable_post.h5 import convert
 from meltable_post.params import deck_variables, shear_cell_params
+from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
 
 POST = Path(__file__).resolve().parents[2] / "post"
 COLUMNS = "id type x y z vx vy vz radius f_Temp f_meltThickness c_cl"
@@ -103,8 +104,8 @@ def test_grains_bonds_thermo_params_read_back(run_dir):
         np.testing.assert_array_equal(t["Time"][:], [0, 5, 10.125, 15.125, 20.125])
         np.testing.assert_array_equal(t["theta_ha"][:], [0, 1, 6, 9, 12])
         np.testing.assert_array_equal(t["theta_ha#2"][:], [0, 2, 8, 12, 16])      # same 8 characters, kept
-        assert t["wall[6]"].attrs["output"] == "wall/shear/spring tau_over_sigma"
-        assert t["heat[3]"].attrs["output"] == "melt/layer melt_fraction"
+        assert t[WALL_SHEAR_SPRING.of("wall")("tau_over_sigma")].attrs["output"] == "wall/shear/spring tau_over_sigma"
+        assert t[MELT_LAYER.of("heat")("melt_fraction")].attrs["output"] == "melt/layer melt_fraction"
         # the grains' time: the thermo's Time at the snapshot's step
         np.testing.assert_array_equal(h5["grains/time"][:], [0, 10.125, 20.125])
         e = h5["bond_events"]

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from meltable_post import outputs
-from meltable_post.outputs import FIX_STYLES, MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.outputs import CLUSTER_BOND, CLUSTER_HISTOGRAM_BINS, FIX_STYLES, MELT_LAYER, WALL_SHEAR_SPRING
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -73,3 +73,17 @@ def test_lookups():
         MELT_LAYER.index("tau")
     with pytest.raises(KeyError, match="no fix output 'colour' .allowed: mean_temp, "):
         outputs.key("heat", "colour")
+
+
+def test_cluster_bond_table_matches_cpp_enum():
+    """compute cluster/bond: OUT_CLUSTERS, OUT_LARGEST, OUT_IN_CLUSTERS, OUT_HIST0, then
+    OUT_COUNT = OUT_HIST0 + NBINS (the histogram's bins follow OUT_HIST0)."""
+    text = (REPO / CLUSTER_BOND.header).read_text()
+    nbins = int(re.search(r"static const int NBINS = (\d+);", text).group(1))
+    assert nbins == CLUSTER_HISTOGRAM_BINS
+    assert re.search(r"OUT_COUNT\s*=\s*OUT_HIST0\s*\+\s*NBINS", text)
+    values = parse_output_enum(re.sub(r"OUT_COUNT\s*=\s*OUT_HIST0\s*\+\s*NBINS", "OUT_COUNT", text))
+    assert values == {"OUT_CLUSTERS": 0, "OUT_LARGEST": 1, "OUT_IN_CLUSTERS": 2, "OUT_HIST0": 3, "OUT_COUNT": 4}
+    assert [CLUSTER_BOND.index(n) for n in ("clusters", "largest", "in_clusters", "hist0")] == [1, 2, 3, 4]
+    assert len(CLUSTER_BOND.names) == 3 + nbins
+    assert CLUSTER_BOND.of("cl").ref("largest") == "c_cl[2]" and CLUSTER_BOND.of("cl")("hist2") == "cl[6]"

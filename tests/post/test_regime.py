@@ -11,11 +11,13 @@ import numpy as np
 import pytest
 
 import synthetic
+from meltable_post.outputs import CLUSTER_BOND, MELT_LAYER
 from meltable_post.regime import Thresholds, analyse_logs, read_series
 
 POST = Path(__file__).resolve().parents[2] / "post"
 KD = 0.4 / 66.0                     # tau_p = 0.4 sigma, Delta = 66 = 10 h (h/Delta = 0.1)
 T_GAMMA = synthetic.GAP / synthetic.VD
+HEAT = MELT_LAYER.of("heat")             # fix melt/layer of the synthetic logs
 
 
 def write_run(d, kind, nrows=2500, order=None, extra=None):
@@ -63,8 +65,9 @@ def test_columns_are_read_by_name(tmp_path):
 
 
 def test_cluster_columns_when_present(tmp_path):
-    write_run(tmp_path, "cyclic", extra=lambda c: {"cl[1]": np.minimum(c["heat[9]"], 7.0),
-                                                  "cl[2]": 2 * c["heat[9]"]})
+    cl = CLUSTER_BOND.of("cl")
+    write_run(tmp_path, "cyclic", extra=lambda c: {cl("clusters"): np.minimum(c[HEAT("bonds")], 7.0),
+                                                  cl("largest"): 2 * c[HEAT("bonds")]})
     r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
     e = r["events"][1]
     assert e["largest_cluster_before"] == 2 * e["bonds_before"] and e["largest_cluster_after"] == 0
@@ -76,7 +79,7 @@ def test_continuation_log_replaces_the_rows_after_the_restart(tmp_path):
     whole = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
     # a killed run logged rows 0..1500 (those after 1200 garbled); the continuation starts at 1200
     broken = {k: v.copy() for k, v in cols.items()}
-    broken["heat[3]"][1200:] = 0.9
+    broken[HEAT("melt_fraction")][1200:] = 0.9
     (tmp_path / "log.a").write_text(synthetic.log_text(broken, rows=range(0, 1501)))
     (tmp_path / "log.b").write_text(synthetic.log_text(cols, rows=range(1200, 2500)))
     s = read_series([tmp_path / "log.a", tmp_path / "log.b"])
@@ -161,7 +164,7 @@ def test_cli_writes_events_and_summary(tmp_path):
 
 
 def test_cli_missing_column_one_line(tmp_path):
-    write_run(tmp_path, "cyclic", order=[h for h in synthetic.HEADERS if h != "heat[3]"])
+    write_run(tmp_path, "cyclic", order=[h for h in synthetic.HEADERS if h != HEAT("melt_fraction")])
     p = _cli(str(tmp_path / "log.cell"), "--out", str(tmp_path / "out"))
     assert p.returncode != 0 and "Traceback" not in p.stderr
     assert p.stderr.strip().count("\n") == 0 and "'heat[3]' (melt_fraction) missing" in p.stderr
