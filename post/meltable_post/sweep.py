@@ -62,6 +62,7 @@ from pathlib import Path
 
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
+from .run import Progress
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
 
@@ -198,14 +199,36 @@ def launcher(template: str, np_: int) -> list[str]:
     return shlex.split(template.replace("{np}", str(np_)))
 
 
-def _run(cmd, cwd, log_path, timeout=None):
-    """Run LIGGGHTS; returns (rc, first ERROR line of the log or None)."""
+def _run(cmd, cwd, log_path, timeout=None, progress=None):
+    """Run LIGGGHTS; returns (rc, first ERROR line of the log or None).
+
+    progress: (label, meltable_post.run.Progress of the log, seconds): a progress line
+    (step, t/t_gamma, tau/sigma, melt fraction, ETA) every that many seconds."""
     env = dict(os.environ)
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
     with open(Path(cwd) / (Path(log_path).name + ".out"), "w") as out:
-        proc = subprocess.run(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT, timeout=timeout)
+        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT)
+        t0 = last = time.monotonic()
+        try:
+            while proc.poll() is None:
+                time.sleep(0.2)
+                now = time.monotonic()
+                if timeout is not None and now - t0 > timeout:
+                    proc.kill()
+                    proc.wait()
+                    raise subprocess.TimeoutExpired(cmd, timeout)
+                if progress and progress[2] > 0 and now - last >= progress[2]:
+                    last = now
+                    line = progress[1].line()
+                    if line:
+                        print(f"  {progress[0]}: {line}", flush=True)
+        except BaseException:
+            if proc.poll() is None:
+                proc.terminate()
+                proc.wait()
+            raise
     error = None
     for path in (Path(cwd) / log_path, Path(cwd) / (Path(log_path).name + ".out")):
         if path.exists():
@@ -324,7 +347,8 @@ def run_point(pdir: Path, cfg: dict) -> dict:
                                                                        "-var", "out", f"resume{k}"]
             resumed_from = step
             how = f"resumed from step {step}"
-        rc, error = _run(cmd, pdir, log)
+        monitor = Progress(pdir / log, nsteps, pj["deck_variables"].get("vd"), upto=resumed_from is not None)
+        rc, error = _run(cmd, pdir, log, progress=(pdir.name, monitor, cfg.get("progress_every", 0)))
         if resumed_from is not None and rc != 0 and error and "restart" in error.lower():
             rfile.replace(rfile.with_name(rfile.name + ".bad"))      # unreadable: try the next older one
             (pdir / log).unlink(missing_ok=True)
@@ -555,6 +579,9 @@ def _exe_args(p):
     p.add_argument("--mpirun", default=os.environ.get("MELTABLE_MPIRUN") or "mpirun -np {np}",
                    help="launcher template, {np} = ranks ('none': run the executable directly)")
     p.add_argument("--np", type=int, default=1, help="MPI ranks per point (default 1)")
+    p.add_argument("--progress-every", type=float, default=60.0, metavar="SECONDS",
+                   help="a progress line per running point (step, t/t_gamma, tau/sigma, melt fraction, ETA) "
+                        "every this many seconds (default 60; 0: none)")
 
 
 def main(argv=None):
@@ -619,7 +646,7 @@ def main(argv=None):
             return
         if a.np < 1:
             raise SweepError(f"sweep {a.cmd}: --np must be >= 1 (got {a.np})")
-        cfg = {"lmp": a.lmp, "mpirun": a.mpirun, "np": a.np}
+        cfg = {"lmp": a.lmp, "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
         if a.cmd == "point":
             res = run_point(Path(a.point_dir), cfg)
             print(f"{Path(a.point_dir).name}: {res['line']}", flush=True)

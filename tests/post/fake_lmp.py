@@ -21,6 +21,7 @@ import os
 import re
 import signal
 import sys
+import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -95,6 +96,9 @@ def main(argv):
     for step in range(start, final + 1):
         if step % every == 0:
             log.write(synthetic.log_text(cols, rows=[step]).splitlines()[4] + "\n")
+            if os.environ.get("FAKE_LMP_ROW_SECONDS"):          # a slow run, for progress lines
+                log.flush()
+                time.sleep(float(os.environ["FAKE_LMP_ROW_SECONDS"]))
         if r_every and step > start and (step % r_every == 0 or step == final):
             Path(r_prefix.replace("*", str(step))).write_text(f"{step}\n")
         if die and step == int(os.environ["FAKE_LMP_DIE_AT_STEP"]):

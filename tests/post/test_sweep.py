@@ -193,6 +193,15 @@ def test_collect_reanalyse_classifies_again_and_keeps_the_sweep_fields(tmp_path)
         assert after[k] == before[k]
 
 
+def test_progress_lines_while_a_point_runs(tmp_path):
+    out = tmp_path / "sw"
+    p = sweep(out, "--progress-every", "0.3", M=("0.5",), env={"FAKE_LMP_ROW_SECONDS": "0.002"})
+    assert p.returncode == 0, p.stderr
+    lines = [l for l in p.stdout.splitlines() if l.strip().startswith("G1_M0.5_r0.1: step ")]
+    assert lines, p.stdout
+    assert all(w in lines[-1] for w in ("/2000 (", "t/t_gamma", "tau/sigma", "melt", "ETA")), lines[-1]
+
+
 def test_resume_deck_of_the_shear_cell():
     cell = restart_deck(DECK.read_text())
     assert cell.startswith(DECK.read_text().split("\n" + DECK_RUN_MARK, 1)[0])     # the deck up to its own run
