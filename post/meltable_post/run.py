@@ -173,6 +173,33 @@ class Progress:
         return "  ".join(words)
 
 
+def watch(proc, progress: Progress, every: float, label: str = "", timeout: float | None = None):
+    """Wait for `proc`, printing `progress.line()` (prefixed by `label`) every `every`
+    seconds when its step has moved (every <= 0: silent).  The process is stopped on
+    an interrupt, and killed (subprocess.TimeoutExpired) after `timeout` seconds."""
+    t0 = last = time.monotonic()
+    shown = None
+    try:
+        while proc.poll() is None:
+            time.sleep(min(0.2, every) if every > 0 else 0.2)
+            now = time.monotonic()
+            if timeout is not None and now - t0 > timeout:
+                proc.kill()
+                proc.wait()
+                raise subprocess.TimeoutExpired(proc.args, timeout)
+            if every > 0 and now - last >= every:
+                last = now
+                line = progress.line()
+                if line and line.split("  ")[0] != shown:        # a new step only
+                    shown = line.split("  ")[0]
+                    print(f"  {label}{line}", flush=True)
+    except BaseException:
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait()
+        raise
+
+
 def main(argv=None):
     from .cliutil import ArgumentParser
     from .params import read_params
@@ -233,20 +260,7 @@ def main(argv=None):
     progress = Progress(logpath, nsteps, p.get("vd"), upto)
     t0 = time.monotonic()
     proc = subprocess.Popen(cmd, cwd=wdir, env=mpi_env())
-    last, shown = t0, None
-    try:
-        while proc.poll() is None:
-            time.sleep(min(1.0, a.every))
-            if not a.quiet and time.monotonic() - last >= a.every:
-                last = time.monotonic()
-                line = progress.line()
-                if line and line.split("  ")[0] != shown:        # a new step only
-                    shown = line.split("  ")[0]
-                    print(f"  {line}", flush=True)
-    except KeyboardInterrupt:
-        proc.terminate()
-        proc.wait()
-        raise
+    watch(proc, progress, 0 if a.quiet else a.every)
     text = logpath.read_text(errors="replace") if logpath.exists() else ""
     errors = [l.strip() for l in text.splitlines() if l.startswith("ERROR")]
     if proc.returncode != 0 or errors:

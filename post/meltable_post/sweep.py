@@ -62,7 +62,7 @@ from pathlib import Path
 
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
-from .run import Progress
+from .run import Progress, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
 
@@ -210,25 +210,10 @@ def _run(cmd, cwd, log_path, timeout=None, progress=None):
     env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
     with open(Path(cwd) / (Path(log_path).name + ".out"), "w") as out:
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT)
-        t0 = last = time.monotonic()
-        try:
-            while proc.poll() is None:
-                time.sleep(0.2)
-                now = time.monotonic()
-                if timeout is not None and now - t0 > timeout:
-                    proc.kill()
-                    proc.wait()
-                    raise subprocess.TimeoutExpired(cmd, timeout)
-                if progress and progress[2] > 0 and now - last >= progress[2]:
-                    last = now
-                    line = progress[1].line()
-                    if line:
-                        print(f"  {progress[0]}: {line}", flush=True)
-        except BaseException:
-            if proc.poll() is None:
-                proc.terminate()
-                proc.wait()
-            raise
+        if progress:
+            watch(proc, progress[1], progress[2], label=f"{progress[0]}: ", timeout=timeout)
+        else:
+            proc.wait(timeout=timeout)
     error = None
     for path in (Path(cwd) / log_path, Path(cwd) / (Path(log_path).name + ".out")):
         if path.exists():

@@ -81,3 +81,13 @@ def expect_good_deck_runs(name: str, deck_text: str, nsteps: int):
     deck.write_text(deck_text)
     blocks, _, proc = run_deck(deck, 1, wd, timeout=120)
     assert proc.returncode == 0 and blocks[-1]["Step"][-1] == nsteps
+
+
+def table_catalogue(command: str, base: str, good: dict, cases: dict):
+    """docs/errors.md entries (tests/decks/errors_catalogue.py) of a bad-input table whose
+    cases are format changes of one deck template: {name: (changes, expected fragments)}."""
+    good_deck = base.format(**good)
+    for name in sorted(cases):
+        changes, expected = cases[name]
+        yield dict(command=command, case=name, deck=base.format(**dict(good, **changes)), good=good_deck,
+                   expected=expected, variables=None, setup=None)

@@ -3,7 +3,7 @@ that names the command, the keyword and what is allowed; never a crash,
 a hang or a silently ignored argument."""
 import pytest
 
-from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning
+from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning, table_catalogue
 
 BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype {E}
 fix m2 all property/global poissonsRatio peratomtype 0.3
@@ -69,11 +69,7 @@ CASES = {
 
 def catalogue():
     """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
-    good = BASE.format(**GOOD)
-    for name in sorted(CASES):
-        changes, expected = CASES[name]
-        yield dict(command="pair_style gran model meltable", case=name, deck=BASE.format(**dict(GOOD, **changes)), good=good,
-                   expected=expected, variables=None, setup=None)
+    return table_catalogue("pair_style gran model meltable", BASE, GOOD, CASES)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

@@ -2,7 +2,7 @@
 keyword or property, and what is allowed."""
 import pytest
 
-from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning
+from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning, table_catalogue
 
 BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype 1.0e4
 fix m2 all property/global poissonsRatio peratomtype 0.3
@@ -66,11 +66,7 @@ CASES = {
 
 def catalogue():
     """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
-    good = BASE.format(**GOOD)
-    for name in sorted(CASES):
-        changes, expected = CASES[name]
-        yield dict(command="fix melt/layer", case=name, deck=BASE.format(**dict(GOOD, **changes)), good=good,
-                   expected=expected, variables=None, setup=None)
+    return table_catalogue("fix melt/layer", BASE, GOOD, CASES)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
