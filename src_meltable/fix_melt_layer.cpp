@@ -35,9 +35,9 @@ static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), pair_(NULL), meltable_(NULL), history_offset_(-1),
-    fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL),
+    fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
-    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.),
+    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), stiffness_release_(0.),
     n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false)
 {
@@ -127,6 +127,7 @@ void FixMeltLayer::connect_properties()
   fix_sink_ = find("heatSink");
   fix_dD_ = find("meltThicknessChange");
   fix_power_ = find("dissipatedPower");
+  fix_stiffness_ = find("stiffnessPower");
 }
 
 void FixMeltLayer::init()
@@ -376,8 +377,11 @@ void FixMeltLayer::end_of_step()
   double *sink = fix_sink_->vector_atom;
   double *dD = fix_dD_->vector_atom;
   const double *power = fix_power_->vector_atom;
+  const double *stiffness = fix_stiffness_->vector_atom;
   for (int i = 0; i < nlocal; i++) {
     dD[i] = 0.;
+    /* the springs' stiffness-change energy: a ledger item of every grain (output 18) */
+    stiffness_release_ += stiffness[i] * dt;
     if (!(atom->mask[i] & groupbit)) {
       /* heat the contacts put into grains outside the group (e.g. wall
        * grains): not stored, reported as output 13 */
@@ -472,6 +476,7 @@ void FixMeltLayer::local_sums()
   local_[OUT_BONDS_BROKEN_SHEAR] = bonds_broken_shear_;
   local_[OUT_MELT_ELASTIC_RELEASE] = melt_elastic_release_;
   local_[OUT_BREAK_ELASTIC_RELEASE] = break_elastic_release_;
+  local_[OUT_STIFFNESS_RELEASE] = stiffness_release_;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
@@ -501,14 +506,15 @@ double FixMeltLayer::compute_vector(int k)
 
 /* restart: the cumulative counters (summed over ranks; rank 0 keeps them
  * after reading), after a version and a count (checked on reading) */
-static const double kRestartVersion = 2.;   /* 1: the count alone (sessions 1-3), refused */
-static const int kRestartValues = 10;
+/* 1: the count alone (sessions 1-3); 2: without the stiffness release (session 4); both refused */
+static const double kRestartVersion = 3.;
+static const int kRestartValues = 11;
 
 void FixMeltLayer::write_restart(FILE *fp)
 {
   double mine[kRestartValues] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
                                  heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
-                                 break_elastic_release_};
+                                 break_elastic_release_, stiffness_release_};
   double all[kRestartValues + 2];
   MPI_Allreduce(mine, all + 2, kRestartValues, MPI_DOUBLE, MPI_SUM, world);
   all[0] = kRestartVersion;
@@ -538,6 +544,7 @@ void FixMeltLayer::restart(char *buf)
   bonds_broken_shear_ = keep ? v[7] : 0.;
   melt_elastic_release_ = keep ? v[8] : 0.;
   break_elastic_release_ = keep ? v[9] : 0.;
+  stiffness_release_ = keep ? v[10] : 0.;
 }
 
 /* ghosts: temperature, melt thickness and its change this step */

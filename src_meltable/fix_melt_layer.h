@@ -61,7 +61,7 @@ class FixMeltLayer : public Fix {
     OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
     OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_BONDS_BROKEN_TENSION,
     OUT_BONDS_BROKEN_SHEAR, OUT_MELT_ELASTIC_RELEASE,
-    OUT_BREAK_ELASTIC_RELEASE, OUT_COUNT
+    OUT_BREAK_ELASTIC_RELEASE, OUT_STIFFNESS_RELEASE, OUT_COUNT
   };
 
  private:
@@ -86,7 +86,7 @@ class FixMeltLayer : public Fix {
   class PairGran *pair_;
   LIGGGHTS::PairStyles::GranularMeltable *meltable_;   /* the pair style; owns the bonds */
   int history_offset_;                                 /* its first history slot */
-  class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_dD_;
+  class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_stiffness_, *fix_dD_;
 
   std::vector<double> conduction_;   /* per local atom, this step */
 
@@ -96,6 +96,8 @@ class FixMeltLayer : public Fix {
   double bonds_broken_tension_, bonds_broken_shear_;   /* counted on rank 0 only */
   double melt_elastic_release_;    /* Eq. 3 energy freed by melt changes (cumulative, this rank's share) */
   double break_elastic_release_;   /* Eq. 3 energy removed by bond breaks (cumulative, rank 0) */
+  double stiffness_release_;       /* spring energy freed by stiffness changes, stiffnessPower (cumulative,
+                                      this rank's grains, in the group or not) */
   std::string events_path_;   /* bond_events keyword (the file is MeltableBonds') */
   /* this step, this rank */
   double n_bonds_, n_melt_contacts_;

@@ -254,10 +254,12 @@ inline double slip_power(double ft_spring, double ft_limit, double kt, double dt
   return (ft_spring - ft_limit) * (ft_spring + ft_limit) / (2. * kt * dt);
 }
 
-/* Power booked as heat when the Mindlin stiffness changes from k_t,prev to
+/* Energy per dt freed when the Mindlin stiffness changes from k_t,prev to
  * k_t under a spring xi_prev: the spring energy changes by
- * 1/2 (k_t - k_t,prev) |xi_prev|^2 without work, so the heat is minus that
- * over dt (energy_prev = 1/2 k_t,prev |xi_prev|^2). */
+ * 1/2 (k_t - k_t,prev) |xi_prev|^2 without work, so the freed energy is
+ * minus that over dt (energy_prev = 1/2 k_t,prev |xi_prev|^2); negative
+ * while a contact loads.  Booked as a ledger item, not heat (docs/model.md
+ * 10.7). */
 inline double spring_stiffening_power(double energy_prev, double kt, double xi_sq_prev, double dt)
 {
   return (energy_prev - 0.5 * kt * xi_sq_prev) / dt;

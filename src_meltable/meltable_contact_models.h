@@ -70,6 +70,10 @@ struct ContactLoad {
   double Ft[3];  /* tangential force */
   double Mb[3];  /* bond moment on i (on j: -Mb) */
   double power;  /* dissipated power: becomes heat (docs/model.md section 4) */
+  /* energy per dt that the springs' stiffness changes free at fixed spring
+   * extension (Mindlin k_t and bond springs following the overlap; either
+   * sign): not heat, a ledger item (docs/model.md 10.7, 10.8) */
+  double stiffness_power;
 };
 
 /* What the bond sub-model decided this step. */
@@ -79,6 +83,7 @@ struct BondSpringStep {
   bool stretched;         /* broken in tension by the stretch limit */
   double normal_energy;   /* at a break: Eq. 3's energy it removes (a ledger item, not heat) */
   double released_heat;   /* at a break with broken_bond frozen_reference: Eq. 3's tension energy, heat */
+  double stiffness_power; /* energy per dt freed by the change of the springs' stiffness (ledger, not heat) */
   bond::Stiffness k;      /* spring stiffnesses (0 without bond springs) */
   RelativeRotation w;     /* valid while bonded */
 };
@@ -148,7 +153,7 @@ inline double break_keeping_frozen_reference(double &delta_b, double e_star, dou
 /* 1. Bond springs and breakage (docs/model.md sections 3 and 6).  The
  * springs follow the relative motion; their stiffnesses follow a_b (which
  * freezing and melting change), and the energy that change frees without
- * work is heat, as for the Mindlin spring.  Mohr-Coulomb on the elastic
+ * work is a ledger item (out.stiffness_power), as for the Mindlin spring.  Mohr-Coulomb on the elastic
  * loads (all magnitudes: both copies of a pair decide alike); a bond
  * stretched beyond stretch_limit (half the neighbour skin) breaks in
  * tension.  A break releases the springs' energy as heat and removes the
@@ -168,6 +173,7 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
   out.stretched = false;
   out.normal_energy = 0.;
   out.released_heat = 0.;
+  out.stiffness_power = 0.;
   double &delta_b = s[history::DELTA_B];
   double *const bshear = &s[history::BOND_SHEAR];
   double *const broll = &s[history::BOND_ROLL];
@@ -185,7 +191,7 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
   if (p.bond_springs) out.k = bond::stiffness(p.e_star, g.a_b, p.bond_shear_ratio);
   if (update) {
     const double sq_prev = dot3(bshear, bshear), rq_prev = dot3(broll, broll);
-    power += (s[history::BOND_ENERGY] - bond::spring_energy(out.k, sq_prev, rq_prev, btwist * btwist)) / dt;
+    out.stiffness_power = (s[history::BOND_ENERGY] - bond::spring_energy(out.k, sq_prev, rq_prev, btwist * btwist)) / dt;
     advance_in_plane(bshear, k.vt, dt, k.en);
     advance_in_plane(broll, out.w.wb, dt, k.en);
     btwist += out.w.wn * dt;
@@ -249,9 +255,10 @@ inline void normal_force(const contact::ContactGeometry &g, double delta_b, bool
 
 /* 3. Tangential force: the Mindlin spring with the Coulomb cut on dry solid
  * contacts (stock history model), with the stock tangential dashpot while
- * sticking.  The energy a change of k_t frees without work, the slip work
- * and the dashpot power are heat.  Melt-involved (or no solid overlap): no
- * friction, the spring is cleared and its energy becomes heat.  Owns SHEAR_*
+ * sticking.  The slip work and the dashpot power are heat; the energy a
+ * change of k_t frees without work is a ledger item (load.stiffness_power,
+ * docs/model.md 10.7).  Melt-involved (or no solid overlap): no friction,
+ * the spring is cleared and its energy becomes heat.  Owns SHEAR_*
  * and TANGENTIAL_STIFFNESS. */
 inline void tangential_force(double *s, const contact::ContactGeometry &g, const PairParams &p, double meff,
                              const ContactKinematics &k, double dt, bool update, ContactLoad &load)
@@ -275,7 +282,7 @@ inline void tangential_force(double *s, const contact::ContactGeometry &g, const
   const double shrmag = std::sqrt(dot3(shear, shear));
   const double kt = contact::hertz_tangential_stiffness(p.geff, g.a_s);
   if (update) {
-    load.power += contact::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
+    load.stiffness_power += contact::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
     s[history::TANGENTIAL_STIFFNESS] = kt;
   }
   for (int d = 0; d < 3; d++) load.Ft[d] = -(kt * shear[d]);

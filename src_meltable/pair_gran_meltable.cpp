@@ -48,6 +48,7 @@ namespace PairStyles {
 static const char *const kCaller = "pair_style gran model meltable";
 static const char *const kMeltThickness = "meltThickness";
 static const char *const kDissipatedPower = "dissipatedPower";
+static const char *const kStiffnessPower = "stiffnessPower";
 /* restart settings: version and number of ints (write_restart_settings) */
 static const int kRestartVersion = 3;
 static const int kRestartFlags = 6;
@@ -79,7 +80,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     bonds_(lmp), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
-    viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_temp_(NULL)
+    viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL)
 {
   /* history slots, in the order of the table (meltable_history.h) */
   for (int k = 0; k < hs::COUNT; k++) {
@@ -111,18 +112,18 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
     else kw.unknown();
   }
 
-  /* per-atom storage: melt thickness (read; created at 0 if the deck has none)
-   * and dissipated power (written) */
+  /* per-atom storage: melt thickness (read; created at 0 if the deck has none),
+   * dissipated power and the springs' stiffness-change power (written) */
   if (!modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false)) {
     const char *fixarg[] = {kMeltThickness, "all", "property/atom", kMeltThickness, "scalar",
                             "yes", "yes", "no", "0.0"};
     modify->add_fix_property_atom(9, const_cast<char **>(fixarg), kCaller);
   }
-  if (!modify->find_fix_property(kDissipatedPower, "property/atom", "scalar", 0, 0, kCaller, false)) {
-    const char *fixarg[] = {kDissipatedPower, "all", "property/atom", kDissipatedPower, "scalar",
-                            "no", "no", "no", "0.0"};
-    modify->add_fix_property_atom(9, const_cast<char **>(fixarg), kCaller);
-  }
+  for (const char *name : {kDissipatedPower, kStiffnessPower})
+    if (!modify->find_fix_property(name, "property/atom", "scalar", 0, 0, kCaller, false)) {
+      const char *fixarg[] = {name, "all", "property/atom", name, "scalar", "no", "no", "no", "0.0"};
+      modify->add_fix_property_atom(9, const_cast<char **>(fixarg), kCaller);
+    }
 }
 
 void GranularMeltable::require_positive_per_type(const char *name, const double *values, bool allow_zero)
@@ -168,9 +169,11 @@ void GranularMeltable::init_granular()
       modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false));
   fix_power_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kDissipatedPower, "property/atom", "scalar", 0, 0, kCaller, false));
-  if (!fix_melt_ || !fix_power_)
-    error->all(FLERR, "pair_style gran model meltable: per-atom meltThickness / dissipatedPower "
-                      "was removed (unfix?); they are created by the pair style");
+  fix_stiffness_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(kStiffnessPower, "property/atom", "scalar", 0, 0, kCaller, false));
+  if (!fix_melt_ || !fix_power_ || !fix_stiffness_)
+    error->all(FLERR, "pair_style gran model meltable: per-atom meltThickness / dissipatedPower / "
+                      "stiffnessPower was removed (unfix?); they are created by the pair style");
 }
 
 /* Elastic, damping and friction tables of the types in use: the bad values
@@ -400,6 +403,7 @@ struct GranularMeltable::StepData {
   double stretch_limit;  /* a bond stretched beyond this gap breaks in tension: half the skin */
   const double *melt;    /* meltThickness, ghosts included */
   double *power_atom;    /* dissipatedPower (local grains) */
+  double *stiffness_atom;  /* stiffnessPower (local grains) */
 };
 
 meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) const
@@ -478,8 +482,9 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
   }
   s.melt = fix_melt_->vector_atom;
   s.power_atom = fix_power_->vector_atom;
+  s.stiffness_atom = fix_stiffness_->vector_atom;
   if (s.update_history) {
-    for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = 0.;
+    for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = s.stiffness_atom[i] = 0.;
     bonds_.begin_step();
   }
 }
@@ -555,6 +560,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
   const mm::BondSpringStep bond = mm::bond_springs(slots, g, p, k, s.omega[i], s.omega[j], s.dt, update,
                                                    s.stretch_limit, bond_bit, load.power);
+  load.stiffness_power += bond.stiffness_power;
   if (bond.mode != mb::INTACT)
     bonds_.record_break(i, j, bond.mode == mb::BROKEN_TENSION ? MeltableBonds::BROKEN_TENSION
                                                               : MeltableBonds::BROKEN_SHEAR,
@@ -576,8 +582,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   apply_load(pg, s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
 
   /* diagnostics (the contact radius is fix melt/layer's conduction
-   * contract) and the heat tally: the power of a real step only, half to
-   * each grain */
+   * contract), the heat tally and the stiffness-change ledger item: the
+   * power of a real step only, half to each grain (heat: see heat_share_of_i) */
   slots[hs::kConductionRadius] = g.a;
   slots[hs::DELTA_S] = g.delta_s;
   slots[hs::MELT_INVOLVED] = g.melt_involved ? 1. : 0.;
@@ -586,6 +592,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     const double share_i = heat_share_of_i(i, j);
     s.power_atom[i] += share_i * load.power;
     if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
+    s.stiffness_atom[i] += 0.5 * load.stiffness_power;
+    if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
   }
 
   report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);

@@ -14,7 +14,9 @@
  * rebuilds and rank synchronisation.
  *
  * Per-atom: reads meltThickness (fix property/atom), writes dissipatedPower
- * (fix property/atom: half of every contact's dissipated power to each grain).
+ * (fix property/atom: half of every contact's dissipated power to each grain)
+ * and stiffnessPower (half of the energy per dt the contact's springs free
+ * by stiffness changes: a ledger item, not heat, docs/model.md 10.7).
  * See docs/pair_gran_meltable.md and docs/model.md sections 2-4. */
 #ifndef PAIR_GRAN_MELTABLE_H
 #define PAIR_GRAN_MELTABLE_H
@@ -134,6 +136,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* per-atom fixes */
   LAMMPS_NS::FixPropertyAtom *fix_melt_;
   LAMMPS_NS::FixPropertyAtom *fix_power_;
+  LAMMPS_NS::FixPropertyAtom *fix_stiffness_;   /* stiffnessPower: the ledger item of docs/model.md 10.7 */
   LAMMPS_NS::FixPropertyAtom *fix_temp_;
 };
 

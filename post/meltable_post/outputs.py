@@ -82,6 +82,7 @@ MELT_LAYER = FixOutputs("melt/layer", "src_meltable/fix_melt_layer.h", (
     "bonds_broken_shear",        # (cumulative)
     "melt_elastic_release",      # Eq. 3 energy freed by melt changes (cumulative)
     "break_elastic_release",     # Eq. 3 energy removed by bond breaks (cumulative)
+    "stiffness_elastic_release", # spring energy freed by stiffness changes (cumulative; docs/model.md 10.7)
 ))
 
 # enum FixWallShearSpring::Output (docs/fix_wall_shear_spring.md, "Output")

@@ -3,8 +3,10 @@ the contacts remove from mechanical energy becomes heat).
 
 In the sheared shear cell, with a melt layer on a quarter of the gouge
 grains (so friction, solid damping and melt viscosity all dissipate), the
-summed per-grain dissipated power integrated over the run must equal the
-mechanical energy the contacts removed:
+summed per-grain dissipated power integrated over the run, plus the energy
+the springs' stiffness changes freed (per-grain stiffnessPower: a ledger
+item, not heat, docs/model.md 10.7), must equal the mechanical energy the
+contacts removed:
 
     W_in - (KE_end - KE_start) - (U_end - U_start)
 
@@ -15,9 +17,9 @@ of the contacts, normal (Eq. 3 integrated: 2/5 E* sqrt(R*_s) delta_s^5/2)
 plus tangential springs (k_t |xi|^2 / 2), computed here with numpy from the
 dumped per-contact state and the grain radii.
 
-Tolerance: the balance is exact only as dt -> 0 (the pair style books the
-spring-energy change of the overlap-dependent Mindlin stiffness as heat, so
-nothing is lost at finite overlap).  What remains is first order in dt: the
+Tolerance: the balance is exact only as dt -> 0 (the spring-energy change
+of the overlap-dependent Mindlin stiffness is booked, so nothing is lost at
+finite overlap).  What remains is first order in dt: the
 Coulomb slip power from the spring cut-back is F v + k_t v^2 dt / 2, and the
 once-per-step sampling of the power.  Measured here: 1.2 %, 0.6 %, 0.3 % at
 dt = 5e-4, 2.5e-4, 1.25e-4.  So the test asks (a) 2 % at dt = 5e-4, (b) the
@@ -51,16 +53,17 @@ def closure(dt):
                                               dt=dt), log="log.closure")
     th = blocks[-1]
     ke = th["ke_gouge"] + th["erot"]
-    power, p_in = th["pdiss"], th["p_in"]
+    power, stiff, p_in = th["pdiss"], th["pstiff"], th["p_in"]
     # trapezoid over steps; the sample at step 0 is the setup pass (no heat), skip it
     w_in = dt * (0.5 * p_in[1] + p_in[2:-1].sum() + 0.5 * p_in[-1])
     heat = dt * (0.5 * power[1] + power[2:-1].sum() + 0.5 * power[-1])
+    stiffness = dt * (0.5 * stiff[1] + stiff[2:-1].sum() + 0.5 * stiff[-1])
     c0, c1 = read_contacts(wd / "contacts", CONTACTS)
     grains = {t: (radius[t], melt.get(t, 0.0)) for t in radius}     # no melt/layer: D stays
     u0, u1 = elastic_energy(c0, grains), elastic_energy(c1, grains)
     removed = w_in - (ke[-1] - ke[1]) - (u1 - u0)
     melt_contacts = int((c1["melt_involved"] > 0).sum())
-    return {"heat": heat, "removed": removed, "w_in": w_in, "melt_contacts": melt_contacts,
+    return {"heat": heat, "stiffness": stiffness, "booked": heat + stiffness, "removed": removed, "w_in": w_in, "melt_contacts": melt_contacts,
             "dke": ke[-1] - ke[1], "du": u1 - u0}
 
 
@@ -73,16 +76,17 @@ def test_heat_equals_removed_energy(results):
     r = results[5e-4]
     assert r["melt_contacts"] > 10            # melt viscosity takes part
     assert r["heat"] > 0.5 * r["w_in"] > 0    # most of the work becomes heat
-    assert r["heat"] == pytest.approx(r["removed"], rel=0.02), r
+    assert r["stiffness"] != 0.0              # the stiffness-change item is there
+    assert r["booked"] == pytest.approx(r["removed"], rel=0.02), r
 
 
 def test_mismatch_is_first_order_in_dt(results):
-    err = {dt: (r["heat"] - r["removed"]) / r["heat"] for dt, r in results.items()}
+    err = {dt: (r["booked"] - r["removed"]) / r["booked"] for dt, r in results.items()}
     assert 1.6 <= err[5e-4] / err[2.5e-4] <= 2.5, err
 
 
 def test_extrapolated_closure(results):
     r1, r2 = results[5e-4], results[2.5e-4]
-    heat0 = 2 * r2["heat"] - r1["heat"]          # Richardson, first order
+    heat0 = 2 * r2["booked"] - r1["booked"]      # Richardson, first order
     removed0 = 2 * r2["removed"] - r1["removed"]
     assert heat0 == pytest.approx(removed0, rel=2e-3)

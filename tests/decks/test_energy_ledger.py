@@ -2,7 +2,7 @@
 melts, re-freezes, bonds and breaks bonds (docs/model.md sections 3-6; fix
 melt/layer on every grain, no boundary sink, bondStrength 1 % of E):
 
-    W_driver = dKE + dU_elastic + d(sensible + latent) + U_melt + U_break
+    W_driver = dKE + dU_elastic + d(sensible + latent) + U_melt + U_break + U_stiffness
 
 Stage 1 shears under the normal load until grains melt at their contacts;
 stage 2 holds the top wall still (no work) while conduction freezes the melt
@@ -13,7 +13,9 @@ thickness), sensible and latent heat from the fix's outputs, and U_melt
 (fix melt/layer output 16, melt_elastic_release) is the elastic energy of Eq. 3 that melt changes
 free without work (the model does not make it heat; docs/fix_melt_layer.md),
 U_break (output 17, break_elastic_release) the jump of Eq. 3's energy at bond breaks (the force
-jumps to the Hertz law; negative for compressed bonds).  With broken_bond
+jumps to the Hertz law; negative for compressed bonds), U_stiffness (output
+18, stiffness_elastic_release) the springs' energy that stiffness changes at
+fixed extension free (docs/model.md 10.7, 10.8; not heat).  With broken_bond
 frozen_reference the breaks keep the frozen overlap as reference: U_break is
 0 and the ledger must close without it.
 
@@ -22,10 +24,10 @@ Two checks:
   (conduction moves heat, the phase split conserves it): 1e-10.
 - the whole ledger closes to first order in dt (the known O(dt) errors are
   the dissipation closure's, test_dissipation_closure.py, and the once-per-
-  step melt update).  Measured: -2.42 % at dt = 5e-4, -1.17 % at 2.5e-4
-  (ratio 2.07), extrapolated to dt = 0: 0.09 %, with 720 and 440 bonds
-  broken (U_break about -0.19, U_melt 0.36 and 0.23, of a driver work of
-  3.76).  Without U_melt the mismatch stays at a few per cent of the work
+  step melt update).  Measured: -2.37 % at dt = 5e-4, -1.19 % at 2.5e-4
+  (ratio 1.99), extrapolated to dt = 0: 0.01 %, with 585 and 719 bonds
+  broken (U_break -0.23 and -0.26, U_melt 0.29 and 0.37, U_stiffness -0.035
+  and -0.041, of a driver work of 3.76).  Without U_melt the mismatch stays at a few per cent of the work
   (proportional to the melt produced, whatever dt).  Required: 10 % at
   dt = 5e-4, a ratio of the two mismatches in [1.6, 2.5], and the
   Richardson extrapolation within 0.5 %.
@@ -84,7 +86,8 @@ def ledger(dt, nranks=1, keep=None, broken_bond="hertz"):
             "bonds_formed": s2[HEAT("bonds_formed")][-1], "bonds": s2[HEAT("bonds")][-1],
             "bonds_broken": s2[HEAT("bonds_broken_tension")][-1] + s2[HEAT("bonds_broken_shear")][-1],
             "melt_release": s2[HEAT("melt_elastic_release")][-1],
-            "break_release": s2[HEAT("break_elastic_release")][-1]}
+            "break_release": s2[HEAT("break_elastic_release")][-1],
+            "stiffness_release": s2[HEAT("stiffness_elastic_release")][-1]}
 
 
 @pytest.fixture(scope="module")
@@ -99,7 +102,8 @@ def frozen():
 
 
 def mismatch(r):
-    return (r["work"] - r["dke"] - r["du"] - r["dheat"] - r["melt_release"] - r["break_release"]) / r["work"]
+    return (r["work"] - r["dke"] - r["du"] - r["dheat"] - r["melt_release"] - r["break_release"]
+            - r["stiffness_release"]) / r["work"]
 
 
 def test_melts_and_refreezes(results):

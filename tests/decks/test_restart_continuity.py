@@ -63,17 +63,17 @@ def test_restart_continues_exactly(prepared, nranks):
 
 
 def test_restart_of_another_state_version_is_refused(prepared):
-    """A restart whose fix melt/layer state carries another version (here the older layout's
-    count alone, written by sessions 1-3) stops with the fix's ERROR, not a misread."""
+    """A restart whose fix melt/layer state carries another version (here version 2, written by
+    session 4 without the stiffness-change item) stops with the fix's ERROR, not a misread."""
     import struct
     from lmprun import first_error
     wd = workdir("restart.version")
     run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": 10, "n2": 10,
                                                 "restart": "r.restart", "state": "stateA"}, log="log.A")
     blob = (wd / "r.restart").read_bytes()
-    header = struct.pack("dd", 2.0, 10.0)           # fix melt/layer: version 2, 10 values
+    header = struct.pack("dd", 3.0, 11.0)           # fix melt/layer: version 3, 11 values
     assert blob.count(header) == 1
-    (wd / "old.restart").write_bytes(blob.replace(header, struct.pack("dd", 1.0, 10.0)))
+    (wd / "old.restart").write_bytes(blob.replace(header, struct.pack("dd", 2.0, 11.0)))
     deck = (HERE / "in.restart_read").read_text()
     proc, error, text = first_error("restart.version.read", deck, {"deckdir": HERE, "n2": 10,
                                                                    "restart": wd / "old.restart", "state": "s"})

@@ -233,6 +233,50 @@ TEST(TangentialForce, StickSlipAndMelt)
   EXPECT_REL(l3.power * dt, 0.5 * kt * 1e-12, 1e-14);
 }
 
+TEST(TangentialForce, StiffnessChangeIsALedgerItemNotHeat)
+{
+  /* a sticking contact at rest whose overlap grew since the last step: k_t
+   * = 8 G_eff a_s rose from kt_prev, so the spring energy rose by 1/2 (k_t -
+   * kt_prev) |xi|^2 without work.  That change is stiffness_power (negative
+   * here), not heat: the heat of the step is 0 (no slip, no speed). */
+  const mm::PairParams p = params();
+  const mc::ContactGeometry g = mc::contact_geometry(0.5, 0.5, 0., 0., 0.99, 0.);
+  const double kt = 8. * p.geff * std::sqrt(0.25 * 0.01), kt_prev = 0.9 * kt, dt = 1e-4, xi = 1e-6;
+  const mm::ContactKinematics k = {{0., 0., 1.}, 0., {0., 0., 0.}};
+  double s[hs::COUNT] = {};
+  s[hs::SHEAR_X] = xi;
+  s[hs::TANGENTIAL_STIFFNESS] = kt_prev;
+  mm::ContactLoad load = {};
+  load.Fn = 100.;
+  mm::tangential_force(s, g, p, 0.3, k, dt, true, load);
+  EXPECT_EQ(load.power, 0.);
+  EXPECT_REL(load.stiffness_power * dt, -0.5 * (kt - kt_prev) * xi * xi, 1e-12);
+  EXPECT_REL(s[hs::TANGENTIAL_STIFFNESS], kt, 1e-12);
+}
+
+TEST(BondSprings, StiffnessChangeIsALedgerItemNotHeat)
+{
+  /* a bond whose a_b grew (freezing) under a sheared spring at rest: the
+   * springs' energy 1/2 K_s(a_b) |xi_b|^2 changed without work; that is
+   * out.stiffness_power, and no heat */
+  const mm::PairParams p = params();
+  const double R = 0.5, db = 1e-3, dt = 1e-4, xi = 1e-5;
+  mc::ContactGeometry g = mc::contact_geometry(R, R, 0., 0., 2. * R - db, db);
+  const mm::ContactKinematics k = {{1., 0., 0.}, 0., {0., 0., 0.}};
+  const double w0[3] = {0., 0., 0.};
+  const double a_b = std::sqrt(0.25 * db), Ks = p.bond_shear_ratio * 1.5 * p.e_star * a_b;
+  double s[hs::COUNT] = {};
+  s[hs::DELTA_B] = db;
+  s[hs::BOND_SHEAR_Y] = xi;
+  const double e_prev = 0.5 * (0.8 * Ks) * xi * xi;   /* energy at the smaller a_b of the last step */
+  s[hs::BOND_ENERGY] = e_prev;
+  double power = 0.;
+  const mm::BondSpringStep b = mm::bond_springs(s, g, p, k, w0, w0, dt, true, 1., true, power);
+  ASSERT_TRUE(b.bonded);
+  EXPECT_EQ(power, 0.);
+  EXPECT_REL(b.stiffness_power * dt, e_prev - 0.5 * Ks * xi * xi, 1e-12);
+}
+
 TEST(BondSprings, TensionBreakAtTheStrength)
 {
   /* a bonded pair pulled apart: no melt, delta_s = delta < delta_b, so Eq. 3
