@@ -476,7 +476,7 @@ void FixMeltLayer::local_sums()
   local_[OUT_BONDS_BROKEN_SHEAR] = bonds_broken_shear_;
   local_[OUT_MELT_ELASTIC_RELEASE] = melt_elastic_release_;
   local_[OUT_BREAK_ELASTIC_RELEASE] = break_elastic_release_;
-  local_[OUT_STIFFNESS_RELEASE] = stiffness_release_;
+  local_[OUT_STIFFNESS_ELASTIC_RELEASE] = stiffness_release_;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
