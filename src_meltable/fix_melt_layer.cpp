@@ -35,11 +35,11 @@ static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), pair_(NULL), meltable_(NULL), history_offset_(-1),
-    fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL),
+    fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_conduction_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
     bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), stiffness_release_(0.),
     n_bonds_(0.), n_melt_contacts_(0.),
-    reduced_step_(-1), sums_valid_(false)
+    reduced_step_(-1), sums_valid_(false), sums_fresh_(false), counts_fresh_(false)
 {
   count_and_volume_[0] = count_and_volume_[1] = 0.;
   bool have_theta0 = false;
@@ -78,7 +78,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
 FixMeltLayer::~FixMeltLayer()
 {
   /* the pair style no longer splits heat for this group */
-  if (GranularMeltable *pair = GranularMeltable::instance(lmp)) pair->set_heat_split(0, false);
+  if (GranularMeltable *pair = GranularMeltable::instance(lmp)) pair->clear_heat_model();
 }
 
 int FixMeltLayer::setmask()
@@ -101,6 +101,8 @@ void FixMeltLayer::post_create()
     {"heatSink", "no", "no", "0.0"},
     {"meltThicknessChange", "no", "no", "0.0"},
     {"dissipatedPower", "no", "no", "0.0"},
+    {"stiffnessPower", "no", "no", "0.0"},
+    {"conductionPower", "no", "no", "0.0"},
   };
   for (const Prop &p : props) {
     if (modify->find_fix_property(p.name, "property/atom", "scalar", 0, 0, kStyle, false)) continue;
@@ -128,6 +130,7 @@ void FixMeltLayer::connect_properties()
   fix_dD_ = find("meltThicknessChange");
   fix_power_ = find("dissipatedPower");
   fix_stiffness_ = find("stiffnessPower");
+  fix_conduction_ = find("conductionPower");
 }
 
 void FixMeltLayer::init()
@@ -137,7 +140,6 @@ void FixMeltLayer::init()
   if (!pair_ || !pair_->contact_match("normal", "meltable") || !meltable_)
     error->all(FLERR, "fix melt/layer: needs pair_style gran model meltable tangential history");
   history_offset_ = meltable_->history_offset();
-  meltable_->set_heat_split(groupbit, edge_heat_inside_);
 
   const int ntypes = atom->ntypes;
   auto per_type = [&](const char *name, std::vector<double> &out) {
@@ -177,6 +179,8 @@ void FixMeltLayer::init()
     }
   }
   connect_properties();
+  /* the pair loop tallies conduction between group grains for this fix */
+  meltable_->set_heat_model(groupbit, edge_heat_inside_, conductivity_, fix_temp_, fix_conduction_);
   check_time_step();
 
   /* collective; the bonds' owner writes the events */
@@ -241,41 +245,8 @@ void FixMeltLayer::setup(int)
   for (int i = 0; i < atom->nlocal; i++) dD[i] = 0.;
   comm->forward_comm_fix(this);
   melt_contact_pass(false);
+  counts_fresh_ = true;
   local_sums();
-}
-
-/* Conduction over the touching contacts of two group grains, Q_ij = 2 a k_s
- * (theta_j - theta_i) (docs/model.md section 4), through the contact radius
- * a = sqrt(R* delta) the pair style wrote this step (same positions). */
-void FixMeltLayer::conduction_pass()
-{
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const int *mask = atom->mask;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const double *T = fix_temp_->vector_atom;
-  NeighList *list = pair_->list;
-  double **first_hist = pair_->listgranhistory ? pair_->listgranhistory->firstdouble : NULL;
-  const int dnum = pair_->dnum();
-  if (!list || !first_hist) return;
-  conduction_.assign(nlocal, 0.);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit)) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double radsum = radius[i] + radius[j];
-      if (!(dx * dx + dy * dy + dz * dz < radsum * radsum)) continue;
-      const double a = first_hist[i][dnum * jj + history_offset_ + meltable::history::kConductionRadius];
-      const double q = mh::contact_conductance(a, conductivity_[type[i]], conductivity_[type[j]]) * (T[j] - T[i]);
-      conduction_[i] += q;
-      if (j < nlocal) conduction_[j] -= q;
-    }
-  }
 }
 
 /* The contacts after the melt changed: the bond overlap of every contact of
@@ -362,11 +333,9 @@ void FixMeltLayer::end_of_step()
 {
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  /* ghosts were re-created by a neighbour rebuild this step: refresh them */
-  if (neighbor->ago == 0) comm->forward_comm_fix(this);
-
-  conduction_pass();
-
+  /* conduction over the contacts: tallied by the pair loop of this step
+   * (GranularMeltable::conduct, set_heat_model) */
+  const double *conduction = fix_conduction_->vector_atom;
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
@@ -396,7 +365,7 @@ void FixMeltLayer::end_of_step()
     /* the meltable volume: the whole grain, or its outer shell of depth f R */
     const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : V;
     /* net heat power: conduction + generation + external source (section 5) */
-    const double E = (conduction_[i] + power[i] + source[i]) * dt;
+    const double E = (conduction[i] + power[i] + source[i]) * dt;
     mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, E, C, rhoL, Vmax, theta_m_[t]);
     /* boundary sinks (heatSink, filled each step by other fixes): never
      * below theta0, i.e. at most the heat content above solid at theta0 */
@@ -418,9 +387,26 @@ void FixMeltLayer::end_of_step()
     else heat_removed_ -= source[i] * dt;
   }
   comm->forward_comm_fix(this);
-  melt_contact_pass(true);
+  /* Eq. 5 and the elastic energy it frees where a melt layer changed (the
+   * bond and melt-contact counts come with that pass); the counts and the
+   * sums of the outputs are otherwise taken when an output asks for them
+   * (compute_vector: the same state, as nothing moves before the output) */
+  counts_fresh_ = melt_changed_here();
+  if (counts_fresh_) melt_contact_pass(true);
   bond_events_of_step();
-  local_sums();
+  sums_fresh_ = false;
+  reduced_step_ = -1;
+}
+
+/* Whether any local or ghost grain's melt layer changed this step (dD of
+ * ghosts: sent by the forward communication just before). */
+bool FixMeltLayer::melt_changed_here() const
+{
+  const double *dD = fix_dD_->vector_atom;
+  const int n = atom->nlocal + atom->nghost;
+  for (int i = 0; i < n; i++)
+    if (dD[i] != 0.) return true;
+  return false;
 }
 
 /* This step's bond breaks (the pair style's list, the same on every rank)
@@ -480,6 +466,7 @@ void FixMeltLayer::local_sums()
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
+  sums_fresh_ = true;
   reduced_step_ = -1;
 }
 
@@ -488,6 +475,11 @@ double FixMeltLayer::compute_vector(int k)
   if (k < 0 || k >= OUT_COUNT) return 0.;
   if (reduced_step_ != update->ntimestep) {
     if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
+    if (!sums_fresh_) {
+      if (!counts_fresh_) melt_contact_pass(false);
+      counts_fresh_ = true;
+      local_sums();
+    }
     double sums[OUT_COUNT + 2], out[OUT_COUNT + 2];
     for (int m = 0; m < OUT_COUNT; m++) sums[m] = local_[m];
     sums[OUT_COUNT] = count_and_volume_[0];

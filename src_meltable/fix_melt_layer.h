@@ -5,8 +5,9 @@
  *   fix ID group melt/layer theta0 <value> [max_melt_depth f] [bond_events file]
  *       [edge_contact_heat inside|split]
  *
- * Each step (end_of_step): conduction over the contacts of pair_style gran
- * model meltable, plus the contacts' dissipated power (per-atom
+ * Each step (end_of_step): conduction over the contacts (per-atom
+ * conductionPower, tallied for this fix by the pair loop of pair_style gran
+ * model meltable), plus the contacts' dissipated power (per-atom
  * dissipatedPower), plus a constant external power (per-atom heatSource,
  * set by the deck), minus boundary sinks (per-atom heatSink: the hook other
  * fixes fill each step; consumed and zeroed here, never cooling below
@@ -68,10 +69,10 @@ class FixMeltLayer : public Fix {
   void connect_properties();
   void check_time_step();
   void sync_melt_volume_with_thickness();
-  void conduction_pass();
   void melt_contact_pass(bool update_bonds);
   void follow_melt_at_contact(int i, int j, double *slots, int *flag, bool both, bool counted, double delta);
   void local_sums();
+  bool melt_changed_here() const;
   void bond_events_of_step();
 
   double theta0_;
@@ -86,9 +87,8 @@ class FixMeltLayer : public Fix {
   class PairGran *pair_;
   LIGGGHTS::PairStyles::GranularMeltable *meltable_;   /* the pair style; owns the bonds */
   int history_offset_;                                 /* its first history slot */
-  class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_stiffness_, *fix_dD_;
+  class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_stiffness_, *fix_conduction_, *fix_dD_;
 
-  std::vector<double> conduction_;   /* per local atom, this step */
 
   /* cumulative, this rank's share (summed over ranks for output/restart) */
   double heat_generated_, heat_removed_, heat_added_, heat_outside_;
@@ -106,6 +106,8 @@ class FixMeltLayer : public Fix {
   double count_and_volume_[2];    /* grains in the group, their volume (this rank) */
   bigint reduced_step_;
   bool sums_valid_;
+  bool sums_fresh_;     /* local_ holds this step's sums */
+  bool counts_fresh_;   /* n_bonds_, n_melt_contacts_ are this step's */
 };
 
 }  // namespace LAMMPS_NS

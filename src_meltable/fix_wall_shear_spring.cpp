@@ -145,9 +145,16 @@ void FixWallShearSpring::init()
         modify->find_fix_property("meltThickness", "property/atom", "scalar", 0, 0, kStyle, false));
   }
   melt_ = NULL;
+  temp_ = sink_ = NULL;
+  pair_ = NULL;
   if (heat_loss_) {
     melt_ = static_cast<FixMeltLayer *>(modify->find_fix_style("melt/layer", 0));
     if (!melt_) fail(error, "heat_loss yes needs fix melt/layer");
+    temp_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kStyle));
+    sink_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("heatSink", "property/atom", "scalar", 0, 0, kStyle));
+    pair_ = static_cast<PairGran *>(force->pair_match("gran", 1));
   }
 }
 
@@ -319,12 +326,8 @@ void FixWallShearSpring::final_integrate()
  *     2 q_b(theta_bar) A. */
 void FixWallShearSpring::wall_heat_loss()
 {
-  FixPropertyAtom *ftemp = static_cast<FixPropertyAtom *>(
-      modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kStyle));
-  FixPropertyAtom *fsink = static_cast<FixPropertyAtom *>(
-      modify->find_fix_property("heatSink", "property/atom", "scalar", 0, 0, kStyle));
-  const double *T = ftemp->vector_atom;
-  double *sink = fsink->vector_atom;
+  const double *T = temp_->vector_atom;
+  double *sink = sink_->vector_atom;
   double lost = 0., lost_all = 0.;
   if (heat_loss_temperature_ == LOSS_FROM_LAYER) loss_from_layer(T, sink, lost);
   else loss_from_face_grains(T, sink, lost);
@@ -369,18 +372,21 @@ void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &
 
 void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, double &lost)
 {
-  PairGran *pg = static_cast<PairGran *>(force->pair_match("gran", 1));
-  if (!pg || !pg->list) return;
+  if (!pair_ || !pair_->list) return;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x;
   const double *radius = atom->radius;
-  std::vector<int> face(nlocal, 0);   /* 1: touches the top wall, 2: the bottom wall */
-  NeighList *list = pg->list;
+  std::vector<int> &face = face_;
+  face.assign(nlocal, 0);
+  const int wall_bits = groupbit | bottom_bit_;
+  NeighList *list = pair_->list;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
+    const bool i_wall = mask[i] & wall_bits;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (i_wall == bool(mask[j] & wall_bits)) continue;   /* only gouge-wall pairs can make a face grain */
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rs = radius[i] + radius[j];
       if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;

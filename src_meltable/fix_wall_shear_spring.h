@@ -19,6 +19,8 @@ FixStyle(wall/shear/spring,FixWallShearSpring)
 #ifndef LMP_FIX_WALL_SHEAR_SPRING_H
 #define LMP_FIX_WALL_SHEAR_SPRING_H
 
+#include <vector>
+
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -82,6 +84,10 @@ class FixWallShearSpring : public Fix {
   /* this step */
   double area_, fg_[2], drive_force_, u_prev_, min_gap_, gap_, y_bottom_;
   class FixMeltLayer *melt_;
+  /* heat_loss yes: looked up at init */
+  class FixPropertyAtom *temp_, *sink_;
+  class PairGran *pair_;
+  std::vector<int> face_;   /* per local grain: 1 touches the top wall, 2 the bottom wall (reused) */
 };
 
 }  // namespace LAMMPS_NS

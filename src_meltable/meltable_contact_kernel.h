@@ -90,12 +90,14 @@ inline ContactGeometry contact_geometry(double R_i, double R_j, double D_i, doub
   g.delta_s = g.delta - (D_i + D_j);
   g.reff = R_i * R_j / (R_i + R_j);
   g.reff_s = effective_radius(R_i - D_i, R_j - D_j);
-  g.a = g.delta > 0. ? std::sqrt(g.reff * g.delta) : 0.;
+  g.melt_involved = (D_i + D_j) > 0.;
   g.a_s = g.delta_s > 0. ? std::sqrt(g.reff_s * g.delta_s) : 0.;
+  /* without melt the cores are the grains: a = a_s to the last bit (same
+   * products), one square root less per dry contact */
+  g.a = !g.melt_involved ? g.a_s : (g.delta > 0. ? std::sqrt(g.reff * g.delta) : 0.);
   g.a_b = delta_b > 0. ? std::sqrt(g.reff_s * delta_b) : 0.;
   g.arm_i = R_i - 0.5 * g.delta;
   g.arm_j = R_j - 0.5 * g.delta;
-  g.melt_involved = (D_i + D_j) > 0.;
   return g;
 }
 

@@ -26,6 +26,7 @@
 #include "meltable_bond_kernel.h"
 #include "meltable_contact_kernel.h"
 #include "meltable_contact_models.h"
+#include "meltable_heat_kernel.h"
 #include "meltable_history.h"
 #include "meltable_timestep_check.h"
 #include "modify.h"
@@ -41,6 +42,7 @@ namespace mc = meltable::contact;
 namespace mb = meltable::bond;
 namespace mm = meltable::model;
 namespace hs = meltable::history;
+namespace mh = meltable::heat;
 
 namespace LIGGGHTS {
 namespace PairStyles {
@@ -77,10 +79,11 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
   : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
     tangential_damping_(true), bond_damping_(true), bond_springs_(true), broken_bond_frozen_(false),
     viscosity_law_(VISCOSITY_CONSTANT),
-    bonds_(lmp), heat_group_bit_(0), edge_heat_inside_(false),
+    bonds_(lmp), pair_params_stride_(0), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
-    viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL)
+    viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
+    fix_heat_temp_(NULL), fix_conduction_(NULL)
 {
   /* history slots, in the order of the table (meltable_history.h) */
   for (int k = 0; k < hs::COUNT; k++) {
@@ -164,6 +167,7 @@ void GranularMeltable::init_granular()
   read_viscosity_parameters();
   read_bond_parameters();
   check_time_step();
+  tabulate_pair_params();
 
   fix_melt_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kMeltThickness, "property/atom", "scalar", 0, 0, kCaller, false));
@@ -404,6 +408,8 @@ struct GranularMeltable::StepData {
   const double *melt;    /* meltThickness, ghosts included */
   double *power_atom;    /* dissipatedPower (local grains) */
   double *stiffness_atom;  /* stiffnessPower (local grains) */
+  const double *temp;      /* Temp, ghosts included (conduction; NULL without fix melt/layer) */
+  double *conduction_atom; /* conductionPower (local grains; NULL without fix melt/layer) */
 };
 
 meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) const
@@ -421,6 +427,17 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
   return p;
+}
+
+/* The sub-models' parameters of every type pair, once per init (the
+ * per-type tables do not change during a run). */
+void GranularMeltable::tabulate_pair_params()
+{
+  const int ntypes = force->registry.max_type();   /* the types the registry's tables hold */
+  pair_params_stride_ = ntypes + 1;
+  pair_params_.assign(pair_params_stride_ * pair_params_stride_, mm::PairParams());
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) pair_params_[i * pair_params_stride_ + j] = pair_params(i, j);
 }
 
 /* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner). */
@@ -478,11 +495,17 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
       }
     fix_melt_->do_forward_comm();
     if (fix_temp_) fix_temp_->do_forward_comm();
+    else if (fix_heat_temp_) fix_heat_temp_->do_forward_comm();
     bonds_.restore_separated(pg, history_offset_);
   }
   s.melt = fix_melt_->vector_atom;
   s.power_atom = fix_power_->vector_atom;
   s.stiffness_atom = fix_stiffness_->vector_atom;
+  const bool conduction = s.update_history && heat_group_bit_ && fix_conduction_ && fix_heat_temp_;
+  s.temp = conduction ? fix_heat_temp_->vector_atom : NULL;
+  s.conduction_atom = conduction ? fix_conduction_->vector_atom : NULL;
+  if (s.conduction_atom)
+    for (int i = 0; i < s.nlocal; i++) s.conduction_atom[i] = 0.;
   if (s.update_history) {
     for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = s.stiffness_atom[i] = 0.;
     bonds_.begin_step();
@@ -551,7 +574,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
   const mm::PairInertia m = pair_inertia(pg, s, i, j);
-  const mm::PairParams p = pair_params(itype, jtype);
+  const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], s.melt[i], s.melt[j], r, slots[hs::DELTA_B]);
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v[i], s.v[j], s.omega[i], s.omega[j],
                                                          g.arm_i, g.arm_j);
@@ -594,6 +617,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
     s.stiffness_atom[i] += 0.5 * load.stiffness_power;
     if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
+    if (s.conduction_atom && touching) conduct(s, i, j, g.a);
   }
 
   report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
@@ -635,6 +659,18 @@ double GranularMeltable::break_copy(int i, int j, double *slots) const
   }
   mm::clear_bond_springs(slots);
   return heat;
+}
+
+/* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
+ * touching contact of two grains of fix melt/layer's group, through the
+ * total contact radius a; into conductionPower, which the fix integrates. */
+void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
+{
+  if (!(s.mask[i] & heat_group_bit_) || !(s.mask[j] & heat_group_bit_)) return;
+  const double q = mh::contact_conductance(a, conductivity_[s.type[i]], conductivity_[s.type[j]]) *
+                   (s.temp[j] - s.temp[i]);
+  s.conduction_atom[i] += q;
+  if (j < s.nlocal) s.conduction_atom[j] -= q;
 }
 
 double GranularMeltable::heat_share_of_i(int i, int j) const

@@ -67,13 +67,27 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   int history_offset() const { return history_offset_; }
   /* E* = 4/3 Y_eff of a type pair (Eq. 4), valid after init */
   double effective_modulus(int itype, int jtype) const;
-  /* fix melt/layer: the group whose heat it integrates, and whether a
-   * contact at that group's edge gives all its heat to the grain inside
-   * (model::heat_share_of_i); group bit 0: half to each grain */
-  void set_heat_split(int heat_group_bit, bool edge_heat_inside)
+  /* fix melt/layer: the group whose heat it integrates, whether a contact
+   * at that group's edge gives all its heat to the grain inside
+   * (model::heat_share_of_i; group bit 0: half to each grain), and the
+   * conduction between two group grains the pair loop evaluates for it
+   * (docs/model.md 4.1: per-type conductivity, temperatures, the per-atom
+   * conductionPower it fills each step; one pass over the neighbours) */
+  void set_heat_model(int heat_group_bit, bool edge_heat_inside, const std::vector<double> &conductivity,
+                      LAMMPS_NS::FixPropertyAtom *temp, LAMMPS_NS::FixPropertyAtom *conduction)
   {
     heat_group_bit_ = heat_group_bit;
     edge_heat_inside_ = edge_heat_inside;
+    conductivity_ = conductivity;
+    fix_heat_temp_ = temp;
+    fix_conduction_ = conduction;
+  }
+  void clear_heat_model()
+  {
+    heat_group_bit_ = 0;
+    edge_heat_inside_ = false;
+    conductivity_.clear();
+    fix_heat_temp_ = fix_conduction_ = NULL;
   }
   double heat_share_of_i(int i, int j) const;
   /* melt viscosity of a grain of this type at temperature theta (the
@@ -96,6 +110,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void check_time_step();
   double contact_viscosity(int i, int j, int itype, int jtype) const;
   meltable::model::PairParams pair_params(int itype, int jtype) const;
+  void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s);
   double *select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist, double rsq,
                       double radsum, bool &touching);
@@ -105,6 +120,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
   meltable::model::PairInertia pair_inertia(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j) const;
+  void conduct(const StepData &s, int i, int j, double a) const;
   void apply_load(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, const double *force,
                   const double *torque_i, const double *torque_j);
 
@@ -123,6 +139,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * pair (1-based, [i][j]); +inf strength = never breaks */
   std::vector<std::vector<double> > bond_strength_, bond_shear_ratio_;
   MeltableBonds bonds_;
+  /* pair_params of every type pair, made at init: [itype * (ntypes + 1) + jtype] */
+  std::vector<meltable::model::PairParams> pair_params_;
+  int pair_params_stride_;
   int heat_group_bit_;            /* set by fix melt/layer; 0: none */
   bool edge_heat_inside_;
 
@@ -138,6 +157,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   LAMMPS_NS::FixPropertyAtom *fix_power_;
   LAMMPS_NS::FixPropertyAtom *fix_stiffness_;   /* stiffnessPower: the ledger item of docs/model.md 10.7 */
   LAMMPS_NS::FixPropertyAtom *fix_temp_;
+  /* conduction for fix melt/layer (set_heat_model) */
+  std::vector<double> conductivity_;              /* per type, 1-based */
+  LAMMPS_NS::FixPropertyAtom *fix_heat_temp_;     /* Temp */
+  LAMMPS_NS::FixPropertyAtom *fix_conduction_;    /* conductionPower (written) */
 };
 
 }  // namespace PairStyles

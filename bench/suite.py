@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""Benchmark suite (issue 13; docs/performance.md): every figure side by side in one invocation.
+
+On one prepared packing per size (meltable_post.packing, compressed by examples/stock_shear/
+in.prepare), with the same number of steps each, alternating the cases `--repeats` times:
+
+  stock         examples/stock_shear/in.shear, `gran model hertz tangential history`
+  melting off   the same deck with `gran model meltable` (no melt: the same forces)
+  cell loading  examples/shear_cell/in.shear_cell with the helper's parameters (G = 1, M = 0.5,
+                h/Delta = 0.1): pair + fix melt/layer + fix wall/shear/spring, before any melt
+  cell slip     the same cell continued from a restart written while its first slip melts
+                (melt and bonds present; small size only: the run to the slip is prepared once)
+
+each on 1 and 2 ranks.  Prints, per case: ns per atom-step of the whole loop (median), the ratio
+to stock of the same size and rank count, the speed-up of 2 ranks over 1, LIGGGHTS's memory
+estimate per rank, and its Pair / Neigh / Comm / Outpt / Other split (Other: the fixes).
+With --baseline LMP the cell cases run with that executable too (before/after of a change).
+
+    python bench/suite.py [--steps 10000] [--repeats 2] [--sizes small large] [--ranks 1 2]
+                          [--baseline OLD_LMP] [--no-slip] [--work DIR]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import statistics
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
+from meltable_post.outputs import MELT_LAYER  # noqa: E402
+from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
+from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, run_deck  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
+SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers": 14}}
+SLIP_SEARCH_STEPS, SLIP_RESTART_EVERY = 700_000, 10_000
+SPLIT = ("Pair", "Neigh", "Comm", "Outpt", "Other")
+HEAT = MELT_LAYER.of("heat")      # fix melt/layer of the shear deck
+
+
+def log_figures(text: str) -> dict:
+    """Loop time, steps, atoms, memory per rank and the time split of the last run of a log."""
+    loop, steps, atoms = re.findall(r"Loop time of ([\d.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms",
+                                    text)[-1]
+    out = {"loop": float(loop), "steps": int(steps), "atoms": int(atoms),
+           "memory_mb": float(re.findall(r"Memory usage per processor = ([\d.eE+-]+) Mbytes", text)[-1])}
+    for name in SPLIT:
+        out[name] = float(re.findall(rf"^{name}\s+time \(%\) = [\d.eE+-]+ \(([\d.eE+-]+)\)", text, re.M)[-1])
+    return out
+
+
+def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
+    p = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6)
+    (wd / "params.in").write_text(deck_variables(p, nsteps, thermo_every, nsteps))
+    return "params.in"
+
+
+def slip_restart(wd: Path, nranks: int, lmp: str) -> str:
+    """A restart file of the small cell written while its first slip melts (made once)."""
+    done = wd / "slip_restart.txt"
+    if done.exists():
+        return done.read_text().strip()
+    params = cell_params(wd, SLIP_SEARCH_STEPS, 1000)
+    blocks, _, _ = run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": params, "out": "slip",
+                                               "restart_every": SLIP_RESTART_EVERY}, log="log.slip", lmp=lmp)
+    steps = [s for b in blocks for s, f in zip(b["Step"], b[HEAT("melt_fraction")]) if f > 0.01]
+    if not steps:
+        raise RuntimeError(f"no melting slip within {SLIP_SEARCH_STEPS} steps (log.slip)")
+    step = int(-(-steps[0] // SLIP_RESTART_EVERY) * SLIP_RESTART_EVERY)
+    done.write_text(f"slip.restart.{step}\n")
+    return f"slip.restart.{step}"
+
+
+def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restart: str | None):
+    """(name, executable, deck, variables) of one size."""
+    stock = dict(common, data="prepared.data", nshear=steps, thermo_every=steps)
+    out = [("stock", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="hertz")),
+           ("melting off", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="meltable"))]
+    builds = [("", lmp)] + ([(" (baseline)", baseline)] if baseline else [])
+    params = cell_params(wd, steps, steps)
+    for tag, exe in builds:
+        out.append((f"cell loading{tag}", exe, CELL, {"data": "prepared.data", "params": params, "out": "b",
+                                                       "restart_every": 0}))
+        if restart:
+            out.append((f"cell slip{tag}", exe, CELL, {"params": params, "out": "b", "restart_every": 0,
+                                                        "resume": 1, "restart_file": restart,
+                                                        "nsteps": steps + int(restart.rsplit(".", 1)[1])}))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--steps", type=int, default=10000)
+    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--sizes", nargs="+", choices=sorted(SIZES), default=["small", "large"])
+    ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--baseline", help="another lmp_meltable for the cell cases (before/after)")
+    ap.add_argument("--no-slip", action="store_true", help="skip the slip case (its preparation runs 700k steps)")
+    ap.add_argument("--work", default="/tmp/meltable-bench", help="packings and the slip restart, kept between runs")
+    ap.add_argument("--lmp", default=None)
+    a = ap.parse_args()
+    lmp = a.lmp or lmp_executable()
+    rows = {}
+    for size in a.sizes:
+        wd = Path(a.work) / size
+        wd.mkdir(parents=True, exist_ok=True)
+        if not (wd / "geometry.json").exists():
+            geo, _ = prepare_shear_cell(wd, lmp=lmp, **SIZES[size])
+            (wd / "geometry.json").write_text(json.dumps({"area": geo["area"], "ntop": geo["n_wall"]}))
+        common = dict(json.loads((wd / "geometry.json").read_text()), deckdir=STOCK_SHEAR)
+        restart = None if (a.no_slip or size != "small") else slip_restart(wd, max(a.ranks), lmp)
+        for nranks in a.ranks:
+            todo = cases(size, wd, a.steps, lmp, a.baseline, common, restart)
+            for _ in range(a.repeats):
+                for name, exe, deck, variables in todo:
+                    run_deck(deck, nranks, wd, variables, log="log.bench", lmp=exe)
+                    f = log_figures((wd / "log.bench").read_text())
+                    rows.setdefault((size, nranks, name), []).append(f)
+    print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp}")
+    print("| size | atoms | ranks | case | ns / atom-step | / stock | 2 ranks vs 1 | MB / rank | "
+          + " | ".join(f"{s} %" for s in SPLIT) + " |")
+    print("|---" * (8 + len(SPLIT)) + "|")
+    for (size, nranks, name), fs in rows.items():
+        cost = statistics.median(f["loop"] * nranks / (f["atoms"] * f["steps"]) for f in fs)
+        wall = {n: statistics.median(g["loop"] for g in rows[(size, n, name)]) for n in a.ranks
+                if (size, n, name) in rows}
+        stock = statistics.median(g["loop"] for g in rows[(size, nranks, "stock")])
+        speedup = f"{wall[1] / wall[2]:.2f}" if nranks == 2 and 1 in wall else ""
+        split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
+        print(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
+              f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | {fs[0]['memory_mb']:.1f} | {split} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
