@@ -12,6 +12,7 @@ one point after the other, one rank each unless --np; a point with its result fi
 again (resumable).  Prints one table of invariants and one of ledger terms.
 
     python bench/soak.py [--nsteps 1000000] [--out /tmp/meltable-soak] [--points cyclic ...]
+    python bench/soak.py --points nonmelting --nsteps 200000 --dt-factor 0.5 --out DIR   # first order in dt
 """
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ POINTS = {
 THERMO_EVERY = 1000
 
 
-def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str) -> dict:
+def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_factor: float = 1.0) -> dict:
     pdir = root / f"G{POINTS[name]['G']:g}_M{POINTS[name]['M']:g}_r0.1"
     result = pdir / "soak.json"
     if result.exists():
@@ -48,6 +49,7 @@ def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str) -> dict
     pdir.mkdir(parents=True, exist_ok=True)
     geo, _ = prepare_shear_cell(pdir, seed=3, lmp=lmp)
     p = shear_cell_params(h_over_delta=0.1, h=6.6, **POINTS[name])
+    p["dt"] *= dt_factor
     (pdir / "params.in").write_text(deck_variables(p, nsteps, THERMO_EVERY, nsteps))
     (pdir / "in.ledger").write_text(ledger_deck(DECK.read_text()))
     t0 = time.time()
@@ -70,10 +72,12 @@ def main():
     ap.add_argument("--out", default="/tmp/meltable-soak")
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--points", nargs="+", choices=sorted(POINTS), default=list(POINTS))
+    ap.add_argument("--dt-factor", type=float, default=1.0,
+                    help="time step times this (the ledger's mismatch is first order in dt)")
     ap.add_argument("--lmp", default=None)
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
-    rows = [run_point(Path(a.out), name, a.nsteps, a.np, lmp) for name in a.points]
+    rows = [run_point(Path(a.out), name, a.nsteps, a.np, lmp, a.dt_factor) for name in a.points]
     print("| point | steps | wall s | ended | finite | lost atoms | min gap | melt in [0, f R] | min T - theta_0 |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
