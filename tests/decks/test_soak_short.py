@@ -1,7 +1,7 @@
 """The soak's shortened CI variant (bench/soak.py; docs/reliability.md, "Soak"): two of its regime
 points of the paper preset (cyclic G = 1, M = 0.8; fully melting G = 30, M = 0.3 with contain
 yes; the non-melting point differs from the cyclic one only in its thermal constants, which do not
-act before melting) for 20,000 steps each instead of 10^6, with the same checks:
+act on the grains before melting) for 20,000 steps each instead of 10^6, with the same checks:
 every thermo value finite, no lost grain, the run complete, melt thickness in [0, f R], no grain
 below theta_0, no negative heat power at any step, and the whole energy ledger (tests/decks/
 shear_cell.py cell_ledger) closed within 10 % of the driver work.  The ledger's mismatch is first
