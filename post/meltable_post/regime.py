@@ -58,7 +58,7 @@ import numpy as np
 from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
-from .outputs import CLUSTER_BOND
+from .outputs import CLUSTER_BOND, MELT_LAYER
 from .plot_cell import read_params
 from .cliutil import ArgumentParser
 
@@ -86,6 +86,9 @@ CLUSTER_IDS = ("cl", "clus", "cb")
 OPTIONAL_COLUMNS = {
     "clusters": tuple(CLUSTER_BOND.of(i)("clusters") for i in CLUSTER_IDS),
     "largest_cluster": tuple(CLUSTER_BOND.of(i)("largest") for i in CLUSTER_IDS),
+    # fix melt/layer (ID heat) cumulative break counts, when the deck prints them
+    "broken_tension": (MELT_LAYER.of("heat")("bonds_broken_tension"),),
+    "broken_shear": (MELT_LAYER.of("heat")("bonds_broken_shear"),),
 }
 
 
@@ -207,6 +210,8 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
             "theta_hat_min_before_next": float(theta[after].min()),
             "melt_min_before_next": float(melt[after].min()),
             "bonds_before": float(series["bonds"][ev.start]), "bonds_after": float(series["bonds"][ev.end]),
+            "bonds_broken": None, "bonds_broken_before_next": None,
+            "gap_before": float(series["gap"][ev.start]), "gap_after": float(series["gap"][ev.end]),
             "clusters_before": None, "clusters_after": None,
             "largest_cluster_before": None, "largest_cluster_after": None,
             "to_next_t_gamma": float(tn[nxt_any] - tn[ev.start]) if nxt_any is not None else None,
@@ -218,6 +223,11 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
             if name in series:
                 row[f"{name}_before"] = float(series[name][ev.start])
                 row[f"{name}_after"] = float(series[name][ev.end])
+        if "broken_tension" in series and "broken_shear" in series:
+            broken = series["broken_tension"] + series["broken_shear"]
+            row["bonds_broken"] = float(broken[ev.end] - broken[ev.start])
+            if nxt_any is not None:
+                row["bonds_broken_before_next"] = float(broken[nxt_any] - broken[ev.end])
         if melts[k]:
             refrozen = row["melt_min_before_next"] <= th.refrozen_max
             cooled = row["theta_hat_min_before_next"] <= th.theta_cooled
@@ -284,6 +294,9 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
         "v_star_over_v_D": median("v_star_over_v_D", melted and any(melts)),
         "stress_drop_over_sigma": median("stress_drop_over_sigma", melted and any(melts)),
         "max_melt_fraction": max_melt,
+        # the gap at the start of successive slips: its mean change per cycle (None below 2 slips)
+        "gap_drift_per_cycle": (_f((rows[-1]["gap_before"] - rows[0]["gap_before"]) / (len(rows) - 1))
+                                if len(rows) >= 2 else None),
         "granular_noise": noise,
         "t_gamma": float(t_gamma),
         "duration_t_gamma": float(tn[-1] - tn[0]),
@@ -299,7 +312,8 @@ EVENT_FIELDS = ["event", "start_step", "end_step", "t_start", "t_end", "t_start_
                 "stress_drop", "stress_drop_over_sigma", "peak_drive_stress_over_sigma", "slip", "v_star",
                 "v_star_over_v_D", "peak_melt_fraction", "melts", "theta_hat_before", "theta_hat_after",
                 "theta_hat_peak", "theta_hat_min_before_next", "melt_min_before_next", "bonds_before",
-                "bonds_after", "clusters_before", "clusters_after", "largest_cluster_before",
+                "bonds_after", "bonds_broken", "bonds_broken_before_next", "gap_before", "gap_after",
+                "clusters_before", "clusters_after", "largest_cluster_before",
                 "largest_cluster_after", "to_next_t_gamma", "to_next_melting_t_gamma", "interval"]
 
 

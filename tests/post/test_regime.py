@@ -11,13 +11,14 @@ import numpy as np
 import pytest
 
 import synthetic
-from meltable_post.outputs import CLUSTER_BOND, MELT_LAYER
+from meltable_post.outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
 from meltable_post.regime import Thresholds, analyse_logs, read_series
 
 POST = Path(__file__).resolve().parents[2] / "post"
 KD = 0.4 / 66.0                     # tau_p = 0.4 sigma, Delta = 66 = 10 h (h/Delta = 0.1)
 T_GAMMA = synthetic.GAP / synthetic.VD
 HEAT = MELT_LAYER.of("heat")             # fix melt/layer of the synthetic logs
+WALL = WALL_SHEAR_SPRING.of("wall")      # fix wall/shear/spring of the synthetic logs
 
 
 def write_run(d, kind, nrows=2500, order=None, extra=None):
@@ -72,6 +73,30 @@ def test_cluster_columns_when_present(tmp_path):
     e = r["events"][1]
     assert e["largest_cluster_before"] == 2 * e["bonds_before"] and e["largest_cluster_after"] == 0
     assert r["summary"]["has_clusters"]
+
+
+def test_breaks_and_gap_per_slip(tmp_path):
+    """Bonds broken in each slip and in the stick after it (from fix melt/layer's cumulative
+    break counts, when the log has them), the gap at each slip's start and end, and the gap's
+    drift per cycle: against a constructed cell that breaks one bond per row while slipping and
+    compacts by 0.01 per slip."""
+    def extra(c):
+        slipping = np.abs(c[WALL("wall_vx")]) > 3 * synthetic.VD
+        tension = np.cumsum(slipping).astype(float)
+        shear = np.cumsum(~slipping & (c[HEAT("bonds")] > 0)).astype(float)
+        gap = synthetic.GAP - 0.01 * np.cumsum(np.diff(slipping.astype(int), prepend=0) > 0)
+        return {HEAT("bonds_broken_tension"): tension, HEAT("bonds_broken_shear"): shear, WALL("gap"): gap}
+    cols = write_run(tmp_path, "cyclic", extra=extra)
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    ev = r["events"]
+    broken = cols[HEAT("bonds_broken_tension")] + cols[HEAT("bonds_broken_shear")]
+    for e, nxt in zip(ev, ev[1:] + [None]):
+        k0, k1 = e["start_step"], e["end_step"]
+        assert e["bonds_broken"] == broken[k1] - broken[k0] > 0
+        if nxt is not None:
+            assert e["bonds_broken_before_next"] == broken[nxt["start_step"]] - broken[k1] > 0
+        assert e["gap_before"] == cols[WALL("gap")][k0] and e["gap_after"] == cols[WALL("gap")][k1]
+    assert r["summary"]["gap_drift_per_cycle"] == pytest.approx(-0.01, abs=1e-12)
 
 
 def test_continuation_log_replaces_the_rows_after_the_restart(tmp_path):
