@@ -39,6 +39,7 @@ POINTS = {
     "fully": dict(G=30.0, M=0.3, wall_contain="yes"),
 }
 THERMO_EVERY = 1000
+RUN_TIMEOUT_S = 12 * 3600     # a 10^6-step point takes 5-20 min on one core
 
 
 def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_factor: float = 1.0) -> dict:
@@ -55,7 +56,8 @@ def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_fact
     t0 = time.time()
     try:
         run_deck(pdir / "in.ledger", nranks, pdir, {"data": "prepared.data", "params": "params.in", "out": "cell",
-                                                    "restart_every": 0}, log="log.cell", lmp=lmp)
+                                                    "restart_every": 0}, log="log.cell", lmp=lmp,
+                timeout=RUN_TIMEOUT_S)
     except Exception as e:          # a named stop of the wall fix is a result, checked below
         print(f"{name}: the run stopped: {str(e)[-300:]}", file=sys.stderr)
     out = {**check(pdir), "regime": name, "wall_s": round(time.time() - t0, 1)}
