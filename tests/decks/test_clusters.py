@@ -23,7 +23,7 @@ CL = CLUSTER_BOND.of("cl")               # compute cluster/bond of in.clusters
 @pytest.mark.parametrize("nranks", [1, 2])
 def test_clusters_are_connected_components(prepared, nranks):
     wd = workdir(f"clusters.{nranks}")
-    blocks, _, _ = run_deck(HERE / "in.clusters", nranks, wd, {"deckdir": HERE, "data": prepared, "n1": 4000})
+    blocks, _, _ = run_deck(HERE / "in.clusters", nranks, wd, {"deckdir": HERE, "data": prepared, "n1": 6000})
     th = blocks[-1]
     bonds = read_last_contacts(wd / "bonds.local", deck_keywords(HERE / "in.clusters")).cols("id_i", "id_j", "delta_b")
     grains = read_last(wd / "grains.dump")
