@@ -14,7 +14,7 @@ in.prepare), with the same number of steps each, alternating the cases `--repeat
 each on 1 and 2 ranks.  Prints, per case: ns per atom-step of the whole loop (median), the ratio
 to stock of the same size and rank count, the speed-up of 2 ranks over 1, LIGGGHTS's memory
 estimate per rank, and its Pair / Neigh / Comm / Outpt / Other split (Other: the fixes).
-With --baseline LMP the cell cases run with that executable too (before/after of a change).
+With --baseline LMP the meltable cases run with that executable too (before/after of a change).
 
     python bench/suite.py [--steps 10000] [--repeats 2] [--sizes small large] [--ranks 1 2]
                           [--baseline OLD_LMP] [--no-slip] [--work DIR]
@@ -77,11 +77,11 @@ def slip_restart(wd: Path, nranks: int, lmp: str) -> str:
 def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restart: str | None):
     """(name, executable, deck, variables) of one size."""
     stock = dict(common, data="prepared.data", nshear=steps, thermo_every=steps)
-    out = [("stock", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="hertz")),
-           ("melting off", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="meltable"))]
+    out = [("stock", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="hertz"))]
     builds = [("", lmp)] + ([(" (baseline)", baseline)] if baseline else [])
     params = cell_params(wd, steps, steps)
     for tag, exe in builds:
+        out.append((f"melting off{tag}", exe, STOCK_SHEAR / "in.shear", dict(stock, model="meltable")))
         out.append((f"cell loading{tag}", exe, CELL, {"data": "prepared.data", "params": params, "out": "b",
                                                        "restart_every": 0}))
         if restart:
@@ -97,7 +97,7 @@ def main():
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--sizes", nargs="+", choices=sorted(SIZES), default=["small", "large"])
     ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
-    ap.add_argument("--baseline", help="another lmp_meltable for the cell cases (before/after)")
+    ap.add_argument("--baseline", help="another lmp_meltable for the meltable cases (before/after)")
     ap.add_argument("--no-slip", action="store_true", help="skip the slip case (its preparation runs 700k steps)")
     ap.add_argument("--work", default="/tmp/meltable-bench", help="packings and the slip restart, kept between runs")
     ap.add_argument("--lmp", default=None)
