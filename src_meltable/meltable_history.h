@@ -52,11 +52,6 @@ enum Slot {
   SHEAR = SHEAR_X, BOND_SHEAR = BOND_SHEAR_X, BOND_ROLL = BOND_ROLL_X
 };
 
-/* The contract with fix melt/layer: it conducts heat through the contact
- * radius the pair wrote this step (Q = 2 a k_s dtheta, docs/model.md
- * section 4). */
-constexpr Slot kConductionRadius = CONTACT_RADIUS;
-
 struct SlotInfo {
   const char *name, *sign_rule, *kind, *owner, *meaning;
 };

@@ -604,10 +604,10 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   mm::contact_force_and_torques(load, k, g, i_forces.delta_F, i_forces.delta_torque, torque_j);
   apply_load(pg, s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
 
-  /* diagnostics (the contact radius is fix melt/layer's conduction
-   * contract), the heat tally and the stiffness-change ledger item: the
-   * power of a real step only, half to each grain (heat: see heat_share_of_i) */
-  slots[hs::kConductionRadius] = g.a;
+  /* diagnostics, then on a real step the heat tally, the stiffness-change
+   * ledger item (half to each grain; heat: see heat_share_of_i) and
+   * fix melt/layer's conduction through the total contact radius */
+  slots[hs::CONTACT_RADIUS] = g.a;
   slots[hs::DELTA_S] = g.delta_s;
   slots[hs::MELT_INVOLVED] = g.melt_involved ? 1. : 0.;
   if (update) {

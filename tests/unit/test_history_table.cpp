@@ -57,7 +57,6 @@ TEST(HistoryTable, RestartLayout)
   EXPECT_EQ(hs::BOND_ROLL, 12);
   EXPECT_EQ(hs::BOND_TWIST, 15);
   EXPECT_EQ(hs::BOND_ENERGY, 17);
-  EXPECT_EQ(hs::kConductionRadius, hs::CONTACT_RADIUS);
   /* vectors from j to i flip sign when i and j swap; scalars do not */
   for (int k = hs::SHEAR_X; k <= hs::SHEAR_Z; k++) EXPECT_STREQ(hs::slot_info(k).sign_rule, "1");
   for (int k = hs::BOND_SHEAR_X; k <= hs::BOND_ROLL_Z; k++) EXPECT_STREQ(hs::slot_info(k).sign_rule, "1");
