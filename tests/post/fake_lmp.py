@@ -24,6 +24,16 @@ import sys
 import time
 from pathlib import Path
 
+# run by its #! line, this may be a python3 without numpy: then the tests' interpreter
+# (MELTABLE_PYTHON: set by ctest and by tests/post/conftest.py) runs it instead
+try:
+    import numpy  # noqa: F401
+except ImportError:
+    _py = os.environ.get("MELTABLE_PYTHON")
+    if _py and os.path.realpath(_py) != os.path.realpath(sys.executable):
+        os.execv(_py, [_py, __file__] + sys.argv[1:])
+    raise
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import synthetic  # noqa: E402
 
