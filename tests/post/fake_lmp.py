@@ -26,11 +26,13 @@ from pathlib import Path
 
 # run by its #! line, this may be a python3 without numpy: then the tests' interpreter
 # (MELTABLE_PYTHON: set by ctest and by tests/post/conftest.py) runs it instead
+# (a venv's python is a link to the system's: compare the paths as given, and re-run once)
 try:
     import numpy  # noqa: F401
 except ImportError:
     _py = os.environ.get("MELTABLE_PYTHON")
-    if _py and os.path.realpath(_py) != os.path.realpath(sys.executable):
+    if _py and not os.environ.get("FAKE_LMP_REEXEC"):
+        os.environ["FAKE_LMP_REEXEC"] = "1"
         os.execv(_py, [_py, __file__] + sys.argv[1:])
     raise
 
