@@ -24,6 +24,15 @@ gtest_discover_tests(meltable_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS u
 # under MPI (executable and launcher come through the environment); build/
 # checks the configure's error messages.
 set(MELTABLE_MPIEXEC "${MPIEXEC_EXECUTABLE}")
+# ctest -j N (scripts/test.sh passes -j with the machine's core count) runs
+# tests side by side.  A deck test that starts 2-rank runs asks for 2
+# processors, so it runs alone on a 2-core machine; these deck tests run
+# LIGGGHTS on one rank only and ask for one (the launcher does not bind ranks
+# to cores, meltable_post.run.mpi_env, so two of them get a core each).
+set(MELTABLE_ONE_RANK_DECK_TESTS
+    test_bad_input test_melt_layer_bad_input test_wall_bad_input test_errors_catalogue
+    test_shear_cell_restart test_shear_cell_resume test_shear_cell_ledger test_soak_short
+    test_dissipation_closure test_wall_contain)
 foreach(kind_dir deck:decks build:build post:post)
   string(REPLACE ":" ";" _kd "${kind_dir}")
   list(GET _kd 0 kind)
@@ -36,5 +45,8 @@ foreach(kind_dir deck:decks build:build post:post)
              WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     set_tests_properties("${kind}.${_name}" PROPERTIES LABELS ${kind} TIMEOUT 1800
       ENVIRONMENT "MELTABLE_LMP=$<TARGET_FILE:lmp_meltable>;MELTABLE_PYTHON=${Python3_EXECUTABLE};MELTABLE_MPIEXEC=${MELTABLE_MPIEXEC};MELTABLE_WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/deck-runs;PYTHONPATH=${PROJECT_SOURCE_DIR}/post:${CMAKE_CURRENT_SOURCE_DIR}/decks")
+    if(kind STREQUAL "deck" AND NOT _name IN_LIST MELTABLE_ONE_RANK_DECK_TESTS)
+      set_tests_properties("${kind}.${_name}" PROPERTIES PROCESSORS 2)
+    endif()
   endforeach()
 endforeach()

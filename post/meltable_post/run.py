@@ -71,11 +71,18 @@ def launcher(nranks: int, fixed_ok: bool = True) -> list[str]:
 
 
 def mpi_env() -> dict:
-    """The environment for an MPI run: Open MPI allowed as root and to oversubscribe."""
+    """The environment for an MPI run: Open MPI allowed as root and to
+    oversubscribe, and not binding ranks to cores.  Open MPI binds the ranks of
+    a run of one or two ranks to cores counted from core 0, so two such runs
+    started side by side (a sweep, ctest -j) share the same core at half speed
+    each; with the policy `none` the kernel spreads them.  Each setting can be
+    overridden from the environment (e.g. OMPI_MCA_hwloc_base_binding_policy=core
+    for a benchmark that owns the machine)."""
     env = dict(os.environ)
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    env.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
     return env
 
 

@@ -62,7 +62,7 @@ from pathlib import Path
 
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
-from .run import Progress, watch
+from .run import Progress, mpi_env, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
 
@@ -204,10 +204,7 @@ def _run(cmd, cwd, log_path, timeout=None, progress=None):
 
     progress: (label, meltable_post.run.Progress of the log, seconds): a progress line
     (step, t/t_gamma, tau/sigma, melt fraction, ETA) every that many seconds."""
-    env = dict(os.environ)
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    env = mpi_env()
     with open(Path(cwd) / (Path(log_path).name + ".out"), "w") as out:
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT)
         if progress:
