@@ -35,7 +35,9 @@ from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, r
 
 REPO = Path(__file__).resolve().parents[1]
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
-SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers": 14}}
+# packings (meltable_post.packing.shear_cell): 604, 2,668, 8,356 and 29,556 grains (walls included)
+SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers": 14},
+         "8k": {"seed": 1, "nx": 34, "nz": 17, "layers": 16}, "30k": {"seed": 1, "nx": 66, "nz": 33, "layers": 14}}
 SLIP_SEARCH_STEPS, SLIP_RESTART_EVERY = 700_000, 10_000
 SPLIT = ("Pair", "Neigh", "Comm", "Outpt", "Other")
 HEAT = MELT_LAYER.of("heat")      # fix melt/layer of the shear deck
@@ -108,7 +110,7 @@ def main():
         wd = Path(a.work) / size
         wd.mkdir(parents=True, exist_ok=True)
         if not (wd / "geometry.json").exists():
-            geo, _ = prepare_shear_cell(wd, lmp=lmp, **SIZES[size])
+            geo, _ = prepare_shear_cell(wd, lmp=lmp, nranks=max(a.ranks), **SIZES[size])
             (wd / "geometry.json").write_text(json.dumps({"area": geo["area"], "ntop": geo["n_wall"]}))
         common = dict(json.loads((wd / "geometry.json").read_text()), deckdir=STOCK_SHEAR)
         restart = None if (a.no_slip or size != "small") else slip_restart(wd, max(a.ranks), lmp)

@@ -13,6 +13,14 @@ meltable_post.events.find_events, describes each one and classifies the run:
   (when the deck outputs them) the clusters and largest cluster at the start
   and the end, and the time to the next event in t_gamma = h0/v_D (h0 the
   initial gap, as in meltable_post.plot_cell);
+- the peak of the grains' shear stress on the wall in the stick before each
+  slip (`peak_step`):
+  the bonds, clusters and largest cluster there (`*_at_peak`) and the bonds
+  broken from there to the slip's end.  Welds that a slip crushes break as
+  the stress passes its peak, before the wall is fast enough for the slip to
+  be detected, so the counts at the start alone miss them; a slip *starts
+  welded* when the largest cluster at its peak has at least
+  `welded_min_cluster` grains (summary `slips_starting_welded`);
 - a slip *melts* when its peak melt fraction exceeds `melt_min`;
 - after each melting slip, the interval up to the next melting slip (or the
   end of the run) is labelled:
@@ -101,6 +109,7 @@ class Thresholds:
     theta_cooled: float = 0.3      # cooled: (theta_bar - theta_0)/dtheta_m falls to this or below
     tail_min_t_gamma: float = 3.0  # the run's tail is judged if it lasts at least this long
     min_slips: float = 1.0         # non-melting needs at least this many slip events (else too short to tell)
+    welded_min_cluster: float = 3.0  # a slip starts welded: largest cluster at the stress peak of at least this
 
 
 class RegimeError(ValueError):
@@ -191,6 +200,9 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
     rows = []
     labels = []
     for k, ev in enumerate(events):
+        # the peak of the grains' shear stress in the stick before the slip: where welds crush
+        stick_start = events[k - 1].end if k > 0 else 0
+        peak = stick_start + int(np.argmax(series["tau"][stick_start:ev.start + 1]))
         nxt_any = events[k + 1].start if k + 1 < len(events) else None
         later_melting = [r for r in melting_rows if r > ev.start]
         nxt_melt = later_melting[0] if later_melting else None
@@ -210,10 +222,12 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
             "theta_hat_min_before_next": float(theta[after].min()),
             "melt_min_before_next": float(melt[after].min()),
             "bonds_before": float(series["bonds"][ev.start]), "bonds_after": float(series["bonds"][ev.end]),
-            "bonds_broken": None, "bonds_broken_before_next": None,
+            "bonds_at_peak": float(series["bonds"][peak]), "peak_step": int(step[peak]),
+            "bonds_broken": None, "bonds_broken_before_next": None, "bonds_broken_from_peak": None,
             "gap_before": float(series["gap"][ev.start]), "gap_after": float(series["gap"][ev.end]),
             "clusters_before": None, "clusters_after": None,
             "largest_cluster_before": None, "largest_cluster_after": None,
+            "clusters_at_peak": None, "largest_cluster_at_peak": None,
             "to_next_t_gamma": float(tn[nxt_any] - tn[ev.start]) if nxt_any is not None else None,
             "to_next_melting_t_gamma": (float(tn[nxt_melt] - tn[ev.start])
                                         if melts[k] and nxt_melt is not None else None),
@@ -223,9 +237,11 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
             if name in series:
                 row[f"{name}_before"] = float(series[name][ev.start])
                 row[f"{name}_after"] = float(series[name][ev.end])
+                row[f"{name}_at_peak"] = float(series[name][peak])
         if "broken_tension" in series and "broken_shear" in series:
             broken = series["broken_tension"] + series["broken_shear"]
             row["bonds_broken"] = float(broken[ev.end] - broken[ev.start])
+            row["bonds_broken_from_peak"] = float(broken[ev.end] - broken[peak])
             if nxt_any is not None:
                 row["bonds_broken_before_next"] = float(broken[nxt_any] - broken[ev.end])
         if melts[k]:
@@ -303,6 +319,9 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
         "first_step": int(step[0]), "last_step": int(step[-1]),
         "thresholds": asdict(th),
         "has_clusters": "largest_cluster" in series,
+        # slips whose stress peak had a welded cluster of welded_min_cluster grains or more (None without clusters)
+        "slips_starting_welded": (sum(1 for r in rows if r["largest_cluster_at_peak"] >= th.welded_min_cluster)
+                                  if "largest_cluster" in series else None),
         "melted_through": melted_through,
     }
     return {"events": rows, "summary": summary}
@@ -314,7 +333,8 @@ EVENT_FIELDS = ["event", "start_step", "end_step", "t_start", "t_end", "t_start_
                 "theta_hat_peak", "theta_hat_min_before_next", "melt_min_before_next", "bonds_before",
                 "bonds_after", "bonds_broken", "bonds_broken_before_next", "gap_before", "gap_after",
                 "clusters_before", "clusters_after", "largest_cluster_before",
-                "largest_cluster_after", "to_next_t_gamma", "to_next_melting_t_gamma", "interval"]
+                "largest_cluster_after", "peak_step", "bonds_at_peak", "clusters_at_peak",
+                "largest_cluster_at_peak", "bonds_broken_from_peak", "to_next_t_gamma", "to_next_melting_t_gamma", "interval"]
 
 
 def write_outputs(result: dict, out_dir, extra: dict | None = None) -> dict:

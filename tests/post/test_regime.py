@@ -75,6 +75,30 @@ def test_cluster_columns_when_present(tmp_path):
     assert r["summary"]["has_clusters"]
 
 
+def test_welds_at_the_stress_peak(tmp_path):
+    """Bonds and clusters at the peak of the grains' stress in the stick before each slip
+    (where crushing welds begins) and the slips that start welded: the peak is the row of the
+    largest tau between the previous slip's end and this slip's start, in the constructed
+    columns (largest cluster = 2 x bonds)."""
+    cl = CLUSTER_BOND.of("cl")
+    cols = write_run(tmp_path, "cyclic", extra=lambda c: {cl("clusters"): np.minimum(c[HEAT("bonds")], 7.0),
+                                                         cl("largest"): 2 * c[HEAT("bonds")]})
+    r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
+    tau = cols[WALL("tau")]
+    bonds = cols[HEAT("bonds")]
+    ends = [0] + [e["end_step"] for e in r["events"]]
+    welded = 0
+    for e, stick_start in zip(r["events"], ends):
+        peak = stick_start + int(np.argmax(tau[stick_start:e["start_step"] + 1]))
+        assert e["peak_step"] == peak <= e["start_step"]
+        assert e["bonds_at_peak"] == bonds[peak] and e["largest_cluster_at_peak"] == 2 * bonds[peak]
+        welded += 2 * bonds[peak] >= 3
+    assert all(e["bonds_at_peak"] > 0 for e in r["events"][1:])
+    assert r["summary"]["slips_starting_welded"] == welded >= len(r["events"]) - 1
+    strict = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in", thresholds=Thresholds(welded_min_cluster=1e9))
+    assert strict["summary"]["slips_starting_welded"] == 0
+
+
 def test_breaks_and_gap_per_slip(tmp_path):
     """Bonds broken in each slip and in the stick after it (from fix melt/layer's cumulative
     break counts, when the log has them), the gap at each slip's start and end, and the gap's
@@ -95,6 +119,7 @@ def test_breaks_and_gap_per_slip(tmp_path):
         assert e["bonds_broken"] == broken[k1] - broken[k0] > 0
         if nxt is not None:
             assert e["bonds_broken_before_next"] == broken[nxt["start_step"]] - broken[k1] > 0
+        assert e["bonds_broken_from_peak"] == broken[k1] - broken[e["peak_step"]] >= e["bonds_broken"]
         assert e["gap_before"] == cols[WALL("gap")][k0] and e["gap_after"] == cols[WALL("gap")][k1]
     assert r["summary"]["gap_drift_per_cycle"] == pytest.approx(-0.01, abs=1e-12)
 
