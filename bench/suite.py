@@ -35,7 +35,7 @@ from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, r
 
 REPO = Path(__file__).resolve().parents[1]
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
-# packings (meltable_post.packing.shear_cell): 604, 2,668, 8,356 and 29,556 grains (walls included)
+# packings (meltable_post.packing.shear_cell): 604, 2,668, 8,356 and 28,310 grains (walls included)
 SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers": 14},
          "8k": {"seed": 1, "nx": 34, "nz": 17, "layers": 16}, "30k": {"seed": 1, "nx": 66, "nz": 33, "layers": 14}}
 SLIP_SEARCH_STEPS, SLIP_RESTART_EVERY = 700_000, 10_000
