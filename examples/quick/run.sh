@@ -3,7 +3,7 @@
 # diameters) in the cyclic-melting regime, on N MPI ranks (default 2), then a
 # plot of tau/sigma and (theta_mean - theta_0)/dtheta_m against t/t_gamma.
 # Output in examples/quick/out/: log.cell, params.in, quick.png.
-# About 5 minutes on 2 cores; QUICK_NSTEPS changes the length.  See docs/shear-cell.md.
+# Under 2 minutes on 2 cores; QUICK_NSTEPS changes the length.  See docs/shear-cell.md.
 # The runs print a progress line every 10 s (step, t/t_gamma, tau/sigma, melt
 # fraction, ETA: meltable_post.run).  The launcher: MELTABLE_MPIRUN ({np} =
 # ranks; e.g. "srun"; default "mpirun -np N", allowed to oversubscribe).
@@ -31,7 +31,7 @@ echo "quick example: 604 grains, G=$QUICK_G M=$QUICK_M h/Delta=$QUICK_H_OVER_DEL
 "$py" -m meltable_post.run "$stock/in.prepare" --np "$np" --lmp "$lmp" --log log.prepare --nsteps 36000 \
   --var deckdir "$stock" --var area "$area" --var ntop "$ntop" --var data shear.data --var prepared prepared.data
 "$py" -m meltable_post.params --G "$QUICK_G" --M "$QUICK_M" --h-over-delta "$QUICK_H_OVER_DELTA" \
-  --h "$QUICK_H" --nsteps "$QUICK_NSTEPS" \
+  --h "$QUICK_H" --nsteps "$QUICK_NSTEPS" --dt-fraction "$QUICK_DT_FRACTION" \
   --thermo-every "$QUICK_THERMO_EVERY" --dump-every "$QUICK_NSTEPS" > params.in
 "$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
   --var data prepared.data --var params params.in --var out quick --var restart_every "$QUICK_RESTART_EVERY"

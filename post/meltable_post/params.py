@@ -96,6 +96,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         raise ValueError(f"max_melt_depth must lie in (0, 1] (got {max_melt_depth!r})")
     if tau_p_over_sigma <= 0 or viscous_number < 0:
         raise ValueError("tau_p_over_sigma must be > 0 and viscous_number >= 0")
+    if not dt_fraction > 0:
+        raise ValueError(f"dt_fraction must be > 0 (got {dt_fraction!r})")
     sigma = 1.0
     cp = 1.0 / (M * dtheta_m)
     ks = vd * h / (G * dtheta_m)
@@ -201,6 +203,9 @@ def main(argv=None):
     ap.add_argument("--wall-contain", choices=("no", "yes"), default="no",
                     help="the walls' centre planes hold the solid cores of molten grains (fix wall/shear/spring "
                          "contain; default no)")
+    ap.add_argument("--dt-fraction", type=float, default=0.02,
+                    help="time step as a fraction of the Hertz collision time of two unit grains at unit "
+                         "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
     ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
     ap.add_argument("--thermo-every", type=int, default=1000, help="thermo interval in steps (default 1000)")
     ap.add_argument("--dump-every", type=int, default=100000, help="grain dump interval in steps (default 100000)")
@@ -214,7 +219,8 @@ def main(argv=None):
                               bond_strength_fraction=a.bond_strength, bond_springs=a.bond_springs,
                               broken_bond=a.broken_bond, viscous_number=a.viscous_number, eta=a.eta,
                               tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
-                              edge_contact_heat=a.edge_contact_heat, wall_contain=a.wall_contain)
+                              edge_contact_heat=a.edge_contact_heat, wall_contain=a.wall_contain,
+                              dt_fraction=a.dt_fraction)
     except ValueError as err:
         ap.error(str(err))
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
