@@ -31,3 +31,21 @@ def test_hertz_step_where_conduction_does_not_limit():
     # M/G = 1000: conduction limits, dt = 0.1 t_k exactly
     assert capped["dt"] == pytest.approx(0.1 * conduction_time(0.8, capped["cp"], capped["ks"]), rel=1e-12)
     assert capped["dt"] < base["dt"]
+
+
+def test_dt_fraction_option(capsys):
+    """--dt-fraction (the quick example's 0.05) scales the Hertz-based step; the conduction cap
+    still holds; a fraction <= 0 is refused by name."""
+    from meltable_post.params import main
+    e_star = 4 / 3 * 1e4 / (2 * (1 - 0.3**2))
+    t_hertz = 2.87 * ((math.pi / 12) ** 2 / (0.25 * e_star**2)) ** 0.2
+    quick = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, dt_fraction=0.05)
+    assert quick["dt"] == pytest.approx(0.05 * t_hertz, rel=1e-12)
+    capped = shear_cell_params(G=1e-3, M=1.0, h_over_delta=0.1, h=6.6, dt_fraction=0.05)
+    assert capped["dt"] == pytest.approx(0.1 * conduction_time(0.8, capped["cp"], capped["ks"]), rel=1e-12)
+    main(["--G", "1", "--M", "0.5", "--h-over-delta", "0.1", "--h", "6.6", "--dt-fraction", "0.05"])
+    line = [l for l in capsys.readouterr().out.splitlines() if l.startswith("variable dt ")][0]
+    assert float(line.split()[-1]) == pytest.approx(0.05 * t_hertz, rel=1e-12)
+    with pytest.raises(SystemExit):
+        main(["--G", "1", "--M", "0.5", "--h-over-delta", "0.1", "--dt-fraction", "0"])
+    assert "dt_fraction must be > 0" in capsys.readouterr().err
