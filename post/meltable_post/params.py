@@ -38,6 +38,8 @@ MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell
                              # paper's cell has no walls; docs/model.md section 10)
 BROKEN_BOND = "hertz"        # a broken bond returns to Hertz (the paper's literal rule); the option
                              # frozen_reference locks in the melt compaction (measured: docs/model.md 10.10)
+DT_FRACTION = 0.02           # dt = 0.02 of the Hertz collision time of two unit grains at unit speed (a
+                             # numerical choice, docs/model.md 10.25; the quick example takes 0.05)
 CONDUCTION_DT_FRACTION = 0.1  # dt <= 0.1 of the conduction time of a grain of diameter D_MIN (fix melt/layer warns above)
 
 
@@ -59,7 +61,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       e: float = 0.5, mu: float = 0.5, eta: float | None = None,
                       viscous_number: float = VISCOUS_NUMBER, tau_p_over_sigma: float = TAU_P_OVER_SIGMA,
                       latent_factor: float = 1.0, etad: float | None = None,
-                      dt_fraction: float = 0.02, max_melt_depth: float = MAX_MELT_DEPTH,
+                      dt_fraction: float = DT_FRACTION, max_melt_depth: float = MAX_MELT_DEPTH,
                       bond_strength_bulk_fraction: float = BOND_STRENGTH_BULK_FRACTION,
                       bond_strength_fraction: float | None = None, bond_springs: str = "on",
                       broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
@@ -203,7 +205,7 @@ def main(argv=None):
     ap.add_argument("--wall-contain", choices=("no", "yes"), default="no",
                     help="the walls' centre planes hold the solid cores of molten grains (fix wall/shear/spring "
                          "contain; default no)")
-    ap.add_argument("--dt-fraction", type=float, default=0.02,
+    ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,
                     help="time step as a fraction of the Hertz collision time of two unit grains at unit "
                          "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
     ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")

@@ -14,6 +14,13 @@ def conduction_time(d, cp, ks, rho=1.0):
     return m * cp / (2 * ks * d / 2)
 
 
+def hertz_time(E=1e4, nu=0.3):
+    """2.87 (m*^2 / (R* E*^2 v))^(1/5) of two unit grains (d = 1, rho = 1) at unit speed,
+    E* = 4/3 E / (2 (1 - nu^2)) (independent of the helper)."""
+    e_star = 4 / 3 * E / (2 * (1 - nu**2))
+    return 2.87 * ((math.pi / 12) ** 2 / (0.25 * e_star**2)) ** 0.2
+
+
 @pytest.mark.parametrize("G,M", [(1e-3, 1.0), (1e-3, 0.05), (0.02, 0.8), (1.0, 0.5), (100.0, 0.01)])
 def test_conduction_ratio_below_the_warning(G, M):
     p = shear_cell_params(G=G, M=M, h_over_delta=0.1, h=6.6)
@@ -25,8 +32,7 @@ def test_hertz_step_where_conduction_does_not_limit():
     base = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6)
     capped = shear_cell_params(G=1e-3, M=1.0, h_over_delta=0.1, h=6.6)
     # M/G = 0.5: the step of every earlier measured run (0.02 of the unit-grain Hertz time at unit speed)
-    e_star = 4 / 3 * 1e4 / (2 * (1 - 0.3**2))
-    t_hertz = 2.87 * ((math.pi / 12) ** 2 / (0.25 * e_star**2)) ** 0.2
+    t_hertz = hertz_time()
     assert base["dt"] == pytest.approx(0.02 * t_hertz, rel=1e-12)
     # M/G = 1000: conduction limits, dt = 0.1 t_k exactly
     assert capped["dt"] == pytest.approx(0.1 * conduction_time(0.8, capped["cp"], capped["ks"]), rel=1e-12)
@@ -37,8 +43,7 @@ def test_dt_fraction_option(capsys):
     """--dt-fraction (the quick example's 0.05) scales the Hertz-based step; the conduction cap
     still holds; a fraction <= 0 is refused by name."""
     from meltable_post.params import main
-    e_star = 4 / 3 * 1e4 / (2 * (1 - 0.3**2))
-    t_hertz = 2.87 * ((math.pi / 12) ** 2 / (0.25 * e_star**2)) ** 0.2
+    t_hertz = hertz_time()
     quick = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, dt_fraction=0.05)
     assert quick["dt"] == pytest.approx(0.05 * t_hertz, rel=1e-12)
     capped = shear_cell_params(G=1e-3, M=1.0, h_over_delta=0.1, h=6.6, dt_fraction=0.05)
