@@ -15,16 +15,24 @@ each on 1 and 2 ranks.  Prints, per case: ns per atom-step of the whole loop (me
 to stock of the same size and rank count, the speed-up of 2 ranks over 1, LIGGGHTS's memory
 estimate per rank, and its Pair / Neigh / Comm / Outpt / Other split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
+With --record FILE the table, with the date, machine, commit and command, also replaces the
+block between `<!-- suite-record begin -->` and `<!-- suite-record end -->` in FILE (for
+docs/performance.md).
 
     python bench/suite.py [--steps 10000] [--repeats 2] [--sizes small large] [--ranks 1 2]
-                          [--baseline OLD_LMP] [--no-slip] [--work DIR]
+                          [--baseline OLD_LMP] [--no-slip] [--work DIR] [--record FILE]
 """
 from __future__ import annotations
 
 import argparse
+import datetime
 import json
+import os
+import platform
 import re
+import shlex
 import statistics
+import subprocess
 import sys
 from pathlib import Path
 
@@ -93,6 +101,46 @@ def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, commo
     return out
 
 
+RECORD_BEGIN, RECORD_END = "<!-- suite-record begin -->", "<!-- suite-record end -->"
+
+
+def machine() -> str:
+    """CPU model, cores and compiler-independent facts of this machine, one line."""
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{platform.node()}: {model}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+
+
+def commit() -> str:
+    """The repository's commit (with '+changes' when the tree differs from it)."""
+    def git(*args):
+        return subprocess.run(["git", *args], cwd=REPO, capture_output=True, text=True).stdout.strip()
+    head = git("rev-parse", "--short", "HEAD") or "unknown"
+    return head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")
+
+
+def record(path: Path, table: list[str]) -> None:
+    """Replace the suite-record block of `path` with the table and how it was made."""
+    text = path.read_text()
+    if RECORD_BEGIN not in text or RECORD_END not in text:
+        raise SystemExit(f"--record: {path} has no '{RECORD_BEGIN}' ... '{RECORD_END}' block")
+    cmd = "python3 bench/suite.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
+    binding = os.environ.get("OMPI_MCA_hwloc_base_binding_policy", "none (meltable_post.run default)")
+    block = [RECORD_BEGIN, "",
+             f"Recorded by `bench/suite.py --record` on {datetime.date.today().isoformat()}, machine "
+             f"{machine()}, commit {commit()}, Open MPI binding {binding}:", "",
+             "```sh", cmd, "```", "", *table, "", RECORD_END]
+    head, rest = text.split(RECORD_BEGIN, 1)
+    tail = rest.split(RECORD_END, 1)[1]
+    path.write_text(head + "\n".join(block) + tail)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps", type=int, default=10000)
@@ -103,6 +151,7 @@ def main():
     ap.add_argument("--no-slip", action="store_true", help="skip the slip case (its preparation runs 700k steps)")
     ap.add_argument("--work", default="/tmp/meltable-bench", help="packings and the slip restart, kept between runs")
     ap.add_argument("--lmp", default=None)
+    ap.add_argument("--record", type=Path, help="also write the table into this file's suite-record block")
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
     rows = {}
@@ -122,9 +171,8 @@ def main():
                     f = log_figures((wd / "log.bench").read_text())
                     rows.setdefault((size, nranks, name), []).append(f)
     print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp}")
-    print("| size | atoms | ranks | case | ns / atom-step | / stock | 2 ranks vs 1 | MB / rank | "
-          + " | ".join(f"{s} %" for s in SPLIT) + " |")
-    print("|---" * (8 + len(SPLIT)) + "|")
+    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | 2 ranks vs 1 | MB / rank | "
+             + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (8 + len(SPLIT)) + "|"]
     for (size, nranks, name), fs in rows.items():
         cost = statistics.median(f["loop"] * nranks / (f["atoms"] * f["steps"]) for f in fs)
         wall = {n: statistics.median(g["loop"] for g in rows[(size, n, name)]) for n in a.ranks
@@ -132,8 +180,12 @@ def main():
         stock = statistics.median(g["loop"] for g in rows[(size, nranks, "stock")])
         speedup = f"{wall[1] / wall[2]:.2f}" if nranks == 2 and 1 in wall else ""
         split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
-        print(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
-              f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | {fs[0]['memory_mb']:.1f} | {split} |")
+        table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
+                     f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | "
+                     f"{fs[0]['memory_mb']:.1f} | {split} |")
+    print("\n".join(table))
+    if a.record:
+        record(a.record, table)
     return 0
 
 

@@ -19,7 +19,7 @@ using namespace LAMMPS_NS;
 using LIGGGHTS::PairStyles::MeltableBonds;
 
 ComputeClusterBond::ComputeClusterBond(LAMMPS *lmp, int &iarg, int narg, char **arg)
-  : Compute(lmp, iarg, narg, arg), pair_(NULL), history_offset_(-1), nmax_(0), cluster_(NULL)
+  : Compute(lmp, iarg, narg, arg), pair_(NULL), bonds_(NULL), nmax_(0), cluster_(NULL)
 {
   if (narg != iarg) error->all(FLERR, "compute cluster/bond: takes no keywords (compute ID group cluster/bond)");
   peratom_flag = 1;
@@ -44,7 +44,7 @@ void ComputeClusterBond::init()
   LIGGGHTS::PairStyles::GranularMeltable *meltable = LIGGGHTS::PairStyles::GranularMeltable::instance(lmp);
   if (!pair_ || !pair_->contact_match("normal", "meltable") || !meltable)
     error->all(FLERR, "compute cluster/bond: needs pair_style gran model meltable tangential history");
-  history_offset_ = meltable->history_offset();
+  bonds_ = &meltable->bonds();
 }
 
 /* Connected components by label propagation: every grain starts with its
@@ -66,20 +66,19 @@ void ComputeClusterBond::label()
   const int *mask = atom->mask;
   for (int i = 0; i < nlocal; i++) cluster_[i] = atom->tag[i];
   NeighList *list = pair_->list;
-  double **first_hist = pair_->listgranhistory ? pair_->listgranhistory->firstdouble : NULL;
-  const int dnum = pair_->dnum();
+  int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
   int changed_all = 1;
   while (changed_all) {
     comm->forward_comm_compute(this);
     int changed = 0;
-    if (list && first_hist)
+    if (list && first_flag)
       for (int ii = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         if (!(mask[i] & groupbit)) continue;
-        const double *hist = first_hist[i];
+        const int *flags = first_flag[i];
         for (int jj = 0; jj < list->numneigh[i]; jj++) {
           const int j = list->firstneigh[i][jj] & NEIGHMASK;
-          if (!(mask[j] & groupbit) || !MeltableBonds::is_bonded(&hist[dnum * jj + history_offset_])) continue;
+          if (!(mask[j] & groupbit) || !bonds_->is_bonded(i, j, &flags[jj])) continue;
           const double m = std::min(cluster_[i], cluster_[j]);
           if (cluster_[i] > m) { cluster_[i] = m; changed = 1; }
           if (cluster_[j] > m) { cluster_[j] = m; if (j < nlocal) changed = 1; }

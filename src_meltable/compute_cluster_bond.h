@@ -1,6 +1,6 @@
 /* meltable: compute cluster/bond -- clusters ("super-particles") of grains
  * welded by solidification: the connected components of the bond graph
- * (contacts of pair_style gran model meltable that MeltableBonds::is_bonded), across MPI
+ * (contacts of pair_style gran model meltable whose bond record is bonded, MeltableBonds::is_bonded), across MPI
  * ranks.  docs/compute_cluster_bond.md.
  *
  *   compute ID group cluster/bond
@@ -17,6 +17,12 @@ ComputeStyle(cluster/bond,ComputeClusterBond)
 #define LMP_COMPUTE_CLUSTER_BOND_H
 
 #include "compute.h"
+
+namespace LIGGGHTS {
+namespace PairStyles {
+class MeltableBonds;
+}
+}
 
 namespace LAMMPS_NS {
 
@@ -39,7 +45,7 @@ class ComputeClusterBond : public Compute {
  private:
   void label();
   class PairGran *pair_;
-  int history_offset_;   /* first history slot of the pair style */
+  LIGGGHTS::PairStyles::MeltableBonds *bonds_;   /* the pair style's bonds */
   int nmax_;
   double *cluster_;
 };

@@ -34,7 +34,7 @@ using LIGGGHTS::PairStyles::MeltableBonds;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), pair_(NULL), meltable_(NULL), history_offset_(-1),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), pair_(NULL), meltable_(NULL),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_conduction_(NULL),
     fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
     bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), stiffness_release_(0.),
@@ -139,7 +139,6 @@ void FixMeltLayer::init()
   meltable_ = GranularMeltable::instance(lmp);
   if (!pair_ || !pair_->contact_match("normal", "meltable") || !meltable_)
     error->all(FLERR, "fix melt/layer: needs pair_style gran model meltable tangential history");
-  history_offset_ = meltable_->history_offset();
 
   const int ntypes = atom->ntypes;
   auto per_type = [&](const char *name, std::vector<double> &out) {
@@ -264,10 +263,9 @@ void FixMeltLayer::melt_contact_pass(bool update_bonds)
   const double *D = fix_melt_->vector_atom;
   const double *dD = fix_dD_->vector_atom;
   NeighList *list = pair_->list;
-  double **first_hist = pair_->listgranhistory ? pair_->listgranhistory->firstdouble : NULL;
   int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
-  const int dnum = pair_->dnum();
-  if (!list || !first_hist) return;
+  MeltableBonds &bonds = meltable_->bonds();
+  if (!list || !first_flag) return;
   n_bonds_ = n_melt_contacts_ = 0.;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -284,18 +282,17 @@ void FixMeltLayer::melt_contact_pass(bool update_bonds)
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
       const bool touching = rsq < radsum * radsum;
-      double *const slots = &first_hist[i][dnum * jj] + history_offset_;
+      int *const flag = &first_flag[i][jj];
       /* a bond holds its grains also beyond touching (tension); a pair
        * that never touched (contact flag 0) has none */
-      if (!touching && !(first_flag && first_flag[i][jj])) continue;
-      if (!touching && !MeltableBonds::is_bonded(slots)) continue;
+      if (!touching && !*flag) continue;
+      if (!touching && !bonds.is_bonded(i, j, flag)) continue;
       const bool counted = j < nlocal || tag[i] < tag[j];
       /* Eq. 5 and the elastic energy change only where a melt layer changed */
       if (update_bonds && (dD[i] != 0. || dD[j] != 0.))
-        follow_melt_at_contact(i, j, slots, first_flag ? &first_flag[i][jj] : NULL, both, counted,
-                               radsum - std::sqrt(rsq));
+        follow_melt_at_contact(i, j, flag, both, counted, radsum - std::sqrt(rsq));
       if (!both || !counted) continue;
-      if (MeltableBonds::is_bonded(slots)) n_bonds_ += 1.;
+      if (bonds.is_bonded(i, j, flag)) n_bonds_ += 1.;
       if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
     }
   }
@@ -305,26 +302,29 @@ void FixMeltLayer::melt_contact_pass(bool update_bonds)
  * group grains, and the elastic energy of Eq. 3 the change frees without
  * work, an item of the energy ledger (output 16; the model does not make it
  * heat), half counted for each local grain. */
-void FixMeltLayer::follow_melt_at_contact(int i, int j, double *slots, int *flag, bool both, bool counted,
-                                          double delta)
+void FixMeltLayer::follow_melt_at_contact(int i, int j, int *flag, bool both, bool counted, double delta)
 {
   namespace mc = meltable::contact;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const double *D = fix_melt_->vector_atom;
   const double *dD = fix_dD_->vector_atom;
-  const double old = slots[meltable::history::DELTA_B];
+  MeltableBonds &bonds = meltable_->bonds();
+  const double *rec = bonds.record(i, j, flag);
+  const double old = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
+  double now = old;
   if (both) {
-    const int kind = meltable_->bonds().follow_melt(i, j, slots, flag, delta - (D[i] + D[j]), dD[i], dD[j], counted);
-    if (kind == MeltableBonds::FORMED) bonds_formed_ += 1.;
-    if (kind == MeltableBonds::MELTED) bonds_melted_ += 1.;
+    const MeltableBonds::MeltStep step = bonds.follow_melt(i, j, flag, delta - (D[i] + D[j]), dD[i], dD[j], counted);
+    if (step.kind == MeltableBonds::FORMED) bonds_formed_ += 1.;
+    if (step.kind == MeltableBonds::MELTED) bonds_melted_ += 1.;
+    now = step.delta_b_new;
   }
   const double e_star = meltable_->effective_modulus(type[i], type[j]);
   const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
   const double u_old = mc::contact_elastic_energy(e_star, mc::effective_radius(radius[i] - Di0, radius[j] - Dj0),
                                                   delta - (Di0 + Dj0), old);
   const double u_new = mc::contact_elastic_energy(e_star, mc::effective_radius(radius[i] - D[i], radius[j] - D[j]),
-                                                  delta - (D[i] + D[j]), slots[meltable::history::DELTA_B]);
+                                                  delta - (D[i] + D[j]), now);
   const double half = 0.5 * (u_old - u_new);
   melt_elastic_release_ += j < atom->nlocal ? 2. * half : half;
 }

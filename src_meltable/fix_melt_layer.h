@@ -70,7 +70,7 @@ class FixMeltLayer : public Fix {
   void check_time_step();
   void sync_melt_volume_with_thickness();
   void melt_contact_pass(bool update_bonds);
-  void follow_melt_at_contact(int i, int j, double *slots, int *flag, bool both, bool counted, double delta);
+  void follow_melt_at_contact(int i, int j, int *flag, bool both, bool counted, double delta);
   void local_sums();
   bool melt_changed_here() const;
   void bond_events_of_step();
@@ -86,7 +86,6 @@ class FixMeltLayer : public Fix {
 
   class PairGran *pair_;
   LIGGGHTS::PairStyles::GranularMeltable *meltable_;   /* the pair style; owns the bonds */
-  int history_offset_;                                 /* its first history slot */
   class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_stiffness_, *fix_conduction_, *fix_dD_;
 
 

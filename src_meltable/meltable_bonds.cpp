@@ -8,6 +8,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_contact_history.h"
+#include "fix_meltable_bond_store.h"
 #include "meltable_contact_kernel.h"
 #include "meltable_contact_models.h"
 #include "meltable_heat_kernel.h"
@@ -40,7 +41,7 @@ static bool by_tags_kind_point(const MeltableBonds::Event &p, const MeltableBond
 }
 
 MeltableBonds::MeltableBonds(LAMMPS *lmp)
-  : Pointers(lmp), breaks_step_(-1), warned_stretch_(false), events_fp_(NULL)
+  : Pointers(lmp), breaks_step_(-1), warned_stretch_(false), store_(NULL), events_fp_(NULL)
 {
 }
 
@@ -63,22 +64,88 @@ MeltableBonds::Event MeltableBonds::make_event(int i, int j, int kind) const
   return e;
 }
 
-int MeltableBonds::follow_melt(int i, int j, double *slots, int *flag, double delta_s, double dD_i, double dD_j,
-                               bool counted)
+/* the sign of each record slot in the other grain's copy (the sign rules
+ * of meltable_history.h) */
+static const double *mirror_signs()
 {
-  double &delta_b = slots[hs::DELTA_B];
-  const double old = delta_b;
-  delta_b = meltable::heat::bond_overlap_update(old, dD_i, dD_j, delta_s);
-  int kind = -1;
-  if (old <= 0. && delta_b > 0.) {
+  static double signs[hs::BOND_RECORD_SIZE];
+  static bool made = false;
+  if (!made) {
+    for (int k = 0; k < hs::BOND_RECORD_SIZE; k++)
+      signs[k] = std::strcmp(hs::slot_info(hs::kBondRecord[k]).sign_rule, "1") == 0 ? -1. : 1.;
+    made = true;
+  }
+  return signs;
+}
+
+double *MeltableBonds::record(int i, int j, const int *flag) const
+{
+  if (flag && !(*flag & kRecordFlag)) return NULL;
+  if (store_->empty(i)) return NULL;
+  return store_->find(i, atom->tag[j]);
+}
+
+void MeltableBonds::load_slots(double *slots, const double *hist, int n_hist, const double *rec)
+{
+  if (n_hist == hs::COUNT) {
+    for (int k = 0; k < hs::COUNT; k++) slots[k] = hist[k];
+  } else {
+    for (int k = 0; k < hs::COUNT; k++) slots[k] = 0.;
+    for (int k = 0; k < n_hist; k++) slots[hs::kContactStored[k]] = hist[k];
+  }
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = rec ? rec[k] : 0.;
+}
+
+void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const double *slots)
+{
+  double b[hs::BOND_RECORD_SIZE];
+  bool any = false;
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) {
+    b[k] = slots[hs::kBondRecord[k]];
+    any = any || b[k] != 0.;
+  }
+  const int *tag = atom->tag;
+  const bool j_local = j < atom->nlocal;
+  if (!any) {
+    if (!rec) return;
+    store_->erase(i, tag[j]);
+    if (j_local) store_->erase(j, tag[i]);
+    if (flag) *flag &= ~kRecordFlag;
+    return;
+  }
+  if (!rec) rec = store_->find_or_add(i, tag[j]);
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) rec[k] = b[k];
+  if (flag) *flag |= kRecordFlag;
+  if (j_local) {
+    double *mirror = store_->find_or_add(j, tag[i]);
+    const double *sign = mirror_signs();
+    for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) mirror[k] = sign[k] * b[k];
+  }
+}
+
+MeltableBonds::MeltStep MeltableBonds::follow_melt(int i, int j, int *flag, double delta_s, double dD_i,
+                                                   double dD_j, bool counted)
+{
+  double *rec = record(i, j, flag);
+  MeltStep out;
+  out.kind = -1;
+  out.delta_b_old = rec ? rec[kRecordDeltaB] : 0.;
+  out.delta_b_new = meltable::heat::bond_overlap_update(out.delta_b_old, dD_i, dD_j, delta_s);
+  if (out.delta_b_new != out.delta_b_old) {
+    double slots[hs::COUNT];
+    load_slots(slots, NULL, 0, rec);
+    slots[hs::DELTA_B] = out.delta_b_new;
+    store_record(i, j, flag, rec, slots);
+  }
+  if (out.delta_b_old <= 0. && out.delta_b_new > 0.) {
     /* a new bond: the pair loop evaluates it also when apart */
     if (flag) *flag |= kBondFlag;
-    if (counted) kind = FORMED;
-  } else if (old > 0. && delta_b == 0. && counted) {
-    kind = MELTED;
+    if (counted) out.kind = FORMED;
+  } else if (out.delta_b_old > 0. && out.delta_b_new == 0. && counted) {
+    out.kind = MELTED;
   }
-  if (kind >= 0 && writing_events()) my_melt_events_.push_back(make_event(i, j, kind));
-  return kind;
+  if (out.kind >= 0 && writing_events()) my_melt_events_.push_back(make_event(i, j, out.kind));
+  return out;
 }
 
 void MeltableBonds::record_break(int i, int j, int kind, double normal_energy, int stretched)
@@ -138,7 +205,6 @@ std::vector<MeltableBonds::Event> MeltableBonds::allgather(const std::vector<Eve
  * later on one side. */
 void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pair, double *power_atom)
 {
-  const int history_offset = pair.history_offset();
   breaks_step_ = update->ntimestep;
   breaks_ = allgather(my_breaks_);
   if (breaks_.empty()) return;
@@ -161,23 +227,31 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
   const int dnum = pg->dnum();
+  const int history_offset = pair.history_offset();
+  const bool history_output = pair.history_slots() == hs::COUNT;
+  int **first_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
   double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
-  if (!first_hist) return;
+  if (!first_hist || !first_flag) return;
   NeighList *list = pg->list;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
+    if (store_->empty(i)) continue;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      double *slots = &first_hist[i][dnum * jj] + history_offset;
-      if (!is_bonded(slots)) continue;
+      int *const flag = &first_flag[i][jj];
       const int j = jlist[jj] & NEIGHMASK;
+      double *rec = record(i, j, flag);
+      if (!rec || !record_is_bonded(rec)) continue;
       Event key;
       key.tag_lo = std::min(tag[i], tag[j]);
       key.tag_hi = std::max(tag[i], tag[j]);
       if (!std::binary_search(breaks_.begin(), breaks_.end(), key, by_tags)) continue;
       /* as a break in the loop (the springs' energy becomes heat) */
+      double slots[hs::COUNT];
+      load_slots(slots, NULL, 0, rec);
       const double heat = pair.break_copy(i, j, slots);
-      slots[hs::DISSIPATED_POWER] += heat / dt;
+      store_record(i, j, flag, rec, slots);
+      if (history_output) first_hist[i][dnum * jj + history_offset + hs::DISSIPATED_POWER] += heat / dt;
       const double share_i = pair.heat_share_of_i(i, j);
       power_atom[i] += share_i * heat / dt;
       if (j < nlocal) power_atom[j] += (1. - share_i) * heat / dt;
@@ -185,46 +259,73 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
   }
 }
 
-/* LIGGGHTS's neighbour build (neigh_gran.cpp) copies a pair's history from
- * the contact-history fix only if the pair touches (rsq < (R_i + R_j)^2
- * times contact_distance_factor); a bonded pair in tension beyond touching
- * would lose its bond at every rebuild.  The fix still holds every flagged
- * pair's history (stored at pre_exchange, or read from a restart file), so
- * on rebuild steps the bonded ones are copied back, flagged. */
-void MeltableBonds::restore_separated(PairGran *pg, int history_offset)
+/* After a neighbour rebuild (and at a run's set-up), for every neighbour
+ * pair with a bond record: the flag bits, and the LIGGGHTS history the
+ * records stand beside.  LIGGGHTS's build (neigh_gran.cpp) carries a pair's
+ * history from the contact-history fix only if the pair touches (rsq <
+ * (R_i + R_j)^2 times contact_distance_factor); a bonded pair in tension
+ * beyond touching would lose its tangential slots, which the fix still
+ * holds (stored at pre_exchange, or read from a restart file): copied back,
+ * as before the bond records had a store of their own.  A record without
+ * bond state (a frozen reference, stale spring slots) lives as long as the
+ * pair's history: removed when the build did not carry the pair. */
+void MeltableBonds::refresh_after_rebuild(PairGran *pg)
 {
-  FixContactHistory *fh = pg->get_fix_history();
   int **first_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
   double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
-  if (!fh || !first_flag || !first_hist || !pg->list) return;
+  if (!first_flag || !first_hist || !pg->list) return;
+  FixContactHistory *fh = pg->get_fix_history();
   const int dnum = pg->dnum();
-  if (fh->get_dnum() != dnum) return;
+  const bool can_restore = fh && fh->get_dnum() == dnum;
   const int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double *sign = mirror_signs();
+  store_->clear_marks();
   NeighList *list = pg->list;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const int np = fh->n_partner(i);
-    if (np == 0) continue;
-    /* any bonded partner at all? (most atoms have none) */
-    bool any = false;
-    for (int m = 0; m < np && !any; m++) any = holds_bond_state(fh->contacthistory(i, m) + history_offset);
-    if (!any) continue;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      if (first_flag[i][jj]) continue;   /* carried by the build */
-      const int tj = tag[jlist[jj] & NEIGHMASK];
-      for (int m = 0; m < np; m++) {
-        if (fh->partner(i, m) != tj) continue;
-        const double *h = fh->contacthistory(i, m);
-        if (holds_bond_state(h + history_offset)) {
-          double *dst = &first_hist[i][dnum * jj];
-          for (int d = 0; d < dnum; d++) dst[d] = h[d];
-          first_flag[i][jj] = 1 | kBondFlag;
-        }
-        break;
+      const int j = jlist[jj] & NEIGHMASK;
+      int &flag = first_flag[i][jj];
+      flag &= ~(kBondFlag | kRecordFlag);
+      int ki = store_->empty(i) ? -1 : store_->index_of(i, tag[j]);
+      int kj = (j < nlocal && !store_->empty(j)) ? store_->index_of(j, tag[i]) : -1;
+      if (ki < 0 && kj < 0) continue;
+      /* both grains local: both copies (a missing one made from the other) */
+      if (ki < 0) {
+        double *src = store_->slots(j, kj), *dst = store_->find_or_add(i, tag[j]);
+        for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) dst[k] = sign[k] * src[k];
+        ki = store_->index_of(i, tag[j]);
+      } else if (j < nlocal && kj < 0) {
+        double *src = store_->slots(i, ki), *dst = store_->find_or_add(j, tag[i]);
+        for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) dst[k] = sign[k] * src[k];
+        kj = store_->index_of(j, tag[i]);
       }
+      const double *rec = store_->slots(i, ki);
+      const bool carried = flag != 0;
+      if (record_holds_bond_state(rec)) {
+        if (!carried && can_restore) {
+          const int np = fh->n_partner(i);
+          for (int m = 0; m < np; m++)
+            if (fh->partner(i, m) == tag[j]) {
+              const double *h = fh->contacthistory(i, m);
+              double *dst = &first_hist[i][dnum * jj];
+              for (int d = 0; d < dnum; d++) dst[d] = h[d];
+              break;
+            }
+        }
+        if (!carried) flag = 1;
+        flag |= kBondFlag;
+      } else if (!carried) {
+        continue;   /* dropped with the pair's history */
+      }
+      flag |= kRecordFlag;
+      store_->mark(i, ki);
+      if (kj >= 0) store_->mark(j, kj);
     }
   }
+  store_->erase_unmarked();
 }
 
 void MeltableBonds::open_event_file(const std::string &path, const char *fix_id)

@@ -1,18 +1,23 @@
 /* meltable: the one owner of the solid bonds of Meltable-DEM (docs/model.md
  * sections 3 and 6; docs/architecture.md).
  *
- * A bond lives in the contact history of `pair_style gran model meltable`
- * (slots DELTA_B and BOND_* of meltable_history.h).  This class holds every
- * rule about it that is not a force:
- *   - what "bonded" means (is_bonded) and what must be carried while the
- *     grains are apart (holds_bond_state, cached in the contact flag bit
- *     kBondFlag);
+ * A bond lives in a bond record (slots DELTA_B and BOND_* of
+ * meltable_history.h) of fix meltable/bond/store, which only pairs with bond
+ * state have (fix_meltable_bond_store.h); the per-contact history of every
+ * other neighbour pair holds the tangential slots only.  This class holds
+ * every rule about it that is not a force:
+ *   - what "bonded" means (record_is_bonded) and what must be carried while
+ *     the grains are apart (record_holds_bond_state, cached in the contact
+ *     flag bit kBondFlag; kRecordFlag: the pair has a record);
+ *   - the record of a pair, read and written (both grains' copies);
  *   - formation and melting by Eq. 5, called by fix melt/layer;
  *   - breakage events from the pair loop, synchronised across ranks after it
  *     (every copy of a pair, periodic images included, is keyed by its two
  *     atom tags, smaller first, and every copy breaks in the same step);
- *   - the history of bonded pairs that are apart, put back after a
- *     neighbour rebuild;
+ *   - after a neighbour rebuild: the flag bits, the contact history of
+ *     bonded pairs that are apart put back, and the records of pairs
+ *     LIGGGHTS dropped (no bond state, not carried) removed, as the
+ *     history of those pairs was;
  *   - one event type, one gather, one event file (fix melt/layer's
  *     bond_events keyword).
  * The springs and the breakage test themselves are the pure sub-model
@@ -30,6 +35,7 @@
 
 namespace LAMMPS_NS {
 class PairGran;
+class FixMeltableBondStore;
 }
 
 namespace LIGGGHTS {
@@ -56,18 +62,50 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   explicit MeltableBonds(LAMMPS_NS::LAMMPS *lmp);
   ~MeltableBonds();
 
-  /* slots: the style's history slots of one contact (offset applied) */
-  static bool is_bonded(const double *slots) { return slots[meltable::history::DELTA_B] > 0.; }
-  static bool holds_bond_state(const double *slots)
+  /* a bit of the contact flag: the pair has a bond record (at grain i of
+   * the neighbour-list entry) */
+  static const int kRecordFlag = 1 << 21;
+
+  /* rec: a bond record, the slots meltable::history::kBondRecord (delta_b
+   * first, the spring energy last) */
+  static const int kRecordDeltaB = 0;
+  static const int kRecordEnergy = meltable::history::BOND_RECORD_SIZE - 1;
+  static_assert(meltable::history::kBondRecord[kRecordDeltaB] == meltable::history::DELTA_B &&
+                    meltable::history::kBondRecord[kRecordEnergy] == meltable::history::BOND_ENERGY,
+                "the bond record starts with delta_b and ends with the spring energy");
+  static bool record_is_bonded(const double *rec) { return rec[kRecordDeltaB] > 0.; }
+  static bool record_holds_bond_state(const double *rec)
   {
-    return is_bonded(slots) || slots[meltable::history::BOND_ENERGY] != 0.;
+    return record_is_bonded(rec) || rec[kRecordEnergy] != 0.;
   }
+
+  void set_store(LAMMPS_NS::FixMeltableBondStore *store) { store_ = store; }
+  /* the record of the neighbour-list entry (i local, j) with contact flag
+   * flag (NULL: no flags, look it up), NULL if none */
+  double *record(int i, int j, const int *flag) const;
+  bool is_bonded(int i, int j, const int *flag) const
+  {
+    const double *rec = record(i, j, flag);
+    return rec && record_is_bonded(rec);
+  }
+  /* pair (i, j)'s record rec (NULL: none yet) after a change: set to the
+   * record slots of `slots` (the full working layout of meltable_history.h),
+   * removed when they are all 0; the copy of a local j follows (vectors
+   * flipped); kRecordFlag follows */
+  void store_record(int i, int j, int *flag, double *rec, const double *slots);
+  /* a pair's working layout: the contact history slots stored (n_hist) and
+   * the record (or 0s); the rest 0 */
+  static void load_slots(double *slots, const double *hist, int n_hist, const double *rec);
 
   /* ---- formation and melting (Eq. 5; fix melt/layer) ---- */
   /* One contact of two grains of the heat group whose melt changed: delta_b
    * follows Eq. 5 within [0, delta_s].  counted: this copy of the pair
    * reports it (one per pair over all ranks).  Returns FORMED, MELTED or -1. */
-  int follow_melt(int i, int j, double *slots, int *flag, double delta_s, double dD_i, double dD_j, bool counted);
+  struct MeltStep {
+    int kind;                 /* FORMED, MELTED or -1 */
+    double delta_b_old, delta_b_new;
+  };
+  MeltStep follow_melt(int i, int j, int *flag, double delta_s, double dD_i, double dD_j, bool counted);
 
   /* ---- breakage (pair style) ---- */
   void begin_step() { my_breaks_.clear(); }
@@ -80,8 +118,8 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   const std::vector<Event> &breaks() const { return breaks_; }
   LAMMPS_NS::bigint breaks_step() const { return breaks_step_; }
 
-  /* ---- neighbour rebuilds ---- */
-  void restore_separated(LAMMPS_NS::PairGran *pg, int history_offset);
+  /* ---- neighbour rebuilds (and run set-up) ---- */
+  void refresh_after_rebuild(LAMMPS_NS::PairGran *pg);
 
   /* ---- event file ---- */
   /* collective; the first call opens the file (rank 0), later calls keep it */
@@ -100,6 +138,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   LAMMPS_NS::bigint breaks_step_;
   std::vector<Event> my_melt_events_; /* formations / meltings of this rank, this step (file only) */
   bool warned_stretch_;
+  LAMMPS_NS::FixMeltableBondStore *store_;
   std::string events_path_;
   FILE *events_fp_;                   /* rank 0 only */
 };

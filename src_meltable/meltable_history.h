@@ -1,5 +1,12 @@
-/* meltable: the per-contact history of `pair_style gran model meltable`, as
- * one table.  The enum of slots, their registration with LIGGGHTS
+/* meltable: the per-contact state of `pair_style gran model meltable`, as
+ * one table: the working layout the sub-models of meltable_contact_models.h
+ * read and write for one pair.  It is stored in two places: LIGGGHTS's
+ * per-contact history of every neighbour pair holds the CONTACT_STORED
+ * slots of kContactStored (all COUNT slots in table order with
+ * `contact_output yes`, for compute pair/gran/local), and the bond record of
+ * a pair (fix meltable/bond/store; only pairs with bond state have one)
+ * the BOND_RECORD_SIZE slots of kBondRecord.  The other slots are rewritten
+ * every step.  The enum of slots, their registration with LIGGGHTS
  * (add_history_value), the names that compute pair/gran/local and
  * get_history_offset() know, and the table in docs/pair_gran_meltable.md all
  * come from MELTABLE_HISTORY_TABLE below (tests/unit/test_history_table.cpp
@@ -10,8 +17,8 @@
  * (state: carried from step to step; diagnostic: rewritten every step from
  * state and positions), owner (the sub-model that writes it), meaning.
  *
- * The slot order is the restart layout: changing it needs a new restart
- * version in GranularMeltable::write_restart_settings. */
+ * The slot order and the two lists are the restart layout: changing them
+ * needs a new restart version in GranularMeltable::write_restart_settings. */
 #ifndef MELTABLE_HISTORY_H
 #define MELTABLE_HISTORY_H
 
@@ -49,8 +56,17 @@ enum Slot {
 #undef MELTABLE_HISTORY_ENUM
   COUNT,
   /* first slots of the vector-valued entries */
-  SHEAR = SHEAR_X, BOND_SHEAR = BOND_SHEAR_X, BOND_ROLL = BOND_ROLL_X
+  SHEAR = SHEAR_X, BOND_SHEAR = BOND_SHEAR_X, BOND_ROLL = BOND_ROLL_X,
+  CONTACT_STORED = 4,
+  BOND_RECORD_SIZE = 10
 };
+
+/* the slots of the per-contact history (without contact_output), in order */
+inline constexpr int kContactStored[CONTACT_STORED] = {SHEAR_X, SHEAR_Y, SHEAR_Z, TANGENTIAL_STIFFNESS};
+/* the slots of a bond record, in order */
+inline constexpr int kBondRecord[BOND_RECORD_SIZE] = {DELTA_B, BOND_SHEAR_X, BOND_SHEAR_Y, BOND_SHEAR_Z,
+                                                  BOND_ROLL_X, BOND_ROLL_Y, BOND_ROLL_Z, BOND_TWIST,
+                                                  BOND_FAILURE_INDEX, BOND_ENERGY};
 
 struct SlotInfo {
   const char *name, *sign_rule, *kind, *owner, *meaning;

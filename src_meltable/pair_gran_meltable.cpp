@@ -18,6 +18,7 @@
 #include "contact_model_constants.h"
 #include "error.h"
 #include "fix_contact_history.h"
+#include "fix_meltable_bond_store.h"
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "force.h"
@@ -52,8 +53,8 @@ static const char *const kMeltThickness = "meltThickness";
 static const char *const kDissipatedPower = "dissipatedPower";
 static const char *const kStiffnessPower = "stiffnessPower";
 /* restart settings: version and number of ints (write_restart_settings) */
-static const int kRestartVersion = 3;
-static const int kRestartFlags = 6;
+static const int kRestartVersion = 4;
+static const int kRestartFlags = 7;
 
 /* one instance per LAMMPS object (fix melt/layer finds it here) */
 static std::map<const LAMMPS *, GranularMeltable *> &instances()
@@ -76,7 +77,7 @@ int64_t GranularMeltable::model_hashcode()
 }
 
 GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
-  : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1),
+  : Pointers(lmp), parent_(parent), hash_(hash), history_offset_(-1), history_slots_(0),
     tangential_damping_(true), bond_damping_(true), bond_springs_(true), broken_bond_frozen_(false),
     viscosity_law_(VISCOSITY_CONSTANT),
     bonds_(lmp), pair_params_stride_(0), heat_group_bit_(0), edge_heat_inside_(false),
@@ -85,11 +86,8 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
     fix_heat_temp_(NULL), fix_conduction_(NULL)
 {
-  /* history slots, in the order of the table (meltable_history.h) */
-  for (int k = 0; k < hs::COUNT; k++) {
-    const int offset = parent_->add_history_value(hs::slot_info(k).name, hs::slot_info(k).sign_rule);
-    if (k == 0) history_offset_ = offset;
-  }
+  /* the history slots are registered by settings() or, for a pair style
+   * read from a restart file, read_restart_settings() */
   instances()[lmp] = this;
 }
 
@@ -97,13 +95,33 @@ GranularMeltable::~GranularMeltable()
 {
   std::map<const LAMMPS *, GranularMeltable *>::iterator it = instances().find(lmp);
   if (it != instances().end() && it->second == this) instances().erase(it);
+  /* the bond records go with the pair style, as LIGGGHTS's contact history does */
+  if (modify && modify->find_fix(FixMeltableBondStore::id_name()) >= 0)
+    modify->delete_fix(FixMeltableBondStore::id_name());
+}
+
+/* The per-contact history, once: the slots kContactStored (the bond slots
+ * live in bond records, fix meltable/bond/store), or with contact_output
+ * every slot of the table in its order (meltable_history.h). */
+void GranularMeltable::register_history_slots(bool contact_output)
+{
+  if (history_slots_ > 0) return;
+  const int n = contact_output ? hs::COUNT : hs::CONTACT_STORED;
+  for (int k = 0; k < n; k++) {
+    const hs::SlotInfo &slot = hs::slot_info(contact_output ? k : hs::kContactStored[k]);
+    const int offset = parent_->add_history_value(slot.name, slot.sign_rule);
+    if (k == 0) history_offset_ = offset;
+  }
+  history_slots_ = n;
 }
 
 void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
 {
   meltable::KeywordArgs kw(error, kCaller, nargs, args, 0,
                            "tangential_damping on|off, bond_damping on|off, bond_springs on|off, "
-                           "broken_bond hertz|frozen_reference, viscosity constant|arrhenius");
+                           "broken_bond hertz|frozen_reference, viscosity constant|arrhenius, "
+                           "contact_output yes|no");
+  bool contact_output = false;
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "tangential_damping") tangential_damping_ = kw.flag();
@@ -112,8 +130,10 @@ void GranularMeltable::settings(int nargs, char **args, IContactHistorySetup *)
     else if (key == "broken_bond") broken_bond_frozen_ = kw.choice({"hertz", "frozen_reference"}) == 1;
     else if (key == "viscosity")
       viscosity_law_ = kw.choice({"constant", "arrhenius"}) == 0 ? VISCOSITY_CONSTANT : VISCOSITY_ARRHENIUS;
+    else if (key == "contact_output") contact_output = kw.flag("yes", "no");
     else kw.unknown();
   }
+  register_history_slots(contact_output);
 
   /* per-atom storage: melt thickness (read; created at 0 if the deck has none),
    * dissipated power and the springs' stiffness-change power (written) */
@@ -178,6 +198,18 @@ void GranularMeltable::init_granular()
   if (!fix_melt_ || !fix_power_ || !fix_stiffness_)
     error->all(FLERR, "pair_style gran model meltable: per-atom meltThickness / dissipatedPower / "
                       "stiffnessPower was removed (unfix?); they are created by the pair style");
+
+  /* the bond records (created here, as LIGGGHTS creates its contact-history
+   * fix at init: a restart file's records are read in then) */
+  const char *store_id = FixMeltableBondStore::id_name();
+  if (modify->find_fix(store_id) < 0) {
+    const char *fixarg[] = {store_id, "all", "meltable/bond/store"};
+    modify->add_fix(3, const_cast<char **>(fixarg));
+  }
+  FixMeltableBondStore *store = dynamic_cast<FixMeltableBondStore *>(modify->fix[modify->find_fix(store_id)]);
+  if (!store)
+    error->all(FLERR, "pair_style gran model meltable: fix ID meltable_bond_store is taken by another fix");
+  bonds_.set_store(store);
 }
 
 /* Elastic, damping and friction tables of the types in use: the bad values
@@ -320,16 +352,19 @@ void GranularMeltable::write_restart_settings(FILE *fp)
 {
   int64_t hash = hash_;
   fwrite(&hash, sizeof(int64_t), 1, fp);
-  /* flags[0]: the layout version of these settings (3: broken_bond added;
-   * 2: session 2, refused: its pair settings lack broken_bond) */
+  /* flags[0]: the layout version of these settings and of the history
+   * (4: bond slots in bond records, contact_output added; 3: broken_bond
+   * added, all slots in the history; 2: without broken_bond; older ones are
+   * refused) */
   int flags[kRestartFlags] = {kRestartVersion, tangential_damping_ ? 1 : 0, viscosity_law_,
-                              bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0, broken_bond_frozen_ ? 1 : 0};
+                              bond_damping_ ? 1 : 0, bond_springs_ ? 1 : 0, broken_bond_frozen_ ? 1 : 0,
+                              history_slots_ == hs::COUNT ? 1 : 0};
   fwrite(flags, sizeof(int), kRestartFlags, fp);
 }
 
 void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
 {
-  int flags[kRestartFlags] = {kRestartVersion, 1, VISCOSITY_CONSTANT, 1, 1, 0};
+  int flags[kRestartFlags] = {kRestartVersion, 1, VISCOSITY_CONSTANT, 1, 1, 0, 0};
   if (comm->me == 0) {
     int64_t selected = -1;
     size_t n = fread(&selected, sizeof(int64_t), 1, fp);
@@ -349,12 +384,20 @@ void GranularMeltable::read_restart_settings(FILE *fp, int64_t hashcode)
   bond_damping_ = flags[3] != 0;
   bond_springs_ = flags[4] != 0;
   broken_bond_frozen_ = flags[5] != 0;
+  register_history_slots(flags[6] != 0);
 }
 
 int GranularMeltable::get_history_offset(const std::string hname)
 {
   const int slot = hs::slot_of(hname.c_str());
-  return slot < 0 ? -1 : history_offset_ + slot;
+  if (slot < 0) return -1;
+  if (history_slots_ == hs::COUNT) return history_offset_ + slot;
+  for (int k = 0; k < history_slots_; k++)
+    if (hs::kContactStored[k] == slot) return history_offset_ + k;
+  const std::string msg = std::string(kCaller) + ": the history value '" + hname +
+                          "' is kept per contact only with the keyword 'contact_output yes'";
+  error->all(FLERR, msg.c_str());
+  return -1;
 }
 
 bool GranularMeltable::contact_match(const std::string mtype, const std::string model)
@@ -496,7 +539,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
     fix_melt_->do_forward_comm();
     if (fix_temp_) fix_temp_->do_forward_comm();
     else if (fix_heat_temp_) fix_heat_temp_->do_forward_comm();
-    bonds_.restore_separated(pg, history_offset_);
+    bonds_.refresh_after_rebuild(pg);
   }
   s.melt = fix_melt_->vector_atom;
   s.power_atom = fix_power_->vector_atom;
@@ -514,20 +557,20 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
 
 /* Which neighbour pairs the loop evaluates: touching ones and, as their
  * bond is carried also when apart, pairs holding bond state (the flag bit
- * caches MeltableBonds::holds_bond_state between rebuilds).  As stock, the
- * history of an opened contact is kept until the next rebuild drops it.
- * Returns the pair's history, or NULL to skip it. */
+ * kBondFlag caches MeltableBonds::record_holds_bond_state; kRecordFlag: the
+ * pair has a bond record, returned in rec).  As stock, the history of an
+ * opened contact is kept until the next rebuild drops it.  Returns the
+ * pair's history, or NULL to skip it. */
 double *GranularMeltable::select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist,
-                                      double rsq, double radsum, bool &touching)
+                                      double rsq, double radsum, bool &touching, double *&rec)
 {
   touching = rsq < radsum * radsum;
   int *const flag = flags ? &flags[jj] : NULL;
-  if (!touching && !(flag && (*flag & (s.flags_reset ? ~0 : MeltableBonds::kBondFlag)))) return NULL;
+  if (!touching && !(flag && (*flag & MeltableBonds::kBondFlag))) return NULL;
   double *const hist = all_hist ? &all_hist[s.dnum * jj] : NULL;
   if (!hist) error->one(FLERR, "pair_style gran model meltable: contact history missing");
-  const bool state = MeltableBonds::holds_bond_state(hist + history_offset_);
-  if (s.flags_reset && flag && state) *flag |= MeltableBonds::kBondFlag;
-  if (!touching && !state) {
+  rec = bonds_.record(i, j, flag);
+  if (!touching && !(rec && MeltableBonds::record_holds_bond_state(rec))) {
     *flag &= ~MeltableBonds::kBondFlag;
     return NULL;
   }
@@ -554,8 +597,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       const double del[3] = {s.x[i][0] - s.x[j][0], s.x[i][1] - s.x[j][1], s.x[i][2] - s.x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       bool touching = false;
-      double *const hist = select_pair(s, i, j, jj, flags, all_hist, rsq, s.radius[i] + s.radius[j], touching);
-      if (hist) compute_pair(pg, s, i, j, flags ? &flags[jj] : NULL, hist, del, rsq, touching, addflag);
+      double *rec = NULL;
+      double *const hist =
+          select_pair(s, i, j, jj, flags, all_hist, rsq, s.radius[i] + s.radius[j], touching, rec);
+      if (hist) compute_pair(pg, s, i, j, flags ? &flags[jj] : NULL, hist, rec, del, rsq, touching, addflag);
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
@@ -565,11 +610,13 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics. */
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
-                                    const double *del, double rsq, bool touching, int addflag)
+                                    double *rec, const double *del, double rsq, bool touching, int addflag)
 {
   const int itype = s.type[i], jtype = s.type[j];
   if (flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
-  double *const slots = hist + history_offset_;
+  /* the pair's slots in the table's layout: its history and its bond record */
+  double slots[hs::COUNT];
+  MeltableBonds::load_slots(slots, hist + history_offset_, history_slots_, rec);
   const bool update = s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
@@ -618,7 +665,13 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     s.stiffness_atom[i] += 0.5 * load.stiffness_power;
     if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
     if (s.conduction_atom && touching) conduct(s, i, j, g.a);
+    /* pairs without a record gain none here (only Eq. 5 forms bonds) */
+    if (rec) bonds_.store_record(i, j, flag, rec, slots);
   }
+  if (history_slots_ == hs::COUNT)
+    for (int k = 0; k < hs::COUNT; k++) hist[history_offset_ + k] = slots[k];
+  else
+    for (int k = 0; k < history_slots_; k++) hist[history_offset_ + k] = slots[hs::kContactStored[k]];
 
   report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
 }
@@ -651,9 +704,14 @@ double GranularMeltable::break_copy(int i, int j, double *slots) const
   double heat = slots[hs::BOND_ENERGY];
   if (broken_bond_frozen_) {
     const double *radius = atom->radius, *melt = fix_melt_->vector_atom;
+    double **x = atom->x;
+    /* this step's geometry, as the pair loop computed it */
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+    const mc::ContactGeometry g = mc::contact_geometry(radius[i], radius[j], melt[i], melt[j], r, slots[hs::DELTA_B]);
     const double reff_s = mc::effective_radius(radius[i] - melt[i], radius[j] - melt[j]);
     heat += mm::break_keeping_frozen_reference(slots[hs::DELTA_B], effective_modulus(atom->type[i], atom->type[j]),
-                                               reff_s, slots[hs::DELTA_S]);
+                                               reff_s, g.delta_s);
   } else {
     slots[hs::DELTA_B] = 0.;
   }

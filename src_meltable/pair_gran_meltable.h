@@ -8,9 +8,11 @@
  * melt viscous, heat tally); this class gathers per-atom and per-type data
  * and applies forces, torques and heat (docs/architecture.md).
  *
- * Per-contact history: the table in meltable_history.h (names for compute
- * pair/gran/local, sign rules, owners).  Bonds: MeltableBonds
- * (meltable_bonds.h), the one owner of formation, breakage, restore after
+ * Per-contact state: the table in meltable_history.h (names for compute
+ * pair/gran/local, sign rules, owners); the history of every neighbour pair
+ * holds its tangential slots, bond records (fix meltable/bond/store) the
+ * bond slots of the pairs that have them.  Bonds: MeltableBonds
+ * (meltable_bonds.h), the one owner of formation, breakage, records across
  * rebuilds and rank synchronisation.
  *
  * Per-atom: reads meltThickness (fix property/atom), writes dissipatedPower
@@ -63,8 +65,11 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * compute cluster/bond reach the bonds through it */
   static GranularMeltable *instance(LAMMPS_NS::LAMMPS *lmp);
   MeltableBonds &bonds() { return bonds_; }
-  /* first slot of this style's history in a contact's history array */
+  /* first slot of this style's history in a contact's history array, and
+   * how many slots of the table it holds (CONTACT_STORED, or COUNT with
+   * contact_output yes) */
   int history_offset() const { return history_offset_; }
+  int history_slots() const { return history_slots_; }
   /* E* = 4/3 Y_eff of a type pair (Eq. 4), valid after init */
   double effective_modulus(int itype, int jtype) const;
   /* fix melt/layer: the group whose heat it integrates, whether a contact
@@ -113,9 +118,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s);
   double *select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist, double rsq,
-                      double radsum, bool &touching);
+                      double radsum, bool &touching, double *&rec);
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
-                    const double *del, double rsq, bool touching, int addflag);
+                    double *rec, const double *del, double rsq, bool touching, int addflag);
+  void register_history_slots(bool contact_output);
   void report_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, double *hist,
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
@@ -127,6 +133,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   LAMMPS_NS::PairGran *parent_;
   int64_t hash_;
   int history_offset_;            /* first slot of this style's history */
+  int history_slots_;             /* slots of the table in the history (register_history_slots) */
 
   /* settings */
   bool tangential_damping_;

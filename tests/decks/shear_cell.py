@@ -55,7 +55,10 @@ def ledger_deck(text, every="${nsteps}"):
              "compute tmin gouge reduce min f_Temp")
     items = HEAT.refs("heat_outside", "heat_removed", "melt_elastic_release", "break_elastic_release",
                       "stiffness_elastic_release")
-    out = (text.replace("compute ke_gouge gouge ke", extra)
+    pair = "pair_style      gran model meltable tangential history"
+    assert text.count(pair) == 1, "the shear deck's pair_style changed"
+    out = (text.replace(pair, pair + " contact_output yes")
+           .replace("compute ke_gouge gouge ke", extra)
            .replace(f"c_ke_gouge {WALL.ref('driver_work')}",
                     f"c_ke_gouge c_erot {WALL.refs('dashpot_heat', 'load_work', 'wall_vy')} {items} "
                     f"c_pmin c_smin c_tmin {WALL.ref('driver_work')}"))

@@ -56,6 +56,8 @@ CASES = {
                                    ["bondShearStiffnessRatio", "allowed: > 0"]),
     "negative_shear_stiffness_ratio": (dict(extra="fix b2 all property/global bondShearStiffnessRatio scalar -1"),
                                        ["bondShearStiffnessRatio is -1", "allowed: > 0"]),
+    "bad_contact_output": (dict(model_args="tangential history contact_output all"),
+                           ["pair_style gran model meltable", "contact_output 'all'", "allowed: yes, no"]),
     "bad_bond_damping": (dict(model_args="tangential history bond_damping sometimes"),
                          ["bond_damping 'sometimes'", "allowed: on, off"]),
     # Rayleigh time of the grains (d = 1, rho = 1, E = 1e4, nu = 0.3): 0.0274 (docs/model.md 10.28)

@@ -61,7 +61,8 @@ def ledger(dt, nranks=1, keep=None, broken_bond="hertz"):
     geo, common = prepare_shear_cell(wd, seed=3)
     n1, n2 = int(round(TIME1 / dt)), int(round(TIME2 / dt))
     blocks, _, _ = run_deck(DECK, nranks, wd, dict(common, data="prepared.data", nshear=n1, nrest=n2,
-                                                   contacts="contacts", dt=dt, broken_bond=broken_bond,
+                                                   contacts="contacts", dt=dt,
+                                                   pair_extra=f"contact_output yes broken_bond {broken_bond}",
                                                    **PARAMS),
                             log="log.ledger")
     s1, s2 = blocks[-2], blocks[-1]

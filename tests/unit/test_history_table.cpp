@@ -46,7 +46,7 @@ TEST(HistoryTable, NamesUniqueAndRoundTrip)
 
 TEST(HistoryTable, RestartLayout)
 {
-  /* the layout of restart version 2 (docs/pair_gran_meltable.md); a change
+  /* the layout of restart version 4 (docs/pair_gran_meltable.md); a change
    * here needs a new version in write_restart_settings */
   EXPECT_EQ(hs::COUNT, 18);
   EXPECT_EQ(hs::SHEAR, 0);
@@ -62,6 +62,31 @@ TEST(HistoryTable, RestartLayout)
   for (int k = hs::BOND_SHEAR_X; k <= hs::BOND_ROLL_Z; k++) EXPECT_STREQ(hs::slot_info(k).sign_rule, "1");
   EXPECT_STREQ(hs::slot_info(hs::DELTA_B).sign_rule, "0");
   EXPECT_STREQ(hs::slot_info(hs::BOND_TWIST).sign_rule, "0");
+}
+
+/* Where the slots are stored (pair history by default, bond records): every
+ * state slot in exactly one place, nothing else stored but the bond
+ * failure index (a diagnostic the record keeps for output), and the
+ * records hold exactly the bond-owned slots. */
+TEST(HistoryTable, EveryStateSlotStoredOnce)
+{
+  int where[hs::COUNT] = {0};
+  for (int k = 0; k < hs::CONTACT_STORED; k++) where[hs::kContactStored[k]] += 1;
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) where[hs::kBondRecord[k]] += 2;
+  for (int k = 0; k < hs::COUNT; k++) {
+    const hs::SlotInfo &s = hs::slot_info(k);
+    const bool state = std::strcmp(s.kind, "state") == 0;
+    const bool bond = std::strcmp(s.owner, "bond") == 0;
+    if (state) EXPECT_TRUE(where[k] == 1 || where[k] == 2) << s.name << " is state, stored " << where[k];
+    else if (!bond) EXPECT_EQ(where[k], 0) << s.name << " is a diagnostic, stored";
+    if (bond) EXPECT_EQ(where[k], 2) << s.name << " is a bond slot, not in the bond record";
+    else EXPECT_NE(where[k], 2) << s.name << " is in the bond record, not a bond slot";
+  }
+  /* the record's first and last slots are what MeltableBonds reads */
+  EXPECT_EQ(hs::kBondRecord[0], hs::DELTA_B);
+  EXPECT_EQ(hs::kBondRecord[hs::BOND_RECORD_SIZE - 1], hs::BOND_ENERGY);
+  EXPECT_EQ(hs::CONTACT_STORED, 4);
+  EXPECT_EQ(hs::BOND_RECORD_SIZE, 10);
 }
 
 TEST(HistoryTable, DocsShowTheTable)
