@@ -78,24 +78,6 @@ static const double *mirror_signs()
   return signs;
 }
 
-double *MeltableBonds::record(int i, int j, const int *flag) const
-{
-  if (flag && !(*flag & kRecordFlag)) return NULL;
-  if (store_->empty(i)) return NULL;
-  return store_->find(i, atom->tag[j]);
-}
-
-void MeltableBonds::load_slots(double *slots, const double *hist, int n_hist, const double *rec)
-{
-  if (n_hist == hs::COUNT) {
-    for (int k = 0; k < hs::COUNT; k++) slots[k] = hist[k];
-  } else {
-    for (int k = 0; k < hs::COUNT; k++) slots[k] = 0.;
-    for (int k = 0; k < n_hist; k++) slots[hs::kContactStored[k]] = hist[k];
-  }
-  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = rec ? rec[k] : 0.;
-}
-
 void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const double *slots)
 {
   double b[hs::BOND_RECORD_SIZE];
@@ -132,7 +114,7 @@ MeltableBonds::MeltStep MeltableBonds::follow_melt(int i, int j, int *flag, doub
   out.delta_b_old = rec ? rec[kRecordDeltaB] : 0.;
   out.delta_b_new = meltable::heat::bond_overlap_update(out.delta_b_old, dD_i, dD_j, delta_s);
   if (out.delta_b_new != out.delta_b_old) {
-    double slots[hs::COUNT];
+    double slots[hs::COUNT] = {};
     load_slots(slots, NULL, 0, rec);
     slots[hs::DELTA_B] = out.delta_b_new;
     store_record(i, j, flag, rec, slots);
@@ -247,7 +229,7 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       key.tag_hi = std::max(tag[i], tag[j]);
       if (!std::binary_search(breaks_.begin(), breaks_.end(), key, by_tags)) continue;
       /* as a break in the loop (the springs' energy becomes heat) */
-      double slots[hs::COUNT];
+      double slots[hs::COUNT] = {};
       load_slots(slots, NULL, 0, rec);
       const double heat = pair.break_copy(i, j, slots);
       store_record(i, j, flag, rec, slots);

@@ -29,13 +29,14 @@
 #include <string>
 #include <vector>
 
+#include "atom.h"
+#include "fix_meltable_bond_store.h"
 #include "lmptype.h"
 #include "meltable_history.h"
 #include "pointers.h"
 
 namespace LAMMPS_NS {
 class PairGran;
-class FixMeltableBondStore;
 }
 
 namespace LIGGGHTS {
@@ -82,7 +83,12 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   void set_store(LAMMPS_NS::FixMeltableBondStore *store) { store_ = store; }
   /* the record of the neighbour-list entry (i local, j) with contact flag
    * flag (NULL: no flags, look it up), NULL if none */
-  double *record(int i, int j, const int *flag) const;
+  double *record(int i, int j, const int *flag) const
+  {
+    if (flag && !(*flag & kRecordFlag)) return NULL;
+    if (store_->empty(i)) return NULL;
+    return store_->find(i, atom->tag[j]);
+  }
   bool is_bonded(int i, int j, const int *flag) const
   {
     const double *rec = record(i, j, flag);
@@ -93,9 +99,28 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
    * removed when they are all 0; the copy of a local j follows (vectors
    * flipped); kRecordFlag follows */
   void store_record(int i, int j, int *flag, double *rec, const double *slots);
-  /* a pair's working layout: the contact history slots stored (n_hist) and
-   * the record (or 0s); the rest 0 */
-  static void load_slots(double *slots, const double *hist, int n_hist, const double *rec);
+  /* a pair's working layout: the contact history slots stored (n_hist:
+   * CONTACT_STORED or COUNT; 0: none) and the record (or 0 bond overlap and
+   * spring energy); the slots not loaded are written before they are read */
+  static void load_slots(double *slots, const double *hist, int n_hist, const double *rec)
+  {
+    namespace hs = meltable::history;
+    if (n_hist == hs::COUNT) {
+      for (int k = 0; k < hs::COUNT; k++) slots[k] = hist[k];
+    } else if (n_hist == hs::CONTACT_STORED) {
+      for (int k = 0; k < hs::CONTACT_STORED; k++) slots[hs::kContactStored[k]] = hist[k];
+    }
+    if (rec) {
+      for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = rec[k];
+    } else if (n_hist == hs::COUNT) {
+      for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = 0.;
+    } else {
+      /* no record: what the sub-models read of an unbonded pair (the bond
+       * springs are read only while bonded, meltable_contact_models.h) */
+      slots[hs::DELTA_B] = 0.;
+      slots[hs::BOND_ENERGY] = 0.;
+    }
+  }
 
   /* ---- formation and melting (Eq. 5; fix melt/layer) ---- */
   /* One contact of two grains of the heat group whose melt changed: delta_b

@@ -89,8 +89,10 @@ inline ContactGeometry contact_geometry(double R_i, double R_j, double D_i, doub
   g.delta = R_i + R_j - r;
   g.delta_s = g.delta - (D_i + D_j);
   g.reff = R_i * R_j / (R_i + R_j);
-  g.reff_s = effective_radius(R_i - D_i, R_j - D_j);
   g.melt_involved = (D_i + D_j) > 0.;
+  /* without melt the cores are the grains: the same product and sum, one
+   * division less per dry contact */
+  g.reff_s = g.melt_involved ? effective_radius(R_i - D_i, R_j - D_j) : g.reff;
   g.a_s = g.delta_s > 0. ? std::sqrt(g.reff_s * g.delta_s) : 0.;
   /* without melt the cores are the grains: a = a_s to the last bit (same
    * products), one square root less per dry contact */

@@ -596,10 +596,13 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       const int j = jlist[jj] & NEIGHMASK;
       const double del[3] = {s.x[i][0] - s.x[j][0], s.x[i][1] - s.x[j][1], s.x[i][2] - s.x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double radsum_ij = s.radius[i] + s.radius[j];
+      /* most neighbour pairs neither touch nor hold a bond */
+      if (rsq >= radsum_ij * radsum_ij && !(flags && (flags[jj] & MeltableBonds::kBondFlag))) continue;
       bool touching = false;
       double *rec = NULL;
       double *const hist =
-          select_pair(s, i, j, jj, flags, all_hist, rsq, s.radius[i] + s.radius[j], touching, rec);
+          select_pair(s, i, j, jj, flags, all_hist, rsq, radsum_ij, touching, rec);
       if (hist) compute_pair(pg, s, i, j, flags ? &flags[jj] : NULL, hist, rec, del, rsq, touching, addflag);
     }
   }
@@ -668,10 +671,11 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     /* pairs without a record gain none here (only Eq. 5 forms bonds) */
     if (rec) bonds_.store_record(i, j, flag, rec, slots);
   }
+  double *const stored = hist + history_offset_;
   if (history_slots_ == hs::COUNT)
-    for (int k = 0; k < hs::COUNT; k++) hist[history_offset_ + k] = slots[k];
+    for (int k = 0; k < hs::COUNT; k++) stored[k] = slots[k];
   else
-    for (int k = 0; k < history_slots_; k++) hist[history_offset_ + k] = slots[hs::kContactStored[k]];
+    for (int k = 0; k < hs::CONTACT_STORED; k++) stored[k] = slots[hs::kContactStored[k]];
 
   report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
 }

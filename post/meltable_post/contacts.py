@@ -12,8 +12,12 @@ of the keywords in the deck:
     contactArea (1) delta (1) contactPoint (3) ms_id (2) heatFlux (1)
 
 `history` is the pair style's contact history: for `pair_style gran model
-meltable` the slots of src_meltable/meltable_history.h (HISTORY below,
-checked against the header by tests/post/test_contact_columns.py).  A
+meltable ... contact_output yes` the slots of src_meltable/meltable_history.h
+(HISTORY below, checked against the header by
+tests/post/test_contact_columns.py); without `contact_output yes` the 4
+tangential slots HISTORY_TANGENTIAL (the bond slots then live in bond
+records, docs/pair_gran_meltable.md "Contact history"); pass it as
+`history=HISTORY_TANGENTIAL`.  A
 vector's components are its name with x, y, z appended (`force_normalx`,
 `shearx`, `bond_rollz`), as the history slots are named.
 
@@ -46,6 +50,8 @@ HISTORY = (
     "bond_failure_index",
     "bond_energy",
 )
+# meltable::history::kContactStored: the history without contact_output, in order
+HISTORY_TANGENTIAL = ("shearx", "sheary", "shearz", "tangential_stiffness")
 
 
 def _vector(name: str) -> tuple[str, ...]:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from meltable_post import contacts
-from meltable_post.contacts import HISTORY, columns, deck_keywords, read_contacts, read_last_contacts
+from meltable_post.contacts import HISTORY, HISTORY_TANGENTIAL, columns, deck_keywords, read_contacts, read_last_contacts
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -19,6 +19,10 @@ def test_history_is_the_cpp_table():
     table = text[text.index("#define MELTABLE_HISTORY_TABLE"):text.index("enum Slot")]
     names = re.findall(r"X\(\s*\w+\s*,\s*\"(\w+)\"", table)
     assert tuple(names) == HISTORY
+    # the history without contact_output: the slots of kContactStored, by their enum names
+    ids = re.findall(r"X\(\s*(\w+)\s*,", table)
+    stored = re.search(r"kContactStored\[CONTACT_STORED\]\s*=\s*\{([^}]*)\}", text).group(1)
+    assert tuple(names[ids.index(w.strip())] for w in stored.split(",")) == HISTORY_TANGENTIAL
 
 
 def test_layout_follows_the_keywords():
