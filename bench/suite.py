@@ -118,11 +118,12 @@ def machine() -> str:
 
 
 def commit() -> str:
-    """The repository's commit (with '+changes' when the tree differs from it)."""
+    """The repository's commit (with '+changes' when the package's sources or build differ from it)."""
     def git(*args):
         return subprocess.run(["git", *args], cwd=REPO, capture_output=True, text=True).stdout.strip()
     head = git("rev-parse", "--short", "HEAD") or "unknown"
-    return head + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")
+    changed = git("status", "--porcelain", "--", "src_meltable", "CMakeLists.txt", "cmake")
+    return head + ("+changes" if changed else "")
 
 
 def record(path: Path, table: list[str]) -> None:

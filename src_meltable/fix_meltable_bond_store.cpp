@@ -31,13 +31,20 @@ FixMeltableBondStore::~FixMeltableBondStore()
 
 int FixMeltableBondStore::setmask()
 {
-  return PRE_EXCHANGE;
+  return PRE_EXCHANGE | POST_RUN;
 }
 
-/* the exchange buffer must hold one grain's records (LIGGGHTS sizes it by
- * the largest request of the fixes plus a margin) */
+void FixMeltableBondStore::post_run()
+{
+  if (sync_) sync_();
+}
+
+/* both copies of each record in line before grains move; the exchange
+ * buffer must hold one grain's records (LIGGGHTS sizes it by the largest
+ * request of the fixes plus a margin) */
 void FixMeltableBondStore::pre_exchange()
 {
+  if (sync_) sync_();
   int most = 0;
   for (int i = 0; i < atom->nlocal; i++) most = std::max(most, size(i));
   int most_all = 0;

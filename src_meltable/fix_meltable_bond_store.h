@@ -10,7 +10,10 @@
  * the partner's tag, the values seen from the grain (vectors from the
  * partner to the grain), so both grains of a pair hold one record each, as
  * LIGGGHTS's contact-history fix keeps a contact's history for both of its
- * grains.  The records travel with the grain between ranks and into restart
+ * grains.  Between neighbour rebuilds the pair loop updates only the copy of
+ * the grain that lists the pair; the other copy is brought in line before
+ * atoms migrate (pre_exchange), at the end of a run and on steps that write
+ * a restart file.  The records travel with the grain between ranks and into restart
  * files.  No physics here (MeltableBonds owns the rules). */
 #ifdef FIX_CLASS
 
@@ -21,6 +24,7 @@ FixStyle(meltable/bond/store,FixMeltableBondStore)
 #ifndef LMP_FIX_MELTABLE_BOND_STORE_H
 #define LMP_FIX_MELTABLE_BOND_STORE_H
 
+#include <functional>
 #include <vector>
 
 #include "fix.h"
@@ -37,6 +41,11 @@ class FixMeltableBondStore : public Fix {
   ~FixMeltableBondStore() override;
   int setmask() override;
   void pre_exchange() override;
+  void post_run() override;
+  /* called before atoms change rank or order (pre_exchange) and at the end
+   * of a run: the pair style brings both grains' copies of each record in
+   * line (MeltableBonds::sync_copies) */
+  void set_sync(std::function<void()> sync) { sync_ = sync; }
 
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
@@ -78,6 +87,7 @@ class FixMeltableBondStore : public Fix {
   };
   int record_values() const { return 1 + kSlots; }
   std::vector<std::vector<Record> > records_;
+  std::function<void()> sync_;
 };
 
 }  // namespace LAMMPS_NS

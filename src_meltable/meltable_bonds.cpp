@@ -41,7 +41,8 @@ static bool by_tags_kind_point(const MeltableBonds::Event &p, const MeltableBond
 }
 
 MeltableBonds::MeltableBonds(LAMMPS *lmp)
-  : Pointers(lmp), breaks_step_(-1), warned_stretch_(false), store_(NULL), events_fp_(NULL)
+  : Pointers(lmp), breaks_step_(-1), warned_stretch_(false), store_(NULL), copies_this_step_(true),
+    events_fp_(NULL)
 {
 }
 
@@ -78,7 +79,7 @@ static const double *mirror_signs()
   return signs;
 }
 
-void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const double *slots)
+void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const double *slots, bool copy_to_j)
 {
   double b[hs::BOND_RECORD_SIZE];
   bool any = false;
@@ -95,10 +96,13 @@ void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const dou
     if (flag) *flag &= ~kRecordFlag;
     return;
   }
-  if (!rec) rec = store_->find_or_add(i, tag[j]);
+  if (!rec) {
+    rec = store_->find_or_add(i, tag[j]);
+    copy_to_j = true;
+  }
   for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) rec[k] = b[k];
   if (flag) *flag |= kRecordFlag;
-  if (j_local) {
+  if (j_local && copy_to_j) {
     double *mirror = store_->find_or_add(j, tag[i]);
     const double *sign = mirror_signs();
     for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) mirror[k] = sign[k] * b[k];
@@ -117,7 +121,7 @@ MeltableBonds::MeltStep MeltableBonds::follow_melt(int i, int j, int *flag, doub
     double slots[hs::COUNT] = {};
     load_slots(slots, NULL, 0, rec);
     slots[hs::DELTA_B] = out.delta_b_new;
-    store_record(i, j, flag, rec, slots);
+    store_record(i, j, flag, rec, slots, copies_this_step_);
   }
   if (out.delta_b_old <= 0. && out.delta_b_new > 0.) {
     /* a new bond: the pair loop evaluates it also when apart */
@@ -232,11 +236,34 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       double slots[hs::COUNT] = {};
       load_slots(slots, NULL, 0, rec);
       const double heat = pair.break_copy(i, j, slots);
-      store_record(i, j, flag, rec, slots);
+      store_record(i, j, flag, rec, slots, copies_this_step_);
       if (history_output) first_hist[i][dnum * jj + history_offset + hs::DISSIPATED_POWER] += heat / dt;
       const double share_i = pair.heat_share_of_i(i, j);
       power_atom[i] += share_i * heat / dt;
       if (j < nlocal) power_atom[j] += (1. - share_i) * heat / dt;
+    }
+  }
+}
+
+void MeltableBonds::sync_copies(PairGran *pg)
+{
+  int **first_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
+  NeighList *list = pg->list;
+  if (!first_flag || !list || !store_) return;
+  const int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double *sign = mirror_signs();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (i >= nlocal || store_->empty(i)) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j >= nlocal || !(first_flag[i][jj] & kRecordFlag)) continue;
+      const double *rec = store_->find(i, tag[j]);
+      if (!rec) continue;
+      double *copy = store_->find_or_add(j, tag[i]);
+      for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) copy[k] = sign[k] * rec[k];
     }
   }
 }

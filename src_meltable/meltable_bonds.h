@@ -96,9 +96,17 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   }
   /* pair (i, j)'s record rec (NULL: none yet) after a change: set to the
    * record slots of `slots` (the full working layout of meltable_history.h),
-   * removed when they are all 0; the copy of a local j follows (vectors
-   * flipped); kRecordFlag follows */
-  void store_record(int i, int j, int *flag, double *rec, const double *slots);
+   * removed when they are all 0 (the copy of a local j too); with
+   * copy_to_j, or when the record is new, the copy of a local j follows
+   * (vectors flipped); kRecordFlag follows */
+  void store_record(int i, int j, int *flag, double *rec, const double *slots, bool copy_to_j = true);
+  /* the pair loop's copy_to_j this step: only when a restart file is written
+   * at its end (sync_copies brings the copies in line otherwise) */
+  bool copies_this_step() const { return copies_this_step_; }
+  void set_copies_this_step(bool on) { copies_this_step_ = on; }
+  /* for every neighbour-list entry (i, j) with both grains local: j's copy
+   * of the record set from i's (the one the pair loop updates) */
+  void sync_copies(LAMMPS_NS::PairGran *pg);
   /* a pair's working layout: the contact history slots stored (n_hist:
    * CONTACT_STORED or COUNT; 0: none) and the record (or 0 bond overlap and
    * spring energy); the slots not loaded are written before they are read */
@@ -164,6 +172,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   std::vector<Event> my_melt_events_; /* formations / meltings of this rank, this step (file only) */
   bool warned_stretch_;
   LAMMPS_NS::FixMeltableBondStore *store_;
+  bool copies_this_step_;
   std::string events_path_;
   FILE *events_fp_;                   /* rank 0 only */
 };

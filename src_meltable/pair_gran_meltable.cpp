@@ -33,6 +33,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "output.h"
 #include "pair_gran.h"
 #include "property_registry.h"
 #include "update.h"
@@ -210,6 +211,7 @@ void GranularMeltable::init_granular()
   if (!store)
     error->all(FLERR, "pair_style gran model meltable: fix ID meltable_bond_store is taken by another fix");
   bonds_.set_store(store);
+  store->set_sync([this]() { bonds_.sync_copies(parent_); });
 }
 
 /* Elastic, damping and friction tables of the types in use: the bad values
@@ -552,6 +554,12 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
   if (s.update_history) {
     for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = s.stiffness_atom[i] = 0.;
     bonds_.begin_step();
+    /* the other grain's copy of each record: brought in line and kept so
+     * by this step's updates only when a restart file is written at its end
+     * (else before the next exchange of atoms or the end of the run) */
+    const bool restart_now = output->restart_requested(update->ntimestep);
+    if (restart_now) bonds_.sync_copies(pg);
+    bonds_.set_copies_this_step(restart_now);
   }
 }
 
@@ -662,14 +670,18 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   slots[hs::MELT_INVOLVED] = g.melt_involved ? 1. : 0.;
   if (update) {
     slots[hs::DISSIPATED_POWER] = load.power;
-    const double share_i = heat_share_of_i(i, j);
+    /* the heat group's bits of the two grains: looked up once for the heat
+     * share and the conduction */
+    const bool i_in = heat_group_bit_ && (s.mask[i] & heat_group_bit_);
+    const bool j_in = heat_group_bit_ && (s.mask[j] & heat_group_bit_);
+    const double share_i = heat_group_bit_ ? mm::heat_share_of_i(i_in, j_in, edge_heat_inside_) : 0.5;
     s.power_atom[i] += share_i * load.power;
     if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
     s.stiffness_atom[i] += 0.5 * load.stiffness_power;
     if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
-    if (s.conduction_atom && touching) conduct(s, i, j, g.a);
+    if (s.conduction_atom && touching && i_in && j_in) conduct(s, i, j, g.a);
     /* pairs without a record gain none here (only Eq. 5 forms bonds) */
-    if (rec) bonds_.store_record(i, j, flag, rec, slots);
+    if (rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
   }
   double *const stored = hist + history_offset_;
   if (history_slots_ == hs::COUNT)
@@ -724,11 +736,11 @@ double GranularMeltable::break_copy(int i, int j, double *slots) const
 }
 
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
- * touching contact of two grains of fix melt/layer's group, through the
- * total contact radius a; into conductionPower, which the fix integrates. */
+ * touching contact of two grains of fix melt/layer's group (the caller
+ * checks the group), through the total contact radius a; into
+ * conductionPower, which the fix integrates. */
 void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
 {
-  if (!(s.mask[i] & heat_group_bit_) || !(s.mask[j] & heat_group_bit_)) return;
   const double q = mh::contact_conductance(a, conductivity_[s.type[i]], conductivity_[s.type[j]]) *
                    (s.temp[j] - s.temp[i]);
   s.conduction_atom[i] += q;
