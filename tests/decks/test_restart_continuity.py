@@ -79,3 +79,25 @@ def test_restart_of_another_state_version_is_refused(prepared):
                                                                    "restart": wd / "old.restart", "state": "s"})
     assert proc.returncode != 0 and error, text[-2000:]
     assert "fix melt/layer: the restart file holds another version of this fix's state" in error
+
+
+def test_contact_output_changes_nothing_computed(prepared):
+    """`contact_output yes` keeps every slot in LIGGGHTS's per-contact history (a copy for compute
+    pair/gran/local) beside the bond records: what is computed does not change.  The run above with
+    and without it agrees bit for bit (bonds and melt present, 1 rank), and the restart written with
+    it continues exactly."""
+    runs = {}
+    for flag in ("no", "yes"):
+        wd = workdir(f"restart.output.{flag}")
+        ba, _, _ = run_deck(HERE / "in.restart_write", 1, wd,
+                            {"deckdir": HERE, "data": prepared, "n1": N1, "n2": N2, "restart": "r.restart",
+                             "state": "stateA", "contact_output": flag}, log="log.A")
+        run_deck(HERE / "in.restart_read", 1, wd, {"deckdir": HERE, "n2": N2, "restart": "r.restart",
+                                                   "state": "stateB", "contact_output": flag}, log="log.B")
+        runs[flag] = (read_last(wd / "stateA"), ba[-1], read_last(wd / "stateB"))
+    (a_no, th_no, _), (a_yes, th_yes, b_yes) = runs["no"], runs["yes"]
+    assert th_yes[HEAT("bonds")][-1] > 0 and th_yes[HEAT("bonds_formed")][-1] > 0
+    np.testing.assert_array_equal(a_no.data, a_yes.data)
+    for col in map(HEAT, ("mean_temp", "melt_fraction", "heat_generated", "bonds", "bonds_formed")):
+        np.testing.assert_array_equal(th_no[col], th_yes[col])
+    np.testing.assert_array_equal(a_yes.data, b_yes.data)
