@@ -79,6 +79,14 @@ static const double *mirror_signs()
   return signs;
 }
 
+/* grain j's copy of a record rec of (i, j): the same slots seen from j */
+void MeltableBonds::set_copy(int j, int tag_i, const double *rec)
+{
+  double *copy = store_->find_or_add(j, tag_i);
+  const double *sign = mirror_signs();
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) copy[k] = sign[k] * rec[k];
+}
+
 void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const double *slots, bool copy_to_j)
 {
   double b[hs::BOND_RECORD_SIZE];
@@ -102,11 +110,7 @@ void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const dou
   }
   for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) rec[k] = b[k];
   if (flag) *flag |= kRecordFlag;
-  if (j_local && copy_to_j) {
-    double *mirror = store_->find_or_add(j, tag[i]);
-    const double *sign = mirror_signs();
-    for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) mirror[k] = sign[k] * b[k];
-  }
+  if (j_local && copy_to_j) set_copy(j, tag[i], b);
 }
 
 MeltableBonds::MeltStep MeltableBonds::follow_melt(int i, int j, int *flag, double delta_s, double dD_i,
@@ -252,7 +256,6 @@ void MeltableBonds::sync_copies(PairGran *pg)
   if (!first_flag || !list || !store_) return;
   const int *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const double *sign = mirror_signs();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (i >= nlocal || store_->empty(i)) continue;
@@ -260,10 +263,7 @@ void MeltableBonds::sync_copies(PairGran *pg)
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (j >= nlocal || !(first_flag[i][jj] & kRecordFlag)) continue;
-      const double *rec = store_->find(i, tag[j]);
-      if (!rec) continue;
-      double *copy = store_->find_or_add(j, tag[i]);
-      for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) copy[k] = sign[k] * rec[k];
+      if (const double *rec = store_->find(i, tag[j])) set_copy(j, tag[i], rec);
     }
   }
 }
@@ -288,7 +288,6 @@ void MeltableBonds::refresh_after_rebuild(PairGran *pg)
   const bool can_restore = fh && fh->get_dnum() == dnum;
   const int *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const double *sign = mirror_signs();
   store_->clear_marks();
   NeighList *list = pg->list;
   for (int ii = 0; ii < list->inum; ii++) {
@@ -303,12 +302,10 @@ void MeltableBonds::refresh_after_rebuild(PairGran *pg)
       if (ki < 0 && kj < 0) continue;
       /* both grains local: both copies (a missing one made from the other) */
       if (ki < 0) {
-        double *src = store_->slots(j, kj), *dst = store_->find_or_add(i, tag[j]);
-        for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) dst[k] = sign[k] * src[k];
+        set_copy(i, tag[j], store_->slots(j, kj));
         ki = store_->index_of(i, tag[j]);
       } else if (j < nlocal && kj < 0) {
-        double *src = store_->slots(i, ki), *dst = store_->find_or_add(j, tag[i]);
-        for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) dst[k] = sign[k] * src[k];
+        set_copy(j, tag[i], store_->slots(i, ki));
         kj = store_->index_of(j, tag[i]);
       }
       const double *rec = store_->slots(i, ki);

@@ -164,6 +164,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
 
  private:
   Event make_event(int i, int j, int kind) const;
+  void set_copy(int j, int tag_i, const double *rec);
   std::vector<Event> allgather(const std::vector<Event> &mine) const;
 
   std::vector<Event> my_breaks_;      /* this rank, this step */

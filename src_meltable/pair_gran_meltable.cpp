@@ -447,7 +447,6 @@ struct GranularMeltable::StepData {
   int nlocal, dnum, freeze_group_bit;
   double dt;
   bool update_history;   /* a real step (not compute pair/gran/local re-evaluating forces) */
-  bool flags_reset;      /* neighbour lists rebuilt since the last real step: bond bits gone */
   double cdf_sq;         /* contact_distance_factor^2 (compute pair/gran/local's reach) */
   double stretch_limit;  /* a bond stretched beyond this gap breaks in tension: half the skin */
   const double *melt;    /* meltThickness, ghosts included */
@@ -521,7 +520,6 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
   s.freeze_group_bit = pg->freeze_group_bit();
   s.dt = update->dt;
   s.update_history = pg->computeflag() && pg->shearupdate();
-  s.flags_reset = neighbor->ago == 0 || update->setupflag || !s.update_history;
   s.cdf_sq = (neighbor->contactDistanceFactor + 1e-16) * (neighbor->contactDistanceFactor + 1e-16);
   s.stretch_limit = 0.5 * neighbor->skin;
 
@@ -572,9 +570,9 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
 double *GranularMeltable::select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist,
                                       double rsq, double radsum, bool &touching, double *&rec)
 {
+  /* the caller has skipped the pairs neither touching nor flagged */
   touching = rsq < radsum * radsum;
   int *const flag = flags ? &flags[jj] : NULL;
-  if (!touching && !(flag && (*flag & MeltableBonds::kBondFlag))) return NULL;
   double *const hist = all_hist ? &all_hist[s.dnum * jj] : NULL;
   if (!hist) error->one(FLERR, "pair_style gran model meltable: contact history missing");
   rec = bonds_.record(i, j, flag);
@@ -672,9 +670,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     slots[hs::DISSIPATED_POWER] = load.power;
     /* the heat group's bits of the two grains: looked up once for the heat
      * share and the conduction */
-    const bool i_in = heat_group_bit_ && (s.mask[i] & heat_group_bit_);
-    const bool j_in = heat_group_bit_ && (s.mask[j] & heat_group_bit_);
-    const double share_i = heat_group_bit_ ? mm::heat_share_of_i(i_in, j_in, edge_heat_inside_) : 0.5;
+    const bool i_in = s.mask[i] & heat_group_bit_, j_in = s.mask[j] & heat_group_bit_;
+    const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
     s.power_atom[i] += share_i * load.power;
     if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
     s.stiffness_atom[i] += 0.5 * load.stiffness_power;
@@ -725,9 +722,8 @@ double GranularMeltable::break_copy(int i, int j, double *slots) const
     const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
     const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
     const mc::ContactGeometry g = mc::contact_geometry(radius[i], radius[j], melt[i], melt[j], r, slots[hs::DELTA_B]);
-    const double reff_s = mc::effective_radius(radius[i] - melt[i], radius[j] - melt[j]);
     heat += mm::break_keeping_frozen_reference(slots[hs::DELTA_B], effective_modulus(atom->type[i], atom->type[j]),
-                                               reff_s, g.delta_s);
+                                               g.reff_s, g.delta_s);
   } else {
     slots[hs::DELTA_B] = 0.;
   }
@@ -749,7 +745,6 @@ void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
 
 double GranularMeltable::heat_share_of_i(int i, int j) const
 {
-  if (!heat_group_bit_) return 0.5;
   const int *mask = atom->mask;
   return mm::heat_share_of_i(mask[i] & heat_group_bit_, mask[j] & heat_group_bit_, edge_heat_inside_);
 }
