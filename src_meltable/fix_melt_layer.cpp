@@ -34,16 +34,17 @@ using LIGGGHTS::PairStyles::MeltableBonds;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), pair_(NULL), meltable_(NULL),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), every_(1), pair_(NULL),
+    meltable_(NULL),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_conduction_(NULL),
-    fix_dD_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
+    fix_dD_(NULL), fix_pending_(NULL), fix_sink_pending_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
     bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), stiffness_release_(0.),
     n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false), sums_fresh_(false), counts_fresh_(false)
 {
   count_and_volume_[0] = count_and_volume_[1] = 0.;
   bool have_theta0 = false;
-  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events, edge_contact_heat");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events, edge_contact_heat, every");
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "theta0") {
@@ -57,6 +58,11 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
       events_path_ = kw.value();
     } else if (key == "edge_contact_heat") {
       edge_heat_inside_ = kw.choice({"inside", "split"}) == 0;
+    } else if (key == "every") {
+      const double n = kw.number();
+      if (!(n >= 1. && n <= 1e9 && n == std::floor(n)))
+        kw.fail("every '" + kw.value() + "' (allowed: an integer >= 1, the steps between heat updates)");
+      every_ = static_cast<int>(n);
     } else {
       kw.unknown();
     }
@@ -103,6 +109,8 @@ void FixMeltLayer::post_create()
     {"dissipatedPower", "no", "no", "0.0"},
     {"stiffnessPower", "no", "no", "0.0"},
     {"conductionPower", "no", "no", "0.0"},
+    {"heatPending", "yes", "no", "0.0"},
+    {"heatSinkPending", "yes", "no", "0.0"},
   };
   for (const Prop &p : props) {
     if (modify->find_fix_property(p.name, "property/atom", "scalar", 0, 0, kStyle, false)) continue;
@@ -131,6 +139,8 @@ void FixMeltLayer::connect_properties()
   fix_power_ = find("dissipatedPower");
   fix_stiffness_ = find("stiffnessPower");
   fix_conduction_ = find("conductionPower");
+  fix_pending_ = find("heatPending");
+  fix_sink_pending_ = find("heatSinkPending");
 }
 
 void FixMeltLayer::init()
@@ -206,7 +216,9 @@ void FixMeltLayer::check_time_step()
   viscous.reduce(world);
   conduction.reduce(world);
   mt::check(error, comm->me, kStyle, update->dt, viscous, mt::kViscousGuard);
-  mt::check(error, comm->me, kStyle, update->dt, conduction, mt::kConductionGuard);
+  /* heat is integrated every `every` steps: the conduction step is every dt */
+  mt::check(error, comm->me, kStyle, every_ * update->dt, conduction, mt::kConductionGuard,
+            every_ > 1 ? "every x timestep" : "timestep");
 }
 
 /* The deck may have set meltThickness (set ... property/atom): the molten
@@ -243,41 +255,37 @@ void FixMeltLayer::setup(int)
   double *dD = fix_dD_->vector_atom;
   for (int i = 0; i < atom->nlocal; i++) dD[i] = 0.;
   comm->forward_comm_fix(this);
-  melt_contact_pass(false);
-  counts_fresh_ = true;
+  count_contacts();
   local_sums();
 }
 
-/* The contacts after the melt changed: the bond overlap of every contact of
- * two group grains follows Eq. 5 (MeltableBonds::follow_melt), the elastic
- * energy the change frees is tallied (output 16), and bonds and
- * melt-involved contacts are counted (each pair on one rank only).  With
- * update_bonds false (setup) only the counts. */
-void FixMeltLayer::melt_contact_pass(bool update_bonds)
+/* Eq. 5 after the melt changed: the bond overlap of every contact of two
+ * group grains of which a melt layer changed this step follows it
+ * (MeltableBonds::follow_melt), and the elastic energy the change frees is
+ * tallied (output 16) for the contacts with a group grain.  Pairs whose two
+ * layers did not change are passed over before their distance is taken. */
+void FixMeltLayer::follow_melt_pass()
 {
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const double *D = fix_melt_->vector_atom;
   const double *dD = fix_dD_->vector_atom;
   NeighList *list = pair_->list;
   int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
   MeltableBonds &bonds = meltable_->bonds();
   if (!list || !first_flag) return;
-  n_bonds_ = n_melt_contacts_ = 0.;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const bool i_in = mask[i] & groupbit;
-    /* bonds and counts: pairs of group grains; the elastic energy a melt
-     * change frees: pairs with a group grain */
-    if (!i_in && !update_bonds) continue;
+    const bool i_changed = dD[i] != 0.;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const bool both = i_in && (mask[j] & groupbit);
-      if (!both && !(update_bonds && (i_in || (mask[j] & groupbit)))) continue;
+      if (!i_changed && dD[j] == 0.) continue;
+      const bool j_in = mask[j] & groupbit;
+      if (!i_in && !j_in) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
@@ -285,13 +293,41 @@ void FixMeltLayer::melt_contact_pass(bool update_bonds)
       int *const flag = &first_flag[i][jj];
       /* a bond holds its grains also beyond touching (tension); a pair
        * that never touched (contact flag 0) has none */
-      if (!touching && !*flag) continue;
-      if (!touching && !bonds.is_bonded(i, j, flag)) continue;
+      if (!touching && (!*flag || !bonds.is_bonded(i, j, flag))) continue;
       const bool counted = j < nlocal || tag[i] < tag[j];
-      /* Eq. 5 and the elastic energy change only where a melt layer changed */
-      if (update_bonds && (dD[i] != 0. || dD[j] != 0.))
-        follow_melt_at_contact(i, j, flag, both, counted, radsum - std::sqrt(rsq));
-      if (!both || !counted) continue;
+      follow_melt_at_contact(i, j, flag, i_in && j_in, counted, radsum - std::sqrt(rsq));
+    }
+  }
+}
+
+/* This step's bonds and melt-involved contacts between group grains (outputs
+ * 9 and 12), each pair on one rank only. */
+void FixMeltLayer::count_contacts()
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double *D = fix_melt_->vector_atom;
+  NeighList *list = pair_->list;
+  int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
+  MeltableBonds &bonds = meltable_->bonds();
+  n_bonds_ = n_melt_contacts_ = 0.;
+  counts_fresh_ = true;
+  if (!list || !first_flag) return;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit) || !(j < nlocal || tag[i] < tag[j])) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      const bool touching = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      const int *flag = &first_flag[i][jj];
+      if (!touching && !*flag) continue;
       if (bonds.is_bonded(i, j, flag)) n_bonds_ += 1.;
       if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
     }
@@ -310,14 +346,16 @@ void FixMeltLayer::follow_melt_at_contact(int i, int j, int *flag, bool both, bo
   const double *D = fix_melt_->vector_atom;
   const double *dD = fix_dD_->vector_atom;
   MeltableBonds &bonds = meltable_->bonds();
-  const double *rec = bonds.record(i, j, flag);
-  const double old = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
-  double now = old;
+  double old, now;
   if (both) {
     const MeltableBonds::MeltStep step = bonds.follow_melt(i, j, flag, delta - (D[i] + D[j]), dD[i], dD[j], counted);
     if (step.kind == MeltableBonds::FORMED) bonds_formed_ += 1.;
     if (step.kind == MeltableBonds::MELTED) bonds_melted_ += 1.;
+    old = step.delta_b_old;
     now = step.delta_b_new;
+  } else {
+    const double *rec = bonds.record(i, j, flag);
+    old = now = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
   }
   const double e_star = meltable_->effective_modulus(type[i], type[j]);
   const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
@@ -329,22 +367,24 @@ void FixMeltLayer::follow_melt_at_contact(int i, int j, int *flag, bool both, bo
   melt_elastic_release_ += j < atom->nlocal ? 2. * half : half;
 }
 
+/* Each step: the heat of the step (conduction, dissipation, sources; sinks
+ * apart) is added to the grain's pending heat (heatPending, heatSinkPending);
+ * on a heat step (timestep a multiple of `every`) the pending heat goes into
+ * the grain with the exact phase split, the melt layers follow, and Eq. 5
+ * follows them at the contacts.  With every 1 each step is a heat step. */
 void FixMeltLayer::end_of_step()
 {
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
+  const bool heat_step = update->ntimestep % every_ == 0;
   /* conduction over the contacts: tallied by the pair loop of this step
    * (GranularMeltable::conduct, set_heat_model) */
   const double *conduction = fix_conduction_->vector_atom;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  double *T = fix_temp_->vector_atom;
-  double *D = fix_melt_->vector_atom;
-  double *Vm = fix_vm_->vector_atom;
   const double *source = fix_source_->vector_atom;
   double *sink = fix_sink_->vector_atom;
   double *dD = fix_dD_->vector_atom;
+  double *pending = fix_pending_->vector_atom;
+  double *sink_pending = fix_sink_pending_->vector_atom;
   const double *power = fix_power_->vector_atom;
   const double *stiffness = fix_stiffness_->vector_atom;
   for (int i = 0; i < nlocal; i++) {
@@ -357,45 +397,65 @@ void FixMeltLayer::end_of_step()
       heat_outside_ += power[i] * dt;
       continue;
     }
-    const int t = type[i];
-    const double R = radius[i];
-    const double V = mh::sphere_volume(R);
-    const double C = rmass[i] * capacity_[t];
-    const double rhoL = rmass[i] / V * latent_[t];
-    /* the meltable volume: the whole grain, or its outer shell of depth f R */
-    const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : V;
-    /* net heat power: conduction + generation + external source (section 5) */
-    const double E = (conduction[i] + power[i] + source[i]) * dt;
-    mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, E, C, rhoL, Vmax, theta_m_[t]);
-    /* boundary sinks (heatSink, filled each step by other fixes): never
-     * below theta0, i.e. at most the heat content above solid at theta0 */
-    if (sink[i] > 0.) {
-      const double above = mh::heat_content(s, C, rhoL) - C * theta0_;
-      const double Es = std::min(sink[i] * dt, std::max(above, 0.));
-      s = mh::add_heat(s, -Es, C, rhoL, Vmax, theta_m_[t]);
-      heat_removed_ += Es;
-    }
+    /* net heat: conduction + generation + external source (section 5);
+     * boundary sinks (heatSink, filled each step by other fixes) apart, as
+     * they are bounded by the heat content when they are applied */
+    pending[i] += (conduction[i] + power[i] + source[i]) * dt;
+    if (sink[i] > 0.) sink_pending[i] += sink[i] * dt;
     sink[i] = 0.;
-    /* a fully molten shell has D = f R exactly (the inverse may round above it) */
-    const double D_new = (max_melt_depth_ < 1. && s.Vm >= Vmax) ? max_melt_depth_ * R : mh::melt_thickness(R, s.Vm);
-    dD[i] = D_new - D[i];
-    D[i] = D_new;
-    T[i] = s.theta;
-    Vm[i] = s.Vm;
+    if (heat_step) apply_pending_heat(i);
     heat_generated_ += power[i] * dt;
     if (source[i] > 0.) heat_added_ += source[i] * dt;
     else heat_removed_ -= source[i] * dt;
   }
-  comm->forward_comm_fix(this);
-  /* Eq. 5 and the elastic energy it frees where a melt layer changed (the
-   * bond and melt-contact counts come with that pass); the counts and the
-   * sums of the outputs are otherwise taken when an output asks for them
-   * (compute_vector: the same state, as nothing moves before the output) */
-  counts_fresh_ = melt_changed_here();
-  if (counts_fresh_) melt_contact_pass(true);
+  if (heat_step) {
+    comm->forward_comm_fix(this);
+    /* Eq. 5 and the elastic energy it frees where a melt layer changed */
+    if (melt_changed_here()) follow_melt_pass();
+  }
+  /* the bond and melt-contact counts and the sums of the outputs are taken
+   * when an output asks for them (compute_vector: the same state, as
+   * nothing moves before the output) */
+  counts_fresh_ = false;
   bond_events_of_step();
   sums_fresh_ = false;
   reduced_step_ = -1;
+}
+
+/* Grain i's pending heat into its temperature and melt volume (the exact
+ * phase split of meltable_heat_kernel.h), then its pending sink, never
+ * below theta0, i.e. at most the heat content above solid at theta0; the
+ * melt thickness and its change follow. */
+void FixMeltLayer::apply_pending_heat(int i)
+{
+  const int t = atom->type[i];
+  const double R = atom->radius[i];
+  double *T = fix_temp_->vector_atom;
+  double *D = fix_melt_->vector_atom;
+  double *Vm = fix_vm_->vector_atom;
+  double *dD = fix_dD_->vector_atom;
+  double *pending = fix_pending_->vector_atom;
+  double *sink_pending = fix_sink_pending_->vector_atom;
+  const double V = mh::sphere_volume(R);
+  const double C = atom->rmass[i] * capacity_[t];
+  const double rhoL = atom->rmass[i] / V * latent_[t];
+  /* the meltable volume: the whole grain, or its outer shell of depth f R */
+  const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : V;
+  mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, pending[i], C, rhoL, Vmax, theta_m_[t]);
+  pending[i] = 0.;
+  if (sink_pending[i] > 0.) {
+    const double above = mh::heat_content(s, C, rhoL) - C * theta0_;
+    const double Es = std::min(sink_pending[i], std::max(above, 0.));
+    s = mh::add_heat(s, -Es, C, rhoL, Vmax, theta_m_[t]);
+    heat_removed_ += Es;
+  }
+  sink_pending[i] = 0.;
+  /* a fully molten shell has D = f R exactly (the inverse may round above it) */
+  const double D_new = (max_melt_depth_ < 1. && s.Vm >= Vmax) ? max_melt_depth_ * R : mh::melt_thickness(R, s.Vm);
+  dD[i] = D_new - D[i];
+  D[i] = D_new;
+  T[i] = s.theta;
+  Vm[i] = s.Vm;
 }
 
 /* Whether any local or ghost grain's melt layer changed this step (dD of
@@ -431,7 +491,8 @@ void FixMeltLayer::local_sums()
   const int *type = atom->type;
   const double *T = fix_temp_->vector_atom;
   const double *Vm = fix_vm_->vector_atom;
-  double n = 0., sumT = 0., maxT = -1e300, sumVm = 0., sumV = 0., latent = 0., sensible = 0.;
+  const double *pending = fix_pending_->vector_atom;
+  double n = 0., sumT = 0., maxT = -1e300, sumVm = 0., sumV = 0., latent = 0., sensible = 0., heat_pending = 0.;
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const int t = type[i];
@@ -443,6 +504,7 @@ void FixMeltLayer::local_sums()
     sumV += V;
     latent += rmass[i] / V * latent_[t] * Vm[i];
     sensible += rmass[i] * capacity_[t] * T[i];
+    heat_pending += pending[i];
   }
   /* sums (and the count in OUT_MEAN_TEMP's place until reduced) */
   local_[OUT_MEAN_TEMP] = sumT;
@@ -463,6 +525,7 @@ void FixMeltLayer::local_sums()
   local_[OUT_MELT_ELASTIC_RELEASE] = melt_elastic_release_;
   local_[OUT_BREAK_ELASTIC_RELEASE] = break_elastic_release_;
   local_[OUT_STIFFNESS_ELASTIC_RELEASE] = stiffness_release_;
+  local_[OUT_HEAT_PENDING] = heat_pending;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
@@ -476,8 +539,7 @@ double FixMeltLayer::compute_vector(int k)
   if (reduced_step_ != update->ntimestep) {
     if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
     if (!sums_fresh_) {
-      if (!counts_fresh_) melt_contact_pass(false);
-      counts_fresh_ = true;
+      if (!counts_fresh_) count_contacts();
       local_sums();
     }
     double sums[OUT_COUNT + 2], out[OUT_COUNT + 2];

@@ -3,7 +3,7 @@
  * docs/fix_melt_layer.md.
  *
  *   fix ID group melt/layer theta0 <value> [max_melt_depth f] [bond_events file]
- *       [edge_contact_heat inside|split]
+ *       [edge_contact_heat inside|split] [every N]
  *
  * Each step (end_of_step): conduction over the contacts (per-atom
  * conductionPower, tallied for this fix by the pair loop of pair_style gran
@@ -13,9 +13,10 @@
  * fixes fill each step; consumed and zeroed here, never cooling below
  * theta0), integrated with the exact phase split; then the
  * melt thickness goes to ghosts and every contact's bond overlap follows
- * Eq. 5.  Bond events (formed, melted, broken in tension or shear; the
- * breaks come from the pair style) are counted and may be written to a
- * file. */
+ * Eq. 5.  With every N > 1 the heat of N steps is gathered per grain
+ * (heatPending, heatSinkPending) and integrated on every N-th step.  Bond
+ * events (formed, melted, broken in tension or shear; the breaks come from
+ * the pair style) are counted and may be written to a file. */
 #ifdef FIX_CLASS
 FixStyle(melt/layer,FixMeltLayer)
 #else
@@ -62,31 +63,36 @@ class FixMeltLayer : public Fix {
     OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
     OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_BONDS_BROKEN_TENSION,
     OUT_BONDS_BROKEN_SHEAR, OUT_MELT_ELASTIC_RELEASE,
-    OUT_BREAK_ELASTIC_RELEASE, OUT_STIFFNESS_ELASTIC_RELEASE, OUT_COUNT
+    OUT_BREAK_ELASTIC_RELEASE, OUT_STIFFNESS_ELASTIC_RELEASE, OUT_HEAT_PENDING, OUT_COUNT
   };
 
  private:
   void connect_properties();
   void check_time_step();
   void sync_melt_volume_with_thickness();
-  void melt_contact_pass(bool update_bonds);
+  void follow_melt_pass();
+  void count_contacts();
   void follow_melt_at_contact(int i, int j, int *flag, bool both, bool counted, double delta);
+  void apply_pending_heat(int i);
   void local_sums();
   bool melt_changed_here() const;
   void bond_events_of_step();
 
   double theta0_;
-  double max_melt_depth_;
+  double max_melt_depth_;   /* meltable shell depth, fraction of the radius (1: whole grain) */
   /* edge_contact_heat: a contact between a group grain and one outside the
    * group (a wall grain) gives all its heat to the group grain (inside,
    * default) or half to each (split: the outside half is output 13) */
-  bool edge_heat_inside_;   /* meltable shell depth, fraction of the radius (1: whole grain) */
+  bool edge_heat_inside_;
+  int every_;               /* heat integrated on steps that are multiples of every (keyword every) */
   /* per-type (1-based) */
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 
   class PairGran *pair_;
   LIGGGHTS::PairStyles::GranularMeltable *meltable_;   /* the pair style; owns the bonds */
   class FixPropertyAtom *fix_temp_, *fix_melt_, *fix_vm_, *fix_source_, *fix_sink_, *fix_power_, *fix_stiffness_, *fix_conduction_, *fix_dD_;
+  /* heat of the steps since the last heat step (every > 1), sinks apart: restart state */
+  class FixPropertyAtom *fix_pending_, *fix_sink_pending_;
 
 
   /* cumulative, this rank's share (summed over ranks for output/restart) */

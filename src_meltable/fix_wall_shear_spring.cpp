@@ -38,8 +38,8 @@ static void fail(Error *error, const std::string &what)
 FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), sigma_(-1.), kd_(0.), vd_(0.), etad_(0.), mass_(0.), mass_given_(false),
     bottom_bit_(0), gouge_bit_(0), heat_loss_(false), heat_loss_temperature_(LOSS_FROM_MEAN), ks_(0.), ks_given_(false),
-    xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
     contain_(false), melt_thickness_(NULL), contain_reaction_y_(0.), contained_(0.), contain_energy_(0.),
+    xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
     area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;

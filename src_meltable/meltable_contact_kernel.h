@@ -167,8 +167,12 @@ inline double normal_elastic_energy(double e_star, double reff_s, double delta_s
   }
   if (delta_s <= 0.) return 0.;
   const double db = delta_b > 0. ? delta_b : 0.;
-  const double p5 = std::pow(delta_s, 2.5) - std::pow(db, 2.5);
-  return e_star * sr * (0.4 * p5 - std::pow(db, 1.5) * (delta_s - db));
+  /* x^(5/2) = x^2 sqrt(x), x^(3/2) = x sqrt(x): square roots, not pow (which
+   * costs several times as much; fix melt/layer calls this per contact whose
+   * melt changed) */
+  const double rs = std::sqrt(delta_s), rb = std::sqrt(db);
+  const double p5 = delta_s * delta_s * rs - db * db * rb;
+  return e_star * sr * (0.4 * p5 - db * rb * (delta_s - db));
 }
 
 /* The elastic energy of a contact from its signed history value delta_b:

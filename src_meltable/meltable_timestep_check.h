@@ -39,17 +39,18 @@ struct Smallest {
 };
 
 /* After Smallest::reduce (the same on every rank): a warning (printed once)
- * or an ERROR naming the caller, the keyword `timestep` and what is allowed. */
+ * or an ERROR naming the caller, the step checked (`timestep`, or fix
+ * melt/layer's heat step "every x timestep") and what is allowed. */
 inline void check(LAMMPS_NS::Error *error, int me, const char *caller, double dt, const Smallest &s,
-                  const Guard &g)
+                  const Guard &g, const char *step_name = "timestep")
 {
   const Verdict v = judge(dt, s.t, g);
   if (v == Verdict::OK) return;
   char buf[640];
   snprintf(buf, sizeof(buf),
-           "%s: timestep %g is %.3g x the %s = %g of grain %d (allowed: timestep <= %g x that time; "
+           "%s: %s %g is %.3g x the %s = %g of grain %d (allowed: %s <= %g x that time; "
            "a warning above %g x; docs/model.md section 10.28)",
-           caller, dt, dt / s.t, g.time_name, s.t, s.tag, g.error_fraction, g.warn_fraction);
+           caller, step_name, dt, dt / s.t, g.time_name, s.t, s.tag, step_name, g.error_fraction, g.warn_fraction);
   if (v == Verdict::ERROR)
     error->all(FLERR, buf);
   else if (me == 0)

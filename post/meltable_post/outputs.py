@@ -83,6 +83,7 @@ MELT_LAYER = FixOutputs("melt/layer", "src_meltable/fix_melt_layer.h", (
     "melt_elastic_release",      # Eq. 3 energy freed by melt changes (cumulative)
     "break_elastic_release",     # Eq. 3 energy removed by bond breaks (cumulative)
     "stiffness_elastic_release", # spring energy freed by stiffness changes (cumulative; docs/model.md 10.7)
+    "heat_pending",              # heat of the steps since the last heat step, not yet in the grains (every N > 1)
 ))
 
 # enum FixWallShearSpring::Output (docs/fix_wall_shear_spring.md, "Output")

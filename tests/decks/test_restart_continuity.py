@@ -62,6 +62,22 @@ def test_restart_continues_exactly(prepared, nranks):
             assert np.abs(ba[-1][col] - bb[-1][col]).max() <= 1
 
 
+def test_restart_between_heat_steps_continues_exactly(prepared):
+    """fix melt/layer every 7: the restart at step N1 (not a multiple of 7)
+    carries the heat gathered since the last heat step (heatPending,
+    heatSinkPending), and run B continues run A bit for bit (1 rank)."""
+    assert N1 % 7 != 0
+    wd = workdir("restart.every")
+    extra = {"deckdir": HERE, "n2": N2, "restart": "r.restart", "melt_extra": "every 7"}
+    ba, _, _ = run_deck(HERE / "in.restart_write", 1, wd, dict(extra, data=prepared, n1=N1, state="stateA"),
+                        log="log.A")
+    bb, _, _ = run_deck(HERE / "in.restart_read", 1, wd, dict(extra, state="stateB"), log="log.B")
+    assert ba[-2][HEAT("heat_pending")][-1] > 0 and ba[-2][HEAT("melt_fraction")][-1] > 0
+    np.testing.assert_array_equal(read_last(wd / "stateA").data, read_last(wd / "stateB").data)
+    for col in map(HEAT, ("mean_temp", "melt_fraction", "heat_generated", "heat_pending", "bonds")):
+        np.testing.assert_array_equal(ba[-1][col], bb[-1][col])
+
+
 def test_restart_of_another_state_version_is_refused(prepared):
     """A restart whose fix melt/layer state carries another version (here version 2, written by
     session 4 without the stiffness-change item) stops with the fix's ERROR, not a misread."""
