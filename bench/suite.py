@@ -11,16 +11,18 @@ in.prepare), with the same number of steps each, alternating the cases `--repeat
   cell slip     the same cell continued from a restart written while its first slip melts
                 (melt and bonds present; small size only: the run to the slip is prepared once)
 
-each on 1 and 2 ranks.  Prints, per case: ns per atom-step of the whole loop (median), the ratio
-to stock of the same size and rank count, the speed-up of 2 ranks over 1, LIGGGHTS's memory
-estimate per rank, and its Pair / Neigh / Comm / Outpt / Other split (Other: the fixes).
+each on 1 and 2 ranks.  With --heat-every N the two cell cases run also with fix melt/layer
+`every N` (the deck's heat_every: heat, melt and Eq. 5 every N steps).  Prints, per case: ns per
+atom-step of the whole loop (median), the ratio to stock of the same size and rank count, the
+speed-up of 2 ranks over 1, LIGGGHTS's memory estimate per rank, and its Pair / Neigh / Comm /
+Outpt / Other split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
 With --record FILE the table, with the date, machine, commit and command, also replaces the
 block between `<!-- suite-record begin -->` and `<!-- suite-record end -->` in FILE (for
 docs/performance.md).
 
     python bench/suite.py [--steps 10000] [--repeats 2] [--sizes small large] [--ranks 1 2]
-                          [--baseline OLD_LMP] [--no-slip] [--work DIR] [--record FILE]
+                          [--baseline OLD_LMP] [--no-slip] [--heat-every N] [--work DIR] [--record FILE]
 """
 from __future__ import annotations
 
@@ -84,7 +86,8 @@ def slip_restart(wd: Path, nranks: int, lmp: str) -> str:
     return f"slip.restart.{step}"
 
 
-def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restart: str | None):
+def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restart: str | None,
+          heat_every: int | None = None):
     """(name, executable, deck, variables) of one size."""
     stock = dict(common, data="prepared.data", nshear=steps, thermo_every=steps)
     out = [("stock", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="hertz"))]
@@ -98,6 +101,9 @@ def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, commo
             out.append((f"cell slip{tag}", exe, CELL, {"params": params, "out": "b", "restart_every": 0,
                                                         "resume": 1, "restart_file": restart,
                                                         "nsteps": steps + int(restart.rsplit(".", 1)[1])}))
+    if heat_every:
+        for name, exe, deck, variables in [c for c in out if c[0] in ("cell loading", "cell slip")]:
+            out.append((f"{name}, heat every {heat_every}", exe, deck, dict(variables, heat_every=heat_every)))
     return out
 
 
@@ -150,6 +156,8 @@ def main():
     ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
     ap.add_argument("--baseline", help="another lmp_meltable for the meltable cases (before/after)")
     ap.add_argument("--no-slip", action="store_true", help="skip the slip case (its preparation runs 700k steps)")
+    ap.add_argument("--heat-every", type=int, default=None,
+                    help="also run the cell cases with fix melt/layer every N (the deck's heat_every)")
     ap.add_argument("--work", default="/tmp/meltable-bench", help="packings and the slip restart, kept between runs")
     ap.add_argument("--lmp", default=None)
     ap.add_argument("--record", type=Path, help="also write the table into this file's suite-record block")
@@ -165,7 +173,7 @@ def main():
         common = dict(json.loads((wd / "geometry.json").read_text()), deckdir=STOCK_SHEAR)
         restart = None if (a.no_slip or size != "small") else slip_restart(wd, max(a.ranks), lmp)
         for nranks in a.ranks:
-            todo = cases(size, wd, a.steps, lmp, a.baseline, common, restart)
+            todo = cases(size, wd, a.steps, lmp, a.baseline, common, restart, a.heat_every)
             for _ in range(a.repeats):
                 for name, exe, deck, variables in todo:
                     run_deck(deck, nranks, wd, variables, log="log.bench", lmp=exe)

@@ -116,7 +116,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
     if (n_hist == hs::COUNT) {
       for (int k = 0; k < hs::COUNT; k++) slots[k] = hist[k];
     } else if (n_hist == hs::CONTACT_STORED) {
-      for (int k = 0; k < hs::CONTACT_STORED; k++) slots[hs::kContactStored[k]] = hist[k];
+      hs::load_contact_stored(slots, hist);
     }
     if (rec) {
       for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = rec[k];

@@ -88,6 +88,21 @@ struct BondSpringStep {
   RelativeRotation w;     /* valid while bonded */
 };
 
+/* What the bond sub-model decides for a pair without bond state (no bond
+ * record: delta_b = 0, no spring energy): nothing. */
+inline BondSpringStep no_bond_step()
+{
+  BondSpringStep out;
+  out.k = bond::Stiffness{0., 0., 0., 0.};
+  out.bonded = false;
+  out.mode = bond::INTACT;
+  out.stretched = false;
+  out.normal_energy = 0.;
+  out.released_heat = 0.;
+  out.stiffness_power = 0.;
+  return out;
+}
+
 inline ContactKinematics contact_kinematics(const double *del, double rinv, const double *v_i, const double *v_j,
                                             const double *w_i, const double *w_j, double arm_i, double arm_j)
 {
@@ -167,13 +182,7 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
                                    const ContactKinematics &k, const double *w_i, const double *w_j, double dt,
                                    bool update, double stretch_limit, bool bond_bit_set, double &power)
 {
-  BondSpringStep out;
-  out.k = bond::Stiffness{0., 0., 0., 0.};
-  out.mode = bond::INTACT;
-  out.stretched = false;
-  out.normal_energy = 0.;
-  out.released_heat = 0.;
-  out.stiffness_power = 0.;
+  BondSpringStep out = no_bond_step();
   double &delta_b = s[history::DELTA_B];
   double *const bshear = &s[history::BOND_SHEAR];
   double *const broll = &s[history::BOND_ROLL];
@@ -278,6 +287,9 @@ inline void tangential_force(double *s, const contact::ContactGeometry &g, const
     }
     return;
   }
+  /* the force in a local array (the compiler cannot keep load.Ft in
+   * registers next to k.vt and the slots), stored once at the end */
+  double Ft[3];
   if (update) advance_in_plane(shear, k.vt, dt, k.en);
   const double shrmag = std::sqrt(dot3(shear, shear));
   const double kt = contact::hertz_tangential_stiffness(p.geff, g.a_s);
@@ -285,20 +297,22 @@ inline void tangential_force(double *s, const contact::ContactGeometry &g, const
     load.stiffness_power += contact::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
     s[history::TANGENTIAL_STIFFNESS] = kt;
   }
-  for (int d = 0; d < 3; d++) load.Ft[d] = -(kt * shear[d]);
+  for (int d = 0; d < 3; d++) Ft[d] = -(kt * shear[d]);
   const double Ft_shear = kt * shrmag;
   const contact::CoulombCut cut = contact::coulomb_cut(Ft_shear, p.mu, load.Fn);
   if (cut.slipping) {
     load.power += contact::slip_power(Ft_shear, cut.limit, kt, dt);
-    for (int d = 0; d < 3; d++) load.Ft[d] *= cut.scale;
+    for (int d = 0; d < 3; d++) Ft[d] *= cut.scale;
     if (update)
-      for (int d = 0; d < 3; d++) shear[d] = -load.Ft[d] / kt;
-    return;
+      for (int d = 0; d < 3; d++) shear[d] = -Ft[d] / kt;
+  } else {
+    const double gammat =
+        p.tangential_damping ? contact::hertz_tangential_damping(p.geff, p.beta, g.a_s, meff) : 0.;
+    const double vt[3] = {k.vt[0], k.vt[1], k.vt[2]};
+    for (int d = 0; d < 3; d++) Ft[d] -= gammat * vt[d];
+    load.power += contact::dashpot_power(gammat, dot3(vt, vt));
   }
-  const double gammat =
-      p.tangential_damping ? contact::hertz_tangential_damping(p.geff, p.beta, g.a_s, meff) : 0.;
-  for (int d = 0; d < 3; d++) load.Ft[d] -= gammat * k.vt[d];
-  load.power += contact::dashpot_power(gammat, dot3(k.vt, k.vt));
+  for (int d = 0; d < 3; d++) load.Ft[d] = Ft[d];
 }
 
 /* 4. Bond loads: the shear spring's force and the bending / twisting
@@ -348,13 +362,16 @@ inline void contact_force_and_torques(const ContactLoad &load, const ContactKine
                                       const contact::ContactGeometry &g, double *force, double *torque_i,
                                       double *torque_j)
 {
-  const double *en = k.en;
-  const double *Ft = load.Ft;
-  for (int d = 0; d < 3; d++) force[d] = load.Fn * en[d] + Ft[d];
+  /* local copies: the outputs may alias nothing, but the compiler cannot know */
+  const double en[3] = {k.en[0], k.en[1], k.en[2]};
+  const double Ft[3] = {load.Ft[0], load.Ft[1], load.Ft[2]};
+  const double Mb[3] = {load.Mb[0], load.Mb[1], load.Mb[2]};
+  const double Fn = load.Fn, arm_i = g.arm_i, arm_j = g.arm_j;
   const double tor[3] = {en[1] * Ft[2] - en[2] * Ft[1], en[2] * Ft[0] - en[0] * Ft[2], en[0] * Ft[1] - en[1] * Ft[0]};
   for (int d = 0; d < 3; d++) {
-    torque_i[d] = -g.arm_i * tor[d] + load.Mb[d];
-    torque_j[d] = -g.arm_j * tor[d] - load.Mb[d];
+    force[d] = Fn * en[d] + Ft[d];
+    torque_i[d] = -arm_i * tor[d] + Mb[d];
+    torque_j[d] = -arm_j * tor[d] - Mb[d];
   }
 }
 

@@ -63,6 +63,25 @@ enum Slot {
 
 /* the slots of the per-contact history (without contact_output), in order */
 inline constexpr int kContactStored[CONTACT_STORED] = {SHEAR_X, SHEAR_Y, SHEAR_Z, TANGENTIAL_STIFFNESS};
+/* the stored contact slots from a contact's history into the working
+ * layout, and back (written out: the pair loop does this per contact, and a
+ * loop over the table is not unrolled at -O2) */
+inline void load_contact_stored(double *slots, const double *hist)
+{
+  static_assert(CONTACT_STORED == 4, "load_contact_stored copies 4 slots");
+  slots[kContactStored[0]] = hist[0];
+  slots[kContactStored[1]] = hist[1];
+  slots[kContactStored[2]] = hist[2];
+  slots[kContactStored[3]] = hist[3];
+}
+inline void store_contact_stored(double *hist, const double *slots)
+{
+  static_assert(CONTACT_STORED == 4, "store_contact_stored copies 4 slots");
+  hist[0] = slots[kContactStored[0]];
+  hist[1] = slots[kContactStored[1]];
+  hist[2] = slots[kContactStored[2]];
+  hist[3] = slots[kContactStored[3]];
+}
 /* the slots of a bond record, in order */
 inline constexpr int kBondRecord[BOND_RECORD_SIZE] = {DELTA_B, BOND_SHEAR_X, BOND_SHEAR_Y, BOND_SHEAR_Z,
                                                   BOND_ROLL_X, BOND_ROLL_Y, BOND_ROLL_Z, BOND_TWIST,

@@ -454,6 +454,9 @@ struct GranularMeltable::StepData {
   double *stiffness_atom;  /* stiffnessPower (local grains) */
   const double *temp;      /* Temp, ghosts included (conduction; NULL without fix melt/layer) */
   double *conduction_atom; /* conductionPower (local grains; NULL without fix melt/layer) */
+  const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
+  bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
+  bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
 };
 
 meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) const
@@ -485,15 +488,14 @@ void GranularMeltable::tabulate_pair_params()
 }
 
 /* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner). */
-meltable::model::PairInertia GranularMeltable::pair_inertia(PairGran *pg, const StepData &s, int i, int j) const
+static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j)
 {
   mm::PairInertia m;
   m.m_i = s.rmass ? s.rmass[i] : s.mass[s.type[i]];
   m.m_j = s.rmass ? s.rmass[j] : s.mass[s.type[j]];
-  if (pg->fr_pair()) {
-    const double *mass_rigid = pg->mr_pair();
-    if (mass_rigid[i] > 0.0) m.m_i = mass_rigid[i];
-    if (mass_rigid[j] > 0.0) m.m_j = mass_rigid[j];
+  if (s.mass_rigid) {
+    if (s.mass_rigid[i] > 0.0) m.m_i = s.mass_rigid[i];
+    if (s.mass_rigid[j] > 0.0) m.m_j = s.mass_rigid[j];
   }
   m.R_i = s.radius[i];
   m.R_j = s.radius[j];
@@ -522,6 +524,8 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
   s.update_history = pg->computeflag() && pg->shearupdate();
   s.cdf_sq = (neighbor->contactDistanceFactor + 1e-16) * (neighbor->contactDistanceFactor + 1e-16);
   s.stretch_limit = 0.5 * neighbor->skin;
+  s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
+  s.apply_forces = pg->computeflag();
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
    * melt); fix melt/layer sends it after each of its own updates.  A
@@ -561,59 +565,69 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
   }
 }
 
-/* Which neighbour pairs the loop evaluates: touching ones and, as their
- * bond is carried also when apart, pairs holding bond state (the flag bit
- * kBondFlag caches MeltableBonds::record_holds_bond_state; kRecordFlag: the
- * pair has a bond record, returned in rec).  As stock, the history of an
- * opened contact is kept until the next rebuild drops it.  Returns the
- * pair's history, or NULL to skip it. */
-double *GranularMeltable::select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist,
-                                      double rsq, double radsum, bool &touching, double *&rec)
-{
-  /* the caller has skipped the pairs neither touching nor flagged */
-  touching = rsq < radsum * radsum;
-  int *const flag = flags ? &flags[jj] : NULL;
-  double *const hist = all_hist ? &all_hist[s.dnum * jj] : NULL;
-  if (!hist) error->one(FLERR, "pair_style gran model meltable: contact history missing");
-  rec = bonds_.record(i, j, flag);
-  if (!touching && !(rec && MeltableBonds::record_holds_bond_state(rec))) {
-    *flag &= ~MeltableBonds::kBondFlag;
-    return NULL;
-  }
-  return hist;
-}
-
 void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int addflag)
 {
   if (eflag || vflag) pg->ev_setup(eflag, vflag);
   else pg->evflag = pg->vflag_fdotr = 0;
   StepData s;
   prepare_step(pg, s);
+  s.report = (pg->cpl() && addflag) || pg->evflag;
 
   NeighList *const list = pg->list;
   int **first_contact_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
   double **first_contact_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  /* Which neighbour pairs the loop evaluates: touching ones and, as their
+   * bond is carried also when apart, pairs holding bond state (the flag bit
+   * kBondFlag caches MeltableBonds::record_holds_bond_state; kRecordFlag:
+   * the pair has a bond record).  As stock, the history of an opened
+   * contact is kept until the next rebuild drops it. */
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *const flags = first_contact_flag ? first_contact_flag[i] : NULL;
     double *const all_hist = first_contact_hist ? first_contact_hist[i] : NULL;
+    if (!all_hist && list->numneigh[i] > 0)
+      error->one(FLERR, "pair_style gran model meltable: contact history missing");
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double del[3] = {s.x[i][0] - s.x[j][0], s.x[i][1] - s.x[j][1], s.x[i][2] - s.x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       const double radsum_ij = s.radius[i] + s.radius[j];
+      const bool touching = rsq < radsum_ij * radsum_ij;
+      int *const flag = flags ? &flags[jj] : NULL;
       /* most neighbour pairs neither touch nor hold a bond */
-      if (rsq >= radsum_ij * radsum_ij && !(flags && (flags[jj] & MeltableBonds::kBondFlag))) continue;
-      bool touching = false;
-      double *rec = NULL;
-      double *const hist =
-          select_pair(s, i, j, jj, flags, all_hist, rsq, radsum_ij, touching, rec);
-      if (hist) compute_pair(pg, s, i, j, flags ? &flags[jj] : NULL, hist, rec, del, rsq, touching, addflag);
+      if (!touching && !(flag && (*flag & MeltableBonds::kBondFlag))) continue;
+      double *const rec = bonds_.record(i, j, flag);
+      if (!touching && !(rec && MeltableBonds::record_holds_bond_state(rec))) {
+        *flag &= ~MeltableBonds::kBondFlag;
+        continue;
+      }
+      compute_pair(pg, s, i, j, flag, &all_hist[s.dnum * jj], rec, del, rsq, touching, addflag);
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
   if (s.update_history) bonds_.synchronise_breaks(pg, *this, s.power_atom);
+}
+
+/* Forces and torques on i and (if local) j, scaled by LIGGGHTS's relax
+ * factor; only when forces are really computed. */
+inline void GranularMeltable::apply_load(PairGran *pg, const StepData &s, int i, int j, const double *force,
+                                         const double *torque_i, const double *torque_j)
+{
+  if (!s.apply_forces) return;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const double relax_i = pg->relax(i);
+  for (int d = 0; d < 3; d++) {
+    f[i][d] += relax_i * force[d];
+    torque[i][d] += relax_i * torque_i[d];
+  }
+  if (j >= s.nlocal) return;
+  const double relax_j = pg->relax(j);
+  for (int d = 0; d < 3; d++) {
+    f[j][d] += relax_j * (-force[d]);
+    torque[j][d] += relax_j * torque_j[d];
+  }
 }
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
@@ -629,7 +643,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const bool update = s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
-  const mm::PairInertia m = pair_inertia(pg, s, i, j);
+  const mm::PairInertia m = pair_inertia(s, i, j);
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], s.melt[i], s.melt[j], r, slots[hs::DELTA_B]);
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v[i], s.v[j], s.omega[i], s.omega[j],
@@ -637,8 +651,10 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   mm::ContactLoad load = {};
 
   const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
-  const mm::BondSpringStep bond = mm::bond_springs(slots, g, p, k, s.omega[i], s.omega[j], s.dt, update,
-                                                   s.stretch_limit, bond_bit, load.power);
+  /* bond state lives in bond records only: a pair without one has none */
+  const mm::BondSpringStep bond = rec ? mm::bond_springs(slots, g, p, k, s.omega[i], s.omega[j], s.dt, update,
+                                                         s.stretch_limit, bond_bit, load.power)
+                                      : mm::no_bond_step();
   load.stiffness_power += bond.stiffness_power;
   if (bond.mode != mb::INTACT)
     bonds_.record_break(i, j, bond.mode == mb::BROKEN_TENSION ? MeltableBonds::BROKEN_TENSION
@@ -684,9 +700,9 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   if (history_slots_ == hs::COUNT)
     for (int k = 0; k < hs::COUNT; k++) stored[k] = slots[k];
   else
-    for (int k = 0; k < hs::CONTACT_STORED; k++) stored[k] = slots[hs::kContactStored[k]];
+    hs::store_contact_stored(stored, slots);
 
-  report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
+  if (s.report) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
 }
 
 /* The pair for compute pair/gran/local (which sized its arrays for pairs
@@ -747,27 +763,6 @@ double GranularMeltable::heat_share_of_i(int i, int j) const
 {
   const int *mask = atom->mask;
   return mm::heat_share_of_i(mask[i] & heat_group_bit_, mask[j] & heat_group_bit_, edge_heat_inside_);
-}
-
-/* Forces and torques on i and (if local) j, scaled by LIGGGHTS's relax
- * factor; only when forces are really computed. */
-void GranularMeltable::apply_load(PairGran *pg, const StepData &s, int i, int j, const double *force,
-                                  const double *torque_i, const double *torque_j)
-{
-  if (!pg->computeflag()) return;
-  double **f = atom->f;
-  double **torque = atom->torque;
-  const double relax_i = pg->relax(i);
-  for (int d = 0; d < 3; d++) {
-    f[i][d] += relax_i * force[d];
-    torque[i][d] += relax_i * torque_i[d];
-  }
-  if (j >= s.nlocal) return;
-  const double relax_j = pg->relax(j);
-  for (int d = 0; d < 3; d++) {
-    f[j][d] += relax_j * (-force[d]);
-    torque[j][d] += relax_j * torque_j[d];
-  }
 }
 
 }  // namespace PairStyles

@@ -106,8 +106,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * reference frees) */
   double break_copy(int i, int j, double *slots) const;
 
- private:
+  /* per-step data of the pair loop (pair_gran_meltable.cpp) */
   struct StepData;
+
+ private:
   void require_positive_per_type(const char *name, const double *values, bool allow_zero);
   void check_type_pair_tables();
   void read_viscosity_parameters();
@@ -117,15 +119,12 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   meltable::model::PairParams pair_params(int itype, int jtype) const;
   void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s);
-  double *select_pair(const StepData &s, int i, int j, int jj, int *flags, double *all_hist, double rsq,
-                      double radsum, bool &touching, double *&rec);
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                     double *rec, const double *del, double rsq, bool touching, int addflag);
   void register_history_slots(bool contact_output);
   void report_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, double *hist,
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
-  meltable::model::PairInertia pair_inertia(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j) const;
   void conduct(const StepData &s, int i, int j, double a) const;
   void apply_load(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, const double *force,
                   const double *torque_i, const double *torque_j);

@@ -77,10 +77,16 @@ TEST(HistoryTable, EveryStateSlotStoredOnce)
     const hs::SlotInfo &s = hs::slot_info(k);
     const bool state = std::strcmp(s.kind, "state") == 0;
     const bool bond = std::strcmp(s.owner, "bond") == 0;
-    if (state) EXPECT_TRUE(where[k] == 1 || where[k] == 2) << s.name << " is state, stored " << where[k];
-    else if (!bond) EXPECT_EQ(where[k], 0) << s.name << " is a diagnostic, stored";
-    if (bond) EXPECT_EQ(where[k], 2) << s.name << " is a bond slot, not in the bond record";
-    else EXPECT_NE(where[k], 2) << s.name << " is in the bond record, not a bond slot";
+    if (state) {
+      EXPECT_TRUE(where[k] == 1 || where[k] == 2) << s.name << " is state, stored " << where[k];
+    } else if (!bond) {
+      EXPECT_EQ(where[k], 0) << s.name << " is a diagnostic, stored";
+    }
+    if (bond) {
+      EXPECT_EQ(where[k], 2) << s.name << " is a bond slot, not in the bond record";
+    } else {
+      EXPECT_NE(where[k], 2) << s.name << " is in the bond record, not a bond slot";
+    }
   }
   /* the record's first and last slots are what MeltableBonds reads */
   EXPECT_EQ(hs::kBondRecord[0], hs::DELTA_B);
@@ -103,4 +109,20 @@ TEST(HistoryTable, DocsShowTheTable)
   ASSERT_NE(e, std::string::npos);
   EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), expected_docs_rows())
       << "docs/pair_gran_meltable.md's history table must be:\n" << expected_docs_rows();
+}
+
+/* The written-out copies of the stored contact slots follow the table
+ * kContactStored both ways, and touch no other slot. */
+TEST(HistoryTable, ContactStoredCopiesFollowTheTable)
+{
+  double hist[hs::CONTACT_STORED], slots[hs::COUNT], back[hs::CONTACT_STORED];
+  for (int k = 0; k < hs::CONTACT_STORED; k++) hist[k] = 10. + k;
+  for (int k = 0; k < hs::COUNT; k++) slots[k] = -1.;
+  hs::load_contact_stored(slots, hist);
+  int written = 0;
+  for (int k = 0; k < hs::COUNT; k++) written += slots[k] != -1.;
+  EXPECT_EQ(written, hs::CONTACT_STORED);
+  for (int k = 0; k < hs::CONTACT_STORED; k++) EXPECT_EQ(slots[hs::kContactStored[k]], 10. + k);
+  hs::store_contact_stored(back, slots);
+  for (int k = 0; k < hs::CONTACT_STORED; k++) EXPECT_EQ(back[k], hist[k]);
 }
