@@ -20,6 +20,7 @@
 #include "meltable_heat_kernel.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "pair_gran.h"
 #include "pair_gran_meltable.h"
 #include "update.h"
@@ -43,6 +44,8 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
     area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
+  wall_pairs_list_ = NULL;
+  wall_pairs_build_ = -1;
   bool have_kd = false, have_vd = false, have_sigma = false;
   meltable::KeywordArgs kw(error, kStyle, narg, arg, 3,
                            "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, heat_loss_temperature, ks, "
@@ -370,6 +373,32 @@ void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &
   }
 }
 
+/* The neighbour-list entries (i, j) of a gouge grain and a wall grain: the
+ * only pairs that can make a face grain.  Made again after each neighbour
+ * rebuild (local indices and lists are fixed in between), so that the face
+ * search of each step visits these pairs only, not the whole list. */
+const std::vector<int> &FixWallShearSpring::gouge_wall_pairs()
+{
+  NeighList *list = pair_->list;
+  if (list == wall_pairs_list_ && neighbor->ncalls == wall_pairs_build_) return wall_pairs_;
+  wall_pairs_list_ = list;
+  wall_pairs_build_ = neighbor->ncalls;
+  wall_pairs_.clear();
+  const int *mask = atom->mask;
+  const int wall_bits = groupbit | bottom_bit_;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const bool i_wall = mask[i] & wall_bits;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (i_wall == bool(mask[j] & wall_bits)) continue;
+      wall_pairs_.push_back(i);
+      wall_pairs_.push_back(j);
+    }
+  }
+  return wall_pairs_;
+}
+
 void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, double &lost)
 {
   if (!pair_ || !pair_->list) return;
@@ -379,23 +408,17 @@ void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, do
   const double *radius = atom->radius;
   std::vector<int> &face = face_;
   face.assign(nlocal, 0);
-  const int wall_bits = groupbit | bottom_bit_;
-  NeighList *list = pair_->list;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const bool i_wall = mask[i] & wall_bits;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      if (i_wall == bool(mask[j] & wall_bits)) continue;   /* only gouge-wall pairs can make a face grain */
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rs = radius[i] + radius[j];
-      if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
-      for (int side = 0; side < 2; side++) {
-        const int g = side ? j : i, w = side ? i : j;
-        if (g >= nlocal || !(mask[g] & gouge_bit_) || !(mask[g] & melt_->groupbit)) continue;
-        if (mask[w] & groupbit) face[g] |= 1;
-        else if (mask[w] & bottom_bit_) face[g] |= 2;
-      }
+  const std::vector<int> &pairs = gouge_wall_pairs();
+  for (size_t k = 0; k < pairs.size(); k += 2) {
+    const int i = pairs[k], j = pairs[k + 1];
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rs = radius[i] + radius[j];
+    if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
+    for (int side = 0; side < 2; side++) {
+      const int g = side ? j : i, w = side ? i : j;
+      if (g >= nlocal || !(mask[g] & gouge_bit_) || !(mask[g] & melt_->groupbit)) continue;
+      if (mask[w] & groupbit) face[g] |= 1;
+      else if (mask[w] & bottom_bit_) face[g] |= 2;
     }
   }
   double n[2] = {0., 0.}, nall[2];

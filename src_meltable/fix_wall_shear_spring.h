@@ -53,6 +53,7 @@ class FixWallShearSpring : public Fix {
   void contain_grains();
   void loss_from_layer(const double *T, double *sink, double &lost);
   void loss_from_face_grains(const double *T, double *sink, double &lost);
+  const std::vector<int> &gouge_wall_pairs();
   double gouge_mean_temperature(const double *T) const;
 
   /* parameters */
@@ -88,6 +89,11 @@ class FixWallShearSpring : public Fix {
   class FixPropertyAtom *temp_, *sink_;
   class PairGran *pair_;
   std::vector<int> face_;   /* per local grain: 1 touches the top wall, 2 the bottom wall (reused) */
+  /* gouge-wall neighbour pairs (i, j flattened) of the list wall_pairs_list_
+   * as built by neighbour build number wall_pairs_build_ (gouge_wall_pairs) */
+  std::vector<int> wall_pairs_;
+  class NeighList *wall_pairs_list_;
+  bigint wall_pairs_build_;
 };
 
 }  // namespace LAMMPS_NS

@@ -630,6 +630,18 @@ inline void GranularMeltable::apply_load(PairGran *pg, const StepData &s, int i,
   }
 }
 
+/* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
+ * touching contact of two grains of fix melt/layer's group (the caller
+ * checks the group), through the total contact radius a; into
+ * conductionPower, which the fix integrates. */
+inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
+{
+  const double q = mh::contact_conductance(a, conductivity_[s.type[i]], conductivity_[s.type[j]]) *
+                   (s.temp[j] - s.temp[i]);
+  s.conduction_atom[i] += q;
+  if (j < s.nlocal) s.conduction_atom[j] -= q;
+}
+
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics. */
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
@@ -745,18 +757,6 @@ double GranularMeltable::break_copy(int i, int j, double *slots) const
   }
   mm::clear_bond_springs(slots);
   return heat;
-}
-
-/* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
- * touching contact of two grains of fix melt/layer's group (the caller
- * checks the group), through the total contact radius a; into
- * conductionPower, which the fix integrates. */
-void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
-{
-  const double q = mh::contact_conductance(a, conductivity_[s.type[i]], conductivity_[s.type[j]]) *
-                   (s.temp[j] - s.temp[i]);
-  s.conduction_atom[i] += q;
-  if (j < s.nlocal) s.conduction_atom[j] -= q;
 }
 
 double GranularMeltable::heat_share_of_i(int i, int j) const
