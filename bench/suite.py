@@ -11,11 +11,12 @@ in.prepare), with the same number of steps each, alternating the cases `--repeat
   cell slip     the same cell continued from a restart written while its first slip melts
                 (melt and bonds present; small size only: the run to the slip is prepared once)
 
-each on 1 and 2 ranks.  With --heat-every N the two cell cases run also with fix melt/layer
-`every N` (the deck's heat_every: heat, melt and Eq. 5 every N steps).  Prints, per case: ns per
-atom-step of the whole loop (median), the ratio to stock of the same size and rank count, the
-speed-up of 2 ranks over 1, LIGGGHTS's memory estimate per rank, and its Pair / Neigh / Comm /
-Outpt / Other split (Other: the fixes).
+each on the rank counts of --ranks (default 1 and 2).  With --heat-every N the two cell cases
+run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5 every N
+steps).  Prints, per case: ns per atom-step of the whole loop (median), the ratio to stock of
+the same size and rank count, the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
+4 8 ...), LIGGGHTS's memory estimate per rank, and its Pair / Neigh / Comm / Outpt / Other
+split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
 With --record FILE the table, with the date, machine, commit and command, also replaces the
 block between `<!-- suite-record begin -->` and `<!-- suite-record end -->` in FILE (for
@@ -180,14 +181,14 @@ def main():
                     f = log_figures((wd / "log.bench").read_text())
                     rows.setdefault((size, nranks, name), []).append(f)
     print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp}")
-    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | 2 ranks vs 1 | MB / rank | "
+    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | speed-up vs 1 rank | MB / rank | "
              + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (8 + len(SPLIT)) + "|"]
     for (size, nranks, name), fs in rows.items():
         cost = statistics.median(f["loop"] * nranks / (f["atoms"] * f["steps"]) for f in fs)
         wall = {n: statistics.median(g["loop"] for g in rows[(size, n, name)]) for n in a.ranks
                 if (size, n, name) in rows}
         stock = statistics.median(g["loop"] for g in rows[(size, nranks, "stock")])
-        speedup = f"{wall[1] / wall[2]:.2f}" if nranks == 2 and 1 in wall else ""
+        speedup = f"{wall[1] / wall[nranks]:.2f}" if nranks > 1 and 1 in wall else ""
         split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
         table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
                      f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | "
