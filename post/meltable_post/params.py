@@ -121,6 +121,12 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     # 0.05 is fix melt/layer's time-step warning (docs/model.md 10.28)
     r_min = 0.5 * D_MIN
     t_conduction = (math.pi / 6 * D_MIN**3) * cp / (2 * ks * r_min)
+    dt = min(dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction)
+    # fix melt/layer every N integrates conduction with the step N dt: its ERROR above 0.5 t_k
+    if heat_every * dt > 0.5 * t_conduction:
+        raise ValueError(f"heat_every {heat_every}: heat step {heat_every} x dt = {heat_every * dt:.3g} exceeds "
+                         f"0.5 of the conduction time {t_conduction:.3g} of the smallest grain (allowed: "
+                         f"heat_every <= {int(0.5 * t_conduction / dt)} at this point)")
     return {
         "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
         "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
@@ -129,7 +135,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
         "wall_contain": wall_contain, "heat_every": heat_every,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
-        "dt": min(dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction),
+        "dt": dt,
         # for information
         "t_gamma": h / vd, "Delta": delta, "G": G, "M": M, "h_over_delta": h_over_delta,
         "tau_p_over_sigma": tau_p_over_sigma,

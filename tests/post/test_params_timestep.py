@@ -54,3 +54,21 @@ def test_dt_fraction_option(capsys):
     with pytest.raises(SystemExit):
         main(["--G", "1", "--M", "0.5", "--h-over-delta", "0.1", "--dt-fraction", "0"])
     assert "dt_fraction must be > 0" in capsys.readouterr().err
+
+
+def test_heat_every_is_written_and_bounded_by_the_conduction_time():
+    """heat_every goes to the deck as the fix melt/layer keyword every; its heat
+    step N dt must stay within 0.5 of the smallest grain's conduction time
+    (fix melt/layer's ERROR): where conduction sets dt = 0.1 t_k, N = 5 is the
+    largest allowed."""
+    from meltable_post.params import deck_variables
+    p = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, heat_every=10)
+    assert "variable heat_every            index 10" in deck_variables(p, 100)
+    assert "variable heat_every            index 1\n" in deck_variables(shear_cell_params(G=1.0, M=0.5,
+                                                                                        h_over_delta=0.1, h=6.6), 100)
+    shear_cell_params(G=1e-3, M=1.0, h_over_delta=0.1, h=6.6, heat_every=5)
+    with pytest.raises(ValueError, match="heat_every 6"):
+        shear_cell_params(G=1e-3, M=1.0, h_over_delta=0.1, h=6.6, heat_every=6)
+    for bad in (0, 2.5, -1):
+        with pytest.raises(ValueError, match="heat_every"):
+            shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, heat_every=bad)
