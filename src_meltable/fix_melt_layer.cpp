@@ -259,6 +259,38 @@ void FixMeltLayer::setup(int)
   local_sums();
 }
 
+/* The walk over the pair style's neighbour list that both contact passes
+ * share: every entry (i, j) that passes `wanted(i, j)` (tested before the
+ * distance is taken) and touches or holds a bond (a bond holds its grains
+ * also beyond touching; a pair that never touched, contact flag 0, has
+ * none) is handed to visit(i, j, flag, touching, delta) with the total
+ * overlap delta = R_i + R_j - r. */
+template <class Wanted, class Visit>
+void FixMeltLayer::for_each_contact(Wanted wanted, Visit visit)
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  NeighList *list = pair_->list;
+  int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
+  MeltableBonds &bonds = meltable_->bonds();
+  if (!list || !first_flag) return;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!wanted(i, j)) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      const bool touching = rsq < radsum * radsum;
+      int *const flag = &first_flag[i][jj];
+      if (!touching && (!*flag || !bonds.is_bonded(i, j, flag))) continue;
+      visit(i, j, flag, touching, radsum - std::sqrt(rsq));
+    }
+  }
+}
+
 /* Eq. 5 after the melt changed: the bond overlap of every contact of two
  * group grains of which a melt layer changed this step follows it
  * (MeltableBonds::follow_melt), and the elastic energy the change frees is
@@ -266,72 +298,38 @@ void FixMeltLayer::setup(int)
  * layers did not change are passed over before their distance is taken. */
 void FixMeltLayer::follow_melt_pass()
 {
-  double **x = atom->x;
-  const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double *dD = fix_dD_->vector_atom;
-  NeighList *list = pair_->list;
-  int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
-  MeltableBonds &bonds = meltable_->bonds();
-  if (!list || !first_flag) return;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const bool i_in = mask[i] & groupbit;
-    const bool i_changed = dD[i] != 0.;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!i_changed && dD[j] == 0.) continue;
-      const bool j_in = mask[j] & groupbit;
-      if (!i_in && !j_in) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radius[i] + radius[j];
-      const bool touching = rsq < radsum * radsum;
-      int *const flag = &first_flag[i][jj];
-      /* a bond holds its grains also beyond touching (tension); a pair
-       * that never touched (contact flag 0) has none */
-      if (!touching && (!*flag || !bonds.is_bonded(i, j, flag))) continue;
-      const bool counted = j < nlocal || tag[i] < tag[j];
-      follow_melt_at_contact(i, j, flag, i_in && j_in, counted, radsum - std::sqrt(rsq));
-    }
-  }
+  const int bit = groupbit;
+  for_each_contact(
+      [&](int i, int j) { return (dD[i] != 0. || dD[j] != 0.) && ((mask[i] & bit) || (mask[j] & bit)); },
+      [&](int i, int j, int *flag, bool, double delta) {
+        const bool both = (mask[i] & bit) && (mask[j] & bit);
+        follow_melt_at_contact(i, j, flag, both, j < nlocal || tag[i] < tag[j], delta);
+      });
 }
 
 /* This step's bonds and melt-involved contacts between group grains (outputs
  * 9 and 12), each pair on one rank only. */
 void FixMeltLayer::count_contacts()
 {
-  double **x = atom->x;
-  const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double *D = fix_melt_->vector_atom;
-  NeighList *list = pair_->list;
-  int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
+  const int bit = groupbit;
   MeltableBonds &bonds = meltable_->bonds();
   n_bonds_ = n_melt_contacts_ = 0.;
   counts_fresh_ = true;
-  if (!list || !first_flag) return;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit) || !(j < nlocal || tag[i] < tag[j])) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double radsum = radius[i] + radius[j];
-      const bool touching = dx * dx + dy * dy + dz * dz < radsum * radsum;
-      const int *flag = &first_flag[i][jj];
-      if (!touching && !*flag) continue;
-      if (bonds.is_bonded(i, j, flag)) n_bonds_ += 1.;
-      if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
-    }
-  }
+  for_each_contact(
+      [&](int i, int j) { return (mask[i] & bit) && (mask[j] & bit) && (j < nlocal || tag[i] < tag[j]); },
+      [&](int i, int j, int *flag, bool touching, double) {
+        /* apart, the walk passes bonded pairs only */
+        if (!touching || bonds.is_bonded(i, j, flag)) n_bonds_ += 1.;
+        if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
+      });
 }
 
 /* One contact whose melt changed (total overlap delta): Eq. 5 between two

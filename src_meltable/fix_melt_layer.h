@@ -70,6 +70,8 @@ class FixMeltLayer : public Fix {
   void connect_properties();
   void check_time_step();
   void sync_melt_volume_with_thickness();
+  template <class Wanted, class Visit>
+  void for_each_contact(Wanted wanted, Visit visit);
   void follow_melt_pass();
   void count_contacts();
   void follow_melt_at_contact(int i, int j, int *flag, bool both, bool counted, double delta);

@@ -123,7 +123,7 @@ MeltableBonds::MeltStep MeltableBonds::follow_melt(int i, int j, int *flag, doub
   out.delta_b_new = meltable::heat::bond_overlap_update(out.delta_b_old, dD_i, dD_j, delta_s);
   if (out.delta_b_new != out.delta_b_old) {
     double slots[hs::COUNT] = {};
-    load_slots(slots, NULL, 0, rec);
+    if (rec) load_record(slots, rec);
     slots[hs::DELTA_B] = out.delta_b_new;
     store_record(i, j, flag, rec, slots, copies_this_step_);
   }
@@ -238,7 +238,7 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       if (!std::binary_search(breaks_.begin(), breaks_.end(), key, by_tags)) continue;
       /* as a break in the loop (the springs' energy becomes heat) */
       double slots[hs::COUNT] = {};
-      load_slots(slots, NULL, 0, rec);
+      load_record(slots, rec);
       const double heat = pair.break_copy(i, j, slots);
       store_record(i, j, flag, rec, slots, copies_this_step_);
       if (history_output) first_hist[i][dnum * jj + history_offset + hs::DISSIPATED_POWER] += heat / dt;

@@ -107,8 +107,14 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   /* for every neighbour-list entry (i, j) with both grains local: j's copy
    * of the record set from i's (the one the pair loop updates) */
   void sync_copies(LAMMPS_NS::PairGran *pg);
-  /* a pair's working layout: the contact history slots stored (n_hist:
-   * CONTACT_STORED or COUNT; 0: none) and the record (or 0 bond overlap and
+  /* a record's slots into the working layout (the other slots untouched) */
+  static void load_record(double *slots, const double *rec)
+  {
+    namespace hs = meltable::history;
+    for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = rec[k];
+  }
+  /* the pair loop's working layout: the contact history slots stored
+   * (n_hist: CONTACT_STORED or COUNT) and the record (or 0 bond overlap and
    * spring energy); the slots not loaded are written before they are read */
   static void load_slots(double *slots, const double *hist, int n_hist, const double *rec)
   {
@@ -119,7 +125,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
       hs::load_contact_stored(slots, hist);
     }
     if (rec) {
-      for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = rec[k];
+      load_record(slots, rec);
     } else if (n_hist == hs::COUNT) {
       for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) slots[hs::kBondRecord[k]] = 0.;
     } else {

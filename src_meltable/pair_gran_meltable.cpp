@@ -507,7 +507,7 @@ static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, 
 
 /* Once per step, before the pair loop: switches, ghost melt data and the
  * bonds apart after a rebuild, the heat tally cleared. */
-void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
+void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
 {
   s.x = atom->x;
   s.v = atom->v;
@@ -526,6 +526,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s)
   s.stretch_limit = 0.5 * neighbor->skin;
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
   s.apply_forces = pg->computeflag();
+  s.report = (pg->cpl() && addflag) || pg->evflag;
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
    * melt); fix melt/layer sends it after each of its own updates.  A
@@ -570,8 +571,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   if (eflag || vflag) pg->ev_setup(eflag, vflag);
   else pg->evflag = pg->vflag_fdotr = 0;
   StepData s;
-  prepare_step(pg, s);
-  s.report = (pg->cpl() && addflag) || pg->evflag;
+  prepare_step(pg, s, addflag);
 
   NeighList *const list = pg->list;
   int **first_contact_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;

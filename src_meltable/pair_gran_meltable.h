@@ -118,7 +118,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   double contact_viscosity(int i, int j, int itype, int jtype) const;
   meltable::model::PairParams pair_params(int itype, int jtype) const;
   void tabulate_pair_params();
-  void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s);
+  void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s, int addflag);
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                     double *rec, const double *del, double rsq, bool touching, int addflag);
   void register_history_slots(bool contact_output);
