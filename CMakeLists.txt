@@ -54,6 +54,15 @@ add_executable(lmp_meltable $<TARGET_OBJECTS:liggghts_stock> ${MELTABLE_SOURCES}
 target_include_directories(lmp_meltable PRIVATE "${LIGGGHTS_STAGE_DIR}" "${MELTABLE_PACKAGE_DIR}")
 target_link_libraries(lmp_meltable PRIVATE MPI::MPI_CXX)
 target_compile_options(lmp_meltable PRIVATE -Wall -Wno-unused-parameter)
+# The package's own sources at -O3 (stock LIGGGHTS stays at its -O2): the
+# contact loop gains complete unrolling of its 3-vector loops and loop
+# unswitching (docs/performance.md, "Compiler flags").  No fast-math: the
+# IEEE operations and their order are the source's, so results are bit for
+# bit those of -O2 (bench/bit_identity.py).
+set(MELTABLE_PACKAGE_OPT_FLAGS "-O3" CACHE STRING
+    "Optimisation flags of the package's sources in Release builds (stock LIGGGHTS: -O2)")
+separate_arguments(_meltable_opt_flags UNIX_COMMAND "${MELTABLE_PACKAGE_OPT_FLAGS}")
+target_compile_options(lmp_meltable PRIVATE "$<$<CONFIG:Release>:${_meltable_opt_flags}>")
 install(TARGETS lmp_meltable RUNTIME DESTINATION bin)
 
 if(MELTABLE_BUILD_TESTS)

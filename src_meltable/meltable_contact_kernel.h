@@ -82,7 +82,7 @@ struct ContactGeometry {
 };
 typedef ContactGeometry Geometry;
 
-inline ContactGeometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
+MELTABLE_CONTACT_INLINE ContactGeometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
                                         double r, double delta_b)
 {
   ContactGeometry g;

@@ -103,7 +103,7 @@ inline BondSpringStep no_bond_step()
   return out;
 }
 
-inline ContactKinematics contact_kinematics(const double *del, double rinv, const double *v_i, const double *v_j,
+MELTABLE_CONTACT_INLINE ContactKinematics contact_kinematics(const double *del, double rinv, const double *v_i, const double *v_j,
                                             const double *w_i, const double *w_j, double arm_i, double arm_j)
 {
   ContactKinematics k;
@@ -241,7 +241,7 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
 
 /* 2. Normal force: Eq. 3 + the stock Hertz dashpot on the solid (or bonded)
  * contact, over the radius of the branch that carries the load. */
-inline void normal_force(const contact::ContactGeometry &g, double delta_b, bool bonded, const PairParams &p,
+MELTABLE_CONTACT_INLINE void normal_force(const contact::ContactGeometry &g, double delta_b, bool bonded, const PairParams &p,
                          double meff, double vn, ContactLoad &load)
 {
   if (delta_b < 0.) {
@@ -269,7 +269,7 @@ inline void normal_force(const contact::ContactGeometry &g, double delta_b, bool
  * docs/model.md 10.7).  Melt-involved (or no solid overlap): no friction,
  * the spring is cleared and its energy becomes heat.  Owns SHEAR_*
  * and TANGENTIAL_STIFFNESS. */
-inline void tangential_force(double *s, const contact::ContactGeometry &g, const PairParams &p, double meff,
+MELTABLE_CONTACT_INLINE void tangential_force(double *s, const contact::ContactGeometry &g, const PairParams &p, double meff,
                              const ContactKinematics &k, double dt, bool update, ContactLoad &load)
 {
   double *const shear = &s[history::SHEAR];
@@ -358,7 +358,7 @@ inline double heat_share_of_i(bool i_in_heat_group, bool j_in_heat_group, bool e
 
 /* The load as force on i and torques on i and j (lever arms from the
  * geometry; the force on j is -force). */
-inline void contact_force_and_torques(const ContactLoad &load, const ContactKinematics &k,
+MELTABLE_CONTACT_INLINE void contact_force_and_torques(const ContactLoad &load, const ContactKinematics &k,
                                       const contact::ContactGeometry &g, double *force, double *torque_i,
                                       double *torque_j)
 {

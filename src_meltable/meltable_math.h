@@ -3,6 +3,15 @@
 #ifndef MELTABLE_MATH_H
 #define MELTABLE_MATH_H
 
+/* For the per-contact sub-models of the pair loop: inlined into each
+ * specialisation of the loop (GCC otherwise keeps the largest out of line
+ * and passes geometry, kinematics and load through memory). */
+#if defined(__GNUC__)
+#define MELTABLE_CONTACT_INLINE inline __attribute__((always_inline))
+#else
+#define MELTABLE_CONTACT_INLINE inline
+#endif
+
 namespace meltable {
 
 constexpr double kPi = 3.14159265358979323846;

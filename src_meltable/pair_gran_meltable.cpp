@@ -442,6 +442,7 @@ double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) c
 /* What every pair of one step reads: LIGGGHTS's arrays and the step's switches. */
 struct GranularMeltable::StepData {
   double **x, **v, **omega;
+  double **f, **torque;
   const double *radius, *rmass, *mass;
   const int *type, *mask;
   int nlocal, dnum, freeze_group_bit;
@@ -457,6 +458,8 @@ struct GranularMeltable::StepData {
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
   bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
+  bool dry_path;             /* compute_pair<true> may take dry pairs (history without contact_output) */
+  bool heat_group_read;      /* the heat share (edge rule) or the conduction read the heat group's bits */
 };
 
 meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) const
@@ -512,6 +515,8 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.x = atom->x;
   s.v = atom->v;
   s.omega = atom->omega;
+  s.f = atom->f;
+  s.torque = atom->torque;
   s.radius = atom->radius;
   s.rmass = atom->rmass;
   s.mass = atom->mass;
@@ -527,6 +532,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
   s.apply_forces = pg->computeflag();
   s.report = (pg->cpl() && addflag) || pg->evflag;
+  s.dry_path = history_slots_ == hs::CONTACT_STORED;
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
    * melt); fix melt/layer sends it after each of its own updates.  A
@@ -554,6 +560,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.conduction_atom = conduction ? fix_conduction_->vector_atom : NULL;
   if (s.conduction_atom)
     for (int i = 0; i < s.nlocal; i++) s.conduction_atom[i] = 0.;
+  s.heat_group_read = edge_heat_inside_ || s.conduction_atom;
   if (s.update_history) {
     for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = s.stiffness_atom[i] = 0.;
     bonds_.begin_step();
@@ -588,11 +595,17 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     if (!all_hist && list->numneigh[i] > 0)
       error->one(FLERR, "pair_style gran model meltable: contact history missing");
     const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+    /* i's data in locals: the stores of the loop body could alias them */
+    const double x_i[3] = {s.x[i][0], s.x[i][1], s.x[i][2]};
+    const double radius_i = s.radius[i];
+    const bool dry_i = s.dry_path && s.melt[i] == 0.;
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double del[3] = {s.x[i][0] - s.x[j][0], s.x[i][1] - s.x[j][1], s.x[i][2] - s.x[j][2]};
+      const double *const x_j = s.x[j];
+      const double del[3] = {x_i[0] - x_j[0], x_i[1] - x_j[1], x_i[2] - x_j[2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      const double radsum_ij = s.radius[i] + s.radius[j];
+      const double radsum_ij = radius_i + s.radius[j];
       const bool touching = rsq < radsum_ij * radsum_ij;
       int *const flag = flags ? &flags[jj] : NULL;
       /* most neighbour pairs neither touch nor hold a bond */
@@ -602,32 +615,42 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         *flag &= ~MeltableBonds::kBondFlag;
         continue;
       }
-      compute_pair(pg, s, i, j, flag, &all_hist[s.dnum * jj], rec, del, rsq, touching, addflag);
+      /* a touching pair of two dry grains without bond record: the
+       * sub-models with no melt and no bond, decided at compile time (the
+       * same arithmetic as the general path takes for it) */
+      if (touching && !rec && dry_i && s.melt[j] == 0.)
+        compute_pair<true>(pg, s, i, j, flag, &all_hist[s.dnum * jj], NULL, del, rsq, true, addflag);
+      else
+        compute_pair<false>(pg, s, i, j, flag, &all_hist[s.dnum * jj], rec, del, rsq, touching, addflag);
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
   if (s.update_history) bonds_.synchronise_breaks(pg, *this, s.power_atom);
 }
 
-/* Forces and torques on i and (if local) j, scaled by LIGGGHTS's relax
- * factor; only when forces are really computed. */
-inline void GranularMeltable::apply_load(PairGran *pg, const StepData &s, int i, int j, const double *force,
+/* Forces and torques on i and (if local) j; only when forces are really
+ * computed.  Stock LIGGGHTS scales them by PairGran::relax(i), which is 1 in
+ * 3.8.0 (fix_relax_contacts.h is a stub whose factor is 1 and that no style
+ * installs): x * 1 = x, so the unscaled sums are stock's to the bit. */
+inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const double *force,
                                          const double *torque_i, const double *torque_j)
 {
   if (!s.apply_forces) return;
-  double **f = atom->f;
-  double **torque = atom->torque;
-  const double relax_i = pg->relax(i);
-  for (int d = 0; d < 3; d++) {
-    f[i][d] += relax_i * force[d];
-    torque[i][d] += relax_i * torque_i[d];
-  }
+  double *const f_i = s.f[i], *const t_i = s.torque[i];
+  f_i[0] += force[0];
+  f_i[1] += force[1];
+  f_i[2] += force[2];
+  t_i[0] += torque_i[0];
+  t_i[1] += torque_i[1];
+  t_i[2] += torque_i[2];
   if (j >= s.nlocal) return;
-  const double relax_j = pg->relax(j);
-  for (int d = 0; d < 3; d++) {
-    f[j][d] += relax_j * (-force[d]);
-    torque[j][d] += relax_j * torque_j[d];
-  }
+  double *const f_j = s.f[j], *const t_j = s.torque[j];
+  f_j[0] -= force[0];
+  f_j[1] -= force[1];
+  f_j[2] -= force[2];
+  t_j[0] += torque_j[0];
+  t_j[1] += torque_j[1];
+  t_j[2] += torque_j[2];
 }
 
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
@@ -643,21 +666,31 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a)
 }
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
- * order over one geometry, then forces, heat and diagnostics. */
+ * order over one geometry, then forces, heat and diagnostics.  kDry: the
+ * caller found no melt on either grain, no bond record and the history
+ * without contact_output; the compiler then drops the melt and bond
+ * branches (the arithmetic left is the general path's for such a pair, so
+ * trajectories do not depend on which one ran). */
+template <bool kDry>
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
 {
+  if (kDry) {
+    rec = NULL;
+    touching = true;
+  }
   const int itype = s.type[i], jtype = s.type[j];
   if (flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
   /* the pair's slots in the table's layout: its history and its bond record */
   double slots[hs::COUNT];
-  MeltableBonds::load_slots(slots, hist + history_offset_, history_slots_, rec);
+  MeltableBonds::load_slots(slots, hist + history_offset_, kDry ? int(hs::CONTACT_STORED) : history_slots_, rec);
   const bool update = s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
   const mm::PairInertia m = pair_inertia(s, i, j);
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
-  mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], s.melt[i], s.melt[j], r, slots[hs::DELTA_B]);
+  const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
+  mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v[i], s.v[j], s.omega[i], s.omega[j],
                                                          g.arm_i, g.arm_j);
   mm::ContactLoad load = {};
@@ -686,7 +719,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   ContactModels::ForceData i_forces;
   double torque_j[3];
   mm::contact_force_and_torques(load, k, g, i_forces.delta_F, i_forces.delta_torque, torque_j);
-  apply_load(pg, s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
+  apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
 
   /* diagnostics, then on a real step the heat tally, the stiffness-change
    * ledger item (half to each grain; heat: see heat_share_of_i) and
@@ -697,8 +730,10 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   if (update) {
     slots[hs::DISSIPATED_POWER] = load.power;
     /* the heat group's bits of the two grains: looked up once for the heat
-     * share and the conduction */
-    const bool i_in = s.mask[i] & heat_group_bit_, j_in = s.mask[j] & heat_group_bit_;
+     * share and the conduction, when either reads them (without the edge
+     * rule the share is a half whatever the bits) */
+    const bool i_in = s.heat_group_read && (s.mask[i] & heat_group_bit_);
+    const bool j_in = s.heat_group_read && (s.mask[j] & heat_group_bit_);
     const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
     s.power_atom[i] += share_i * load.power;
     if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
@@ -709,7 +744,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     if (rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
   }
   double *const stored = hist + history_offset_;
-  if (history_slots_ == hs::COUNT)
+  if (!kDry && history_slots_ == hs::COUNT)
     for (int k = 0; k < hs::COUNT; k++) stored[k] = slots[k];
   else
     hs::store_contact_stored(stored, slots);

@@ -119,6 +119,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   meltable::model::PairParams pair_params(int itype, int jtype) const;
   void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s, int addflag);
+  template <bool kDry>
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                     double *rec, const double *del, double rsq, bool touching, int addflag);
   void register_history_slots(bool contact_output);
@@ -126,7 +127,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
   void conduct(const StepData &s, int i, int j, double a) const;
-  void apply_load(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, const double *force,
+  void apply_load(const StepData &s, int i, int j, const double *force,
                   const double *torque_i, const double *torque_j);
 
   LAMMPS_NS::PairGran *parent_;

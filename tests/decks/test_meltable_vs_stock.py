@@ -6,6 +6,11 @@ Oracle: stock LIGGGHTS itself, run in the same test.  Tolerance: largest
 position difference 1e-9 of the mean diameter, on 1 and 2 ranks (each rank
 count compared with stock on 1 rank).  The deck has > 500 grains, runs
 4,000 steps and has many contacts sliding at the Coulomb limit.
+
+The pair loop evaluates a dry pair without bond record through a
+specialisation of its sub-models (compute_pair<true>) unless `contact_output
+yes` asks for every slot: the two must give the same trajectories to the
+last bit (the specialisation drops only branches that cannot be taken).
 """
 import numpy as np
 import pytest
@@ -28,12 +33,14 @@ def runs():
     wd = workdir("meltable_vs_stock")
     geo, common = prepare_shear_cell(wd, seed=7)
     out = {}
-    for model, nranks in (("hertz", 1), ("meltable", 1), ("meltable", 2)):
-        tag = f"{model}.{nranks}"
-        run_deck(FINAL, nranks, wd, dict(common, deck=STOCK_SHEAR / "in.shear", data="prepared.data",
-                                         model=model, nshear=NSHEAR, thermo_every=500,
-                                         state=f"state.{tag}", contacts=f"contacts.{tag}"),
-                 log=f"log.{tag}")
+    for model, nranks, extra in (("hertz", 1, ""), ("meltable", 1, ""), ("meltable", 2, ""),
+                                 ("meltable", 1, "contact_output yes")):
+        tag = f"{model}.{nranks}" + (".general" if extra else "")
+        variables = dict(common, deck=STOCK_SHEAR / "in.shear", data="prepared.data", model=model,
+                         nshear=NSHEAR, thermo_every=500, state=f"state.{tag}", contacts=f"contacts.{tag}")
+        if extra:
+            variables["pair_extra"] = extra
+        run_deck(FINAL, nranks, wd, variables, log=f"log.{tag}")
         # state: in.final_state's per-atom dump; contacts: its dump local (tags, forces)
         out[tag] = (read_last(wd / f"state.{tag}"), read_last_contacts(wd / f"contacts.{tag}", CONTACTS))
     out["geo"] = geo
@@ -73,3 +80,12 @@ def test_same_contact_forces_as_stock(runs):
     forces = lambda c: np.hstack([c.vector("force_normal"), c.vector("force_tangential")])
     scale = np.abs(forces(ref)).max()
     assert np.abs(forces(ref) - forces(got)).max() <= 1e-9 * scale
+
+
+def test_dry_specialisation_is_the_general_path_to_the_bit(runs):
+    """contact_output yes sends every pair through the general compute_pair."""
+    fast, _ = runs["meltable.1"]
+    general, _ = runs["meltable.1.general"]
+    np.testing.assert_array_equal(fast["id"], general["id"])
+    for cols in (("x", "y", "z"), ("vx", "vy", "vz")):
+        np.testing.assert_array_equal(fast.cols(*cols), general.cols(*cols))
