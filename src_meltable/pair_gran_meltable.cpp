@@ -458,7 +458,8 @@ struct GranularMeltable::StepData {
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
   bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
-  bool dry_path;             /* compute_pair<true> may take dry pairs (history without contact_output) */
+  bool dry_path;             /* compute_pair<true> may take dry pairs: a real step with per-atom masses, no
+                              * rigid bodies, no report, the history without contact_output */
   bool heat_group_read;      /* the heat share (edge rule) or the conduction read the heat group's bits */
 };
 
@@ -490,13 +491,15 @@ void GranularMeltable::tabulate_pair_params()
     for (int j = 1; j <= ntypes; j++) pair_params_[i * pair_params_stride_ + j] = pair_params(i, j);
 }
 
-/* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner). */
+/* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner).
+ * kDry: StepData::dry_path holds, so per-atom masses and no rigid bodies. */
+template <bool kDry>
 static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j)
 {
   mm::PairInertia m;
-  m.m_i = s.rmass ? s.rmass[i] : s.mass[s.type[i]];
-  m.m_j = s.rmass ? s.rmass[j] : s.mass[s.type[j]];
-  if (s.mass_rigid) {
+  m.m_i = (kDry || s.rmass) ? s.rmass[i] : s.mass[s.type[i]];
+  m.m_j = (kDry || s.rmass) ? s.rmass[j] : s.mass[s.type[j]];
+  if (!kDry && s.mass_rigid) {
     if (s.mass_rigid[i] > 0.0) m.m_i = s.mass_rigid[i];
     if (s.mass_rigid[j] > 0.0) m.m_j = s.mass_rigid[j];
   }
@@ -532,7 +535,8 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
   s.apply_forces = pg->computeflag();
   s.report = (pg->cpl() && addflag) || pg->evflag;
-  s.dry_path = history_slots_ == hs::CONTACT_STORED;
+  s.dry_path = history_slots_ == hs::CONTACT_STORED && s.update_history && s.apply_forces && !s.report &&
+               s.rmass && !s.mass_rigid;
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
    * melt); fix melt/layer sends it after each of its own updates.  A
@@ -598,7 +602,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     /* i's data in locals: the stores of the loop body could alias them */
     const double x_i[3] = {s.x[i][0], s.x[i][1], s.x[i][2]};
     const double radius_i = s.radius[i];
-    const bool dry_i = s.dry_path && s.melt[i] == 0.;
+    const bool dry_i = s.dry_path && flags && s.melt[i] == 0.;
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -628,14 +632,13 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   if (s.update_history) bonds_.synchronise_breaks(pg, *this, s.power_atom);
 }
 
-/* Forces and torques on i and (if local) j; only when forces are really
- * computed.  Stock LIGGGHTS scales them by PairGran::relax(i), which is 1 in
+/* Forces and torques on i and (if local) j (the caller checks that forces
+ * are really computed).  Stock LIGGGHTS scales them by PairGran::relax(i), which is 1 in
  * 3.8.0 (fix_relax_contacts.h is a stub whose factor is 1 and that no style
  * installs): x * 1 = x, so the unscaled sums are stock's to the bit. */
 inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const double *force,
                                          const double *torque_i, const double *torque_j)
 {
-  if (!s.apply_forces) return;
   double *const f_i = s.f[i], *const t_i = s.torque[i];
   f_i[0] += force[0];
   f_i[1] += force[1];
@@ -667,10 +670,11 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a)
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics.  kDry: the
- * caller found no melt on either grain, no bond record and the history
- * without contact_output; the compiler then drops the melt and bond
- * branches (the arithmetic left is the general path's for such a pair, so
- * trajectories do not depend on which one ran). */
+ * caller found no melt on either grain, no bond record, the history without
+ * contact_output, contact flags and a real step (history updated, forces
+ * applied, no report; per-atom masses, no rigid bodies: StepData::dry_path); the compiler then drops the melt and bond
+ * branches and those switches (the arithmetic left is the general path's
+ * for such a pair, so trajectories do not depend on which one ran). */
 template <bool kDry>
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
@@ -680,14 +684,14 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     touching = true;
   }
   const int itype = s.type[i], jtype = s.type[j];
-  if (flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
+  if (kDry || flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
   /* the pair's slots in the table's layout: its history and its bond record */
   double slots[hs::COUNT];
   MeltableBonds::load_slots(slots, hist + history_offset_, kDry ? int(hs::CONTACT_STORED) : history_slots_, rec);
-  const bool update = s.update_history;
+  const bool update = kDry || s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
-  const mm::PairInertia m = pair_inertia(s, i, j);
+  const mm::PairInertia m = pair_inertia<kDry>(s, i, j);
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
@@ -705,7 +709,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     bonds_.record_break(i, j, bond.mode == mb::BROKEN_TENSION ? MeltableBonds::BROKEN_TENSION
                                                               : MeltableBonds::BROKEN_SHEAR,
                         bond.normal_energy, bond.stretched ? 1 : 0);
-  if (flag && update) {
+  if ((kDry || flag) && update) {
     if (bond.bonded) *flag |= MeltableBonds::kBondFlag;
     else *flag &= ~MeltableBonds::kBondFlag;
   }
@@ -719,7 +723,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   ContactModels::ForceData i_forces;
   double torque_j[3];
   mm::contact_force_and_torques(load, k, g, i_forces.delta_F, i_forces.delta_torque, torque_j);
-  apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
+  if (kDry || s.apply_forces) apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
 
   /* diagnostics, then on a real step the heat tally, the stiffness-change
    * ledger item (half to each grain; heat: see heat_share_of_i) and
