@@ -441,8 +441,10 @@ double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) c
 
 /* What every pair of one step reads: LIGGGHTS's arrays and the step's switches. */
 struct GranularMeltable::StepData {
-  double **x, **v, **omega;
-  double **f, **torque;
+  /* LAMMPS's per-atom 3-vectors are one block each (Memory::grow), so row i
+   * is base + 3 i: one load less than through the row pointers */
+  const double *x, *v, *omega;
+  double *f, *torque;
   const double *radius, *rmass, *mass;
   const int *type, *mask;
   int nlocal, dnum, freeze_group_bit;
@@ -515,11 +517,11 @@ static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, 
  * bonds apart after a rebuild, the heat tally cleared. */
 void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
 {
-  s.x = atom->x;
-  s.v = atom->v;
-  s.omega = atom->omega;
-  s.f = atom->f;
-  s.torque = atom->torque;
+  s.x = atom->x ? atom->x[0] : NULL;
+  s.v = atom->v ? atom->v[0] : NULL;
+  s.omega = atom->omega ? atom->omega[0] : NULL;
+  s.f = atom->f ? atom->f[0] : NULL;
+  s.torque = atom->torque ? atom->torque[0] : NULL;
   s.radius = atom->radius;
   s.rmass = atom->rmass;
   s.mass = atom->mass;
@@ -600,13 +602,13 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       error->one(FLERR, "pair_style gran model meltable: contact history missing");
     const int *jlist = list->firstneigh[i];
     /* i's data in locals: the stores of the loop body could alias them */
-    const double x_i[3] = {s.x[i][0], s.x[i][1], s.x[i][2]};
+    const double x_i[3] = {s.x[3 * i], s.x[3 * i + 1], s.x[3 * i + 2]};
     const double radius_i = s.radius[i];
     const bool dry_i = s.dry_path && flags && s.melt[i] == 0.;
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double *const x_j = s.x[j];
+      const double *const x_j = s.x + 3 * j;
       const double del[3] = {x_i[0] - x_j[0], x_i[1] - x_j[1], x_i[2] - x_j[2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       const double radsum_ij = radius_i + s.radius[j];
@@ -639,7 +641,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
 inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const double *force,
                                          const double *torque_i, const double *torque_j)
 {
-  double *const f_i = s.f[i], *const t_i = s.torque[i];
+  double *const f_i = s.f + 3 * i, *const t_i = s.torque + 3 * i;
   f_i[0] += force[0];
   f_i[1] += force[1];
   f_i[2] += force[2];
@@ -647,7 +649,7 @@ inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const 
   t_i[1] += torque_i[1];
   t_i[2] += torque_i[2];
   if (j >= s.nlocal) return;
-  double *const f_j = s.f[j], *const t_j = s.torque[j];
+  double *const f_j = s.f + 3 * j, *const t_j = s.torque + 3 * j;
   f_j[0] -= force[0];
   f_j[1] -= force[1];
   f_j[2] -= force[2];
@@ -695,13 +697,13 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
-  const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v[i], s.v[j], s.omega[i], s.omega[j],
+  const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i, s.omega + 3 * j,
                                                          g.arm_i, g.arm_j);
   mm::ContactLoad load = {};
 
   const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
   /* bond state lives in bond records only: a pair without one has none */
-  const mm::BondSpringStep bond = rec ? mm::bond_springs(slots, g, p, k, s.omega[i], s.omega[j], s.dt, update,
+  const mm::BondSpringStep bond = rec ? mm::bond_springs(slots, g, p, k, s.omega + 3 * i, s.omega + 3 * j, s.dt, update,
                                                          s.stretch_limit, bond_bit, load.power)
                                       : mm::no_bond_step();
   load.stiffness_power += bond.stiffness_power;
