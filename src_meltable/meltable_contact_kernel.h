@@ -82,8 +82,8 @@ struct ContactGeometry {
 };
 typedef ContactGeometry Geometry;
 
-MELTABLE_CONTACT_INLINE ContactGeometry contact_geometry(double R_i, double R_j, double D_i, double D_j,
-                                        double r, double delta_b)
+MELTABLE_CONTACT_INLINE ContactGeometry contact_geometry(double R_i, double R_j, double D_i, double D_j, double r,
+                                                         double delta_b)
 {
   ContactGeometry g;
   g.delta = R_i + R_j - r;

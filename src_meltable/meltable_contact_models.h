@@ -103,8 +103,9 @@ inline BondSpringStep no_bond_step()
   return out;
 }
 
-MELTABLE_CONTACT_INLINE ContactKinematics contact_kinematics(const double *del, double rinv, const double *v_i, const double *v_j,
-                                            const double *w_i, const double *w_j, double arm_i, double arm_j)
+MELTABLE_CONTACT_INLINE ContactKinematics contact_kinematics(const double *del, double rinv, const double *v_i,
+                                                             const double *v_j, const double *w_i, const double *w_j,
+                                                             double arm_i, double arm_j)
 {
   ContactKinematics k;
   k.en[0] = del[0] * rinv;
@@ -241,8 +242,8 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
 
 /* 2. Normal force: Eq. 3 + the stock Hertz dashpot on the solid (or bonded)
  * contact, over the radius of the branch that carries the load. */
-MELTABLE_CONTACT_INLINE void normal_force(const contact::ContactGeometry &g, double delta_b, bool bonded, const PairParams &p,
-                         double meff, double vn, ContactLoad &load)
+MELTABLE_CONTACT_INLINE void normal_force(const contact::ContactGeometry &g, double delta_b, bool bonded,
+                                          const PairParams &p, double meff, double vn, ContactLoad &load)
 {
   if (delta_b < 0.) {
     /* a broken bond's frozen reference r: no tension, unloaded at r */
@@ -269,8 +270,9 @@ MELTABLE_CONTACT_INLINE void normal_force(const contact::ContactGeometry &g, dou
  * docs/model.md 10.7).  Melt-involved (or no solid overlap): no friction,
  * the spring is cleared and its energy becomes heat.  Owns SHEAR_*
  * and TANGENTIAL_STIFFNESS. */
-MELTABLE_CONTACT_INLINE void tangential_force(double *s, const contact::ContactGeometry &g, const PairParams &p, double meff,
-                             const ContactKinematics &k, double dt, bool update, ContactLoad &load)
+MELTABLE_CONTACT_INLINE void tangential_force(double *s, const contact::ContactGeometry &g, const PairParams &p,
+                                              double meff, const ContactKinematics &k, double dt, bool update,
+                                              ContactLoad &load)
 {
   double *const shear = &s[history::SHEAR];
   double spring_energy_prev = 0., xi_sq_prev = 0.;
@@ -359,8 +361,8 @@ inline double heat_share_of_i(bool i_in_heat_group, bool j_in_heat_group, bool e
 /* The load as force on i and torques on i and j (lever arms from the
  * geometry; the force on j is -force). */
 MELTABLE_CONTACT_INLINE void contact_force_and_torques(const ContactLoad &load, const ContactKinematics &k,
-                                      const contact::ContactGeometry &g, double *force, double *torque_i,
-                                      double *torque_j)
+                                                       const contact::ContactGeometry &g, double *force,
+                                                       double *torque_i, double *torque_j)
 {
   /* local copies: the outputs may alias nothing, but the compiler cannot know */
   const double en[3] = {k.en[0], k.en[1], k.en[2]};

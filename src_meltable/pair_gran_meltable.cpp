@@ -635,9 +635,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
 }
 
 /* Forces and torques on i and (if local) j (the caller checks that forces
- * are really computed).  Stock LIGGGHTS scales them by PairGran::relax(i), which is 1 in
- * 3.8.0 (fix_relax_contacts.h is a stub whose factor is 1 and that no style
- * installs): x * 1 = x, so the unscaled sums are stock's to the bit. */
+ * are really computed).  Stock LIGGGHTS scales them by PairGran::relax(i),
+ * which is 1 in 3.8.0 (fix_relax_contacts.h is a stub whose factor is 1 and
+ * that no style installs): x * 1 = x, so the unscaled sums are stock's to
+ * the bit. */
 inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const double *force,
                                          const double *torque_i, const double *torque_j)
 {
@@ -672,11 +673,12 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a)
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics.  kDry: the
- * caller found no melt on either grain, no bond record, the history without
- * contact_output, contact flags and a real step (history updated, forces
- * applied, no report; per-atom masses, no rigid bodies: StepData::dry_path); the compiler then drops the melt and bond
- * branches and those switches (the arithmetic left is the general path's
- * for such a pair, so trajectories do not depend on which one ran). */
+ * caller found no melt on either grain, no bond record, contact flags and
+ * StepData::dry_path (a real step: history updated, forces applied, no
+ * report; per-atom masses, no rigid bodies; the history without
+ * contact_output); the compiler then drops the melt and bond branches and
+ * those switches (the arithmetic left is the general path's for such a
+ * pair, so trajectories do not depend on which one ran). */
 template <bool kDry>
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
@@ -697,8 +699,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
-  const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i, s.omega + 3 * j,
-                                                         g.arm_i, g.arm_j);
+  const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i,
+                                                         s.omega + 3 * j, g.arm_i, g.arm_j);
   mm::ContactLoad load = {};
 
   const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
