@@ -291,6 +291,11 @@ void FixMeltLayer::for_each_contact(Wanted wanted, Visit visit)
   }
 }
 
+bool FixMeltLayer::reports_pair(int i, int j) const
+{
+  return j < atom->nlocal || atom->tag[i] < atom->tag[j];
+}
+
 /* Eq. 5 after the melt changed: the bond overlap of every contact of two
  * group grains of which a melt layer changed this step follows it
  * (MeltableBonds::follow_melt), and the elastic energy the change frees is
@@ -299,15 +304,13 @@ void FixMeltLayer::for_each_contact(Wanted wanted, Visit visit)
 void FixMeltLayer::follow_melt_pass()
 {
   const int *mask = atom->mask;
-  const int *tag = atom->tag;
-  const int nlocal = atom->nlocal;
   const double *dD = fix_dD_->vector_atom;
   const int bit = groupbit;
   for_each_contact(
       [&](int i, int j) { return (dD[i] != 0. || dD[j] != 0.) && ((mask[i] & bit) || (mask[j] & bit)); },
       [&](int i, int j, int *flag, bool, double delta) {
         const bool both = (mask[i] & bit) && (mask[j] & bit);
-        follow_melt_at_contact(i, j, flag, both, j < nlocal || tag[i] < tag[j], delta);
+        follow_melt_at_contact(i, j, flag, both, reports_pair(i, j), delta);
       });
 }
 
@@ -316,15 +319,13 @@ void FixMeltLayer::follow_melt_pass()
 void FixMeltLayer::count_contacts()
 {
   const int *mask = atom->mask;
-  const int *tag = atom->tag;
-  const int nlocal = atom->nlocal;
   const double *D = fix_melt_->vector_atom;
   const int bit = groupbit;
   MeltableBonds &bonds = meltable_->bonds();
   n_bonds_ = n_melt_contacts_ = 0.;
   counts_fresh_ = true;
   for_each_contact(
-      [&](int i, int j) { return (mask[i] & bit) && (mask[j] & bit) && (j < nlocal || tag[i] < tag[j]); },
+      [&](int i, int j) { return (mask[i] & bit) && (mask[j] & bit) && reports_pair(i, j); },
       [&](int i, int j, int *flag, bool touching, double) {
         /* apart, the walk passes bonded pairs only */
         if (!touching || bonds.is_bonded(i, j, flag)) n_bonds_ += 1.;

@@ -689,9 +689,11 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   }
   const int itype = s.type[i], jtype = s.type[j];
   if (kDry || flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
-  /* the pair's slots in the table's layout: its history and its bond record */
+  /* the pair's slots in the table's layout: its history (n_hist slots
+   * stored) and its bond record */
+  const int n_hist = kDry ? int(hs::CONTACT_STORED) : history_slots_;
   double slots[hs::COUNT];
-  MeltableBonds::load_slots(slots, hist + history_offset_, kDry ? int(hs::CONTACT_STORED) : history_slots_, rec);
+  MeltableBonds::load_slots(slots, hist + history_offset_, n_hist, rec);
   const bool update = kDry || s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
@@ -705,8 +707,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
 
   const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
   /* bond state lives in bond records only: a pair without one has none */
-  const mm::BondSpringStep bond = rec ? mm::bond_springs(slots, g, p, k, s.omega + 3 * i, s.omega + 3 * j, s.dt, update,
-                                                         s.stretch_limit, bond_bit, load.power)
+  const mm::BondSpringStep bond = rec ? mm::bond_springs(slots, g, p, k, s.omega + 3 * i, s.omega + 3 * j, s.dt,
+                                                         update, s.stretch_limit, bond_bit, load.power)
                                       : mm::no_bond_step();
   load.stiffness_power += bond.stiffness_power;
   if (bond.mode != mb::INTACT)
@@ -752,7 +754,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     if (rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
   }
   double *const stored = hist + history_offset_;
-  if (!kDry && history_slots_ == hs::COUNT)
+  if (n_hist == hs::COUNT)
     for (int k = 0; k < hs::COUNT; k++) stored[k] = slots[k];
   else
     hs::store_contact_stored(stored, slots);
