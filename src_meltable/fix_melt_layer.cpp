@@ -358,10 +358,10 @@ void FixMeltLayer::follow_melt_at_contact(int i, int j, int *flag, bool both, bo
   }
   const double e_star = meltable_->effective_modulus(type[i], type[j]);
   const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
-  const double u_old = mc::contact_elastic_energy(e_star, mc::effective_radius(radius[i] - Di0, radius[j] - Dj0),
-                                                  delta - (Di0 + Dj0), old);
-  const double u_new = mc::contact_elastic_energy(e_star, mc::effective_radius(radius[i] - D[i], radius[j] - D[j]),
-                                                  delta - (D[i] + D[j]), now);
+  const double u_old =
+      mc::contact_elastic_energy_of_cores(e_star, radius[i] - Di0, radius[j] - Dj0, delta - (Di0 + Dj0), old);
+  const double u_new =
+      mc::contact_elastic_energy_of_cores(e_star, radius[i] - D[i], radius[j] - D[j], delta - (D[i] + D[j]), now);
   const double half = 0.5 * (u_old - u_new);
   melt_elastic_release_ += j < atom->nlocal ? 2. * half : half;
 }

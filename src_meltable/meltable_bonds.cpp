@@ -222,10 +222,18 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
   int **first_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
   double **first_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
   if (!first_hist || !first_flag) return;
+  /* only the grains of a broken pair hold a copy of it: the others'
+   * neighbours are not searched (the same copies, in the same order) */
+  broken_tags_.clear();
+  for (const Event &e : breaks_) {
+    broken_tags_.push_back(e.tag_lo);
+    broken_tags_.push_back(e.tag_hi);
+  }
+  std::sort(broken_tags_.begin(), broken_tags_.end());
   NeighList *list = pg->list;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (store_->empty(i)) continue;
+    if (store_->empty(i) || !std::binary_search(broken_tags_.begin(), broken_tags_.end(), tag[i])) continue;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       int *const flag = &first_flag[i][jj];

@@ -185,6 +185,16 @@ inline double contact_elastic_energy(double e_star, double reff_s, double delta_
   return delta_s > r ? normal_elastic_energy(e_star, reff_s, delta_s, r) : 0.;
 }
 
+/* contact_elastic_energy from the radii of the two solid cores: R*_s is
+ * taken only where the energy depends on it (none without solid overlap
+ * beyond the unloaded state: delta_b <= 0 and delta_s <= -delta_b). */
+inline double contact_elastic_energy_of_cores(double e_star, double core_i, double core_j, double delta_s,
+                                              double delta_b)
+{
+  if (delta_b <= 0. && delta_s <= -delta_b) return 0.;
+  return contact_elastic_energy(e_star, effective_radius(core_i, core_j), delta_s, delta_b);
+}
+
 /* ---- damping of the solid core (stock LIGGGHTS Hertz) ---------------------
  * gamma_n = -2 sqrt(5/6) beta sqrt(S_n m_eff), S_n = 2 Y_eff a_s
  * gamma_t = -2 sqrt(5/6) beta sqrt(S_t m_eff), S_t = 8 G_eff a_s

@@ -42,6 +42,10 @@ struct PairParams {
    * reference (broken_bond frozen_reference) instead of returning to the
    * Hertz law of the whole solid overlap (hertz, the paper's literal rule) */
   bool broken_bond_frozen;
+  /* melt viscosity eta of the type pair under the constant law: the mean
+   * of the two types' (under the Arrhenius law the pair style takes the
+   * grains' temperatures instead) */
+  double melt_viscosity;
 };
 
 /* Masses and radii of the pair (frozen: in the fix freeze group). */

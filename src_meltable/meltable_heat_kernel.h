@@ -26,9 +26,11 @@ using meltable::kPi;
 /* Conductance of a contact, Q_ij = G (theta_j - theta_i) with G = 2 a k_s,
  * a the total contact radius and k_s the harmonic mean of the two
  * conductivities (section 4). */
+inline double contact_conductance_of_mean(double a, double k_s) { return 2. * a * k_s; }
+
 inline double contact_conductance(double a, double k_i, double k_j)
 {
-  return 2. * a * harmonic_mean(k_i, k_j);
+  return contact_conductance_of_mean(a, harmonic_mean(k_i, k_j));
 }
 
 inline double sphere_volume(double R) { return 4. / 3. * kPi * R * R * R; }

@@ -85,7 +85,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
-    fix_heat_temp_(NULL), fix_conduction_(NULL)
+    conductivity_stride_(0), fix_heat_temp_(NULL), fix_conduction_(NULL)
 {
   /* the history slots are registered by settings() or, for a pair style
    * read from a restart file, read_restart_settings() */
@@ -310,11 +310,6 @@ void GranularMeltable::check_time_step()
   meltable::timestep::check(error, comm->me, kCaller, update->dt, smallest, meltable::timestep::kHertzGuard);
 }
 
-double GranularMeltable::effective_modulus(int itype, int jtype) const
-{
-  return mc::effective_modulus_from_yeff(yeff_[itype][jtype]);
-}
-
 /* Bond parameters (docs/model.md section 3; docs/pair_gran_meltable.md "Bonds"):
  *   bondStrength peratomtypepair      sigma_U > 0 (optional: without it bonds never break)
  *   bondShearStiffnessRatio scalar    lambda = k_s / k_n > 0 (optional: Mindlin's 4 G_eff / Y_eff) */
@@ -416,11 +411,15 @@ double GranularMeltable::melt_viscosity_at(int type, double theta) const
   return mc::arrhenius_viscosity(melt_viscosity_[type], activation_temp_[type], theta, reference_temp_[type]);
 }
 
+/* The mean of the two types' melt viscosity (docs: "mixing"). */
+double GranularMeltable::mixed_melt_viscosity(int itype, int jtype) const
+{
+  return 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
+}
+
 double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) const
 {
-  /* mean of the two types' melt viscosity (docs: "mixing") */
-  if (viscosity_law_ == VISCOSITY_CONSTANT)
-    return 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
+  if (viscosity_law_ == VISCOSITY_CONSTANT) return mixed_melt_viscosity(itype, jtype);
   /* Arrhenius: the mean over the molten grains of the contact, each at its
    * own temperature */
   const double *temp = fix_temp_->vector_atom;
@@ -436,7 +435,7 @@ double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) c
     sum += melt_viscosity_at(types[k], theta);
     n += 1.;
   }
-  return n > 0. ? sum / n : 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
+  return n > 0. ? sum / n : mixed_melt_viscosity(itype, jtype);
 }
 
 /* What every pair of one step reads: LIGGGHTS's arrays and the step's switches. */
@@ -460,8 +459,9 @@ struct GranularMeltable::StepData {
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
   bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
-  bool dry_path;             /* compute_pair<true> may take dry pairs: a real step with per-atom masses, no
-                              * rigid bodies, no report, the history without contact_output */
+  bool dry_path;             /* compute_pair<PATH_UNBONDED / PATH_DRY> may take touching pairs without bond
+                              * record: a real step with per-atom masses, no rigid bodies, no report, the
+                              * history without contact_output */
   bool heat_group_read;      /* the heat share (edge rule) or the conduction read the heat group's bits */
 };
 
@@ -479,6 +479,7 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_springs = bond_springs_;
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
+  p.melt_viscosity = mixed_melt_viscosity(itype, jtype);
   return p;
 }
 
@@ -494,14 +495,14 @@ void GranularMeltable::tabulate_pair_params()
 }
 
 /* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner).
- * kDry: StepData::dry_path holds, so per-atom masses and no rigid bodies. */
-template <bool kDry>
+ * kDryPath: StepData::dry_path holds, so per-atom masses and no rigid bodies. */
+template <bool kDryPath>
 static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j)
 {
   mm::PairInertia m;
-  m.m_i = (kDry || s.rmass) ? s.rmass[i] : s.mass[s.type[i]];
-  m.m_j = (kDry || s.rmass) ? s.rmass[j] : s.mass[s.type[j]];
-  if (!kDry && s.mass_rigid) {
+  m.m_i = (kDryPath || s.rmass) ? s.rmass[i] : s.mass[s.type[i]];
+  m.m_j = (kDryPath || s.rmass) ? s.rmass[j] : s.mass[s.type[j]];
+  if (!kDryPath && s.mass_rigid) {
     if (s.mass_rigid[i] > 0.0) m.m_i = s.mass_rigid[i];
     if (s.mass_rigid[j] > 0.0) m.m_j = s.mass_rigid[j];
   }
@@ -604,7 +605,8 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     /* i's data in locals: the stores of the loop body could alias them */
     const double x_i[3] = {s.x[3 * i], s.x[3 * i + 1], s.x[3 * i + 2]};
     const double radius_i = s.radius[i];
-    const bool dry_i = s.dry_path && flags && s.melt[i] == 0.;
+    const bool plain_i = s.dry_path && flags;
+    const bool dry_i = plain_i && s.melt[i] == 0.;
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -621,13 +623,18 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         *flag &= ~MeltableBonds::kBondFlag;
         continue;
       }
-      /* a touching pair of two dry grains without bond record: the
-       * sub-models with no melt and no bond, decided at compile time (the
-       * same arithmetic as the general path takes for it) */
-      if (touching && !rec && dry_i && s.melt[j] == 0.)
-        compute_pair<true>(pg, s, i, j, flag, &all_hist[s.dnum * jj], NULL, del, rsq, true, addflag);
-      else
-        compute_pair<false>(pg, s, i, j, flag, &all_hist[s.dnum * jj], rec, del, rsq, touching, addflag);
+      /* a touching pair without bond record: the sub-models without the
+       * bond, and for two dry grains without the melt, decided at compile
+       * time (the same arithmetic as the general path takes for it) */
+      double *const hist = &all_hist[s.dnum * jj];
+      if (touching && !rec && plain_i) {
+        if (dry_i && s.melt[j] == 0.)
+          compute_pair<PATH_DRY>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
+        else
+          compute_pair<PATH_UNBONDED>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
+      } else {
+        compute_pair<PATH_GENERAL>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);
+      }
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
@@ -659,45 +666,60 @@ inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const 
   t_j[2] += torque_j[2];
 }
 
+/* k_s of every type pair from the per-type conductivities (1-based), once
+ * per fix melt/layer init. */
+void GranularMeltable::tabulate_mean_conductivity(const std::vector<double> &conductivity)
+{
+  conductivity_stride_ = int(conductivity.size());
+  mean_conductivity_.assign(conductivity.size() * conductivity.size(), 0.);
+  for (int i = 1; i < conductivity_stride_; i++)
+    for (int j = 1; j < conductivity_stride_; j++)
+      mean_conductivity_[i * conductivity_stride_ + j] = meltable::harmonic_mean(conductivity[i], conductivity[j]);
+}
+
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
  * touching contact of two grains of fix melt/layer's group (the caller
  * checks the group), through the total contact radius a; into
  * conductionPower, which the fix integrates. */
 inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
 {
-  const double q = mh::contact_conductance(a, conductivity_[s.type[i]], conductivity_[s.type[j]]) *
-                   (s.temp[j] - s.temp[i]);
+  const double k_s = mean_conductivity_[s.type[i] * conductivity_stride_ + s.type[j]];
+  const double q = mh::contact_conductance_of_mean(a, k_s) * (s.temp[j] - s.temp[i]);
   s.conduction_atom[i] += q;
   if (j < s.nlocal) s.conduction_atom[j] -= q;
 }
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
- * order over one geometry, then forces, heat and diagnostics.  kDry: the
- * caller found no melt on either grain, no bond record, contact flags and
- * StepData::dry_path (a real step: history updated, forces applied, no
- * report; per-atom masses, no rigid bodies; the history without
- * contact_output); the compiler then drops the melt and bond branches and
- * those switches (the arithmetic left is the general path's for such a
- * pair, so trajectories do not depend on which one ran). */
-template <bool kDry>
+ * order over one geometry, then forces, heat and diagnostics.  kPath (the
+ * caller checks it): PATH_UNBONDED, a touching pair without bond record,
+ * with contact flags, on a step where StepData::dry_path holds (a real
+ * step: history updated, forces applied, no report; per-atom masses, no
+ * rigid bodies; the history without contact_output); PATH_DRY, such a pair
+ * of two grains without melt.  The compiler then drops the bond branches
+ * and those switches, and for PATH_DRY the melt branches (the arithmetic
+ * left is the general path's for such a pair, so trajectories do not
+ * depend on which one ran). */
+template <int kPath>
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
 {
-  if (kDry) {
+  constexpr bool kUnbonded = kPath != PATH_GENERAL;
+  constexpr bool kDry = kPath == PATH_DRY;
+  if (kUnbonded) {
     rec = NULL;
     touching = true;
   }
   const int itype = s.type[i], jtype = s.type[j];
-  if (kDry || flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
+  if (kUnbonded || flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
   /* the pair's slots in the table's layout: its history (n_hist slots
    * stored) and its bond record */
-  const int n_hist = kDry ? int(hs::CONTACT_STORED) : history_slots_;
+  const int n_hist = kUnbonded ? int(hs::CONTACT_STORED) : history_slots_;
   double slots[hs::COUNT];
   MeltableBonds::load_slots(slots, hist + history_offset_, n_hist, rec);
-  const bool update = kDry || s.update_history;
+  const bool update = kUnbonded || s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
-  const mm::PairInertia m = pair_inertia<kDry>(s, i, j);
+  const mm::PairInertia m = pair_inertia<kUnbonded>(s, i, j);
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
@@ -707,7 +729,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
 
   const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
   /* bond state lives in bond records only: a pair without one has none */
-  const mm::BondSpringStep bond = rec ? mm::bond_springs(slots, g, p, k, s.omega + 3 * i, s.omega + 3 * j, s.dt,
+  const mm::BondSpringStep bond = (!kUnbonded && rec)
+                                      ? mm::bond_springs(slots, g, p, k, s.omega + 3 * i, s.omega + 3 * j, s.dt,
                                                          update, s.stretch_limit, bond_bit, load.power)
                                       : mm::no_bond_step();
   load.stiffness_power += bond.stiffness_power;
@@ -715,21 +738,24 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     bonds_.record_break(i, j, bond.mode == mb::BROKEN_TENSION ? MeltableBonds::BROKEN_TENSION
                                                               : MeltableBonds::BROKEN_SHEAR,
                         bond.normal_energy, bond.stretched ? 1 : 0);
-  if ((kDry || flag) && update) {
+  if ((kUnbonded || flag) && update) {
     if (bond.bonded) *flag |= MeltableBonds::kBondFlag;
     else *flag &= ~MeltableBonds::kBondFlag;
   }
   mm::normal_force(g, slots[hs::DELTA_B], bond.bonded, p, m.meff, k.vn, load);
   mm::tangential_force(slots, g, p, m.meff, k, s.dt, update, load);
   if (bond.bonded) mm::bond_loads(slots, bond, p, m, k, load);
-  if (g.melt_involved && g.delta > 0.)
-    mm::melt_viscous_force(mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype), g.reff,
-                                                        viscous_factor_), k, load);
+  if (!kDry && g.melt_involved && g.delta > 0.) {
+    /* the constant law's viscosity per type pair (PairParams); Arrhenius: the grains' temperatures */
+    const double eta = viscosity_law_ == VISCOSITY_CONSTANT ? p.melt_viscosity
+                                                            : contact_viscosity(i, j, itype, jtype);
+    mm::melt_viscous_force(mc::melt_viscous_coefficient(eta, g.reff, viscous_factor_), k, load);
+  }
 
   ContactModels::ForceData i_forces;
   double torque_j[3];
   mm::contact_force_and_torques(load, k, g, i_forces.delta_F, i_forces.delta_torque, torque_j);
-  if (kDry || s.apply_forces) apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
+  if (kUnbonded || s.apply_forces) apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
 
   /* diagnostics, then on a real step the heat tally, the stiffness-change
    * ledger item (half to each grain; heat: see heat_share_of_i) and
@@ -751,7 +777,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
     if (s.conduction_atom && touching && i_in && j_in) conduct(s, i, j, g.a);
     /* pairs without a record gain none here (only Eq. 5 forms bonds) */
-    if (rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
+    if (!kUnbonded && rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
   }
   double *const stored = hist + history_offset_;
   if (n_hist == hs::COUNT)
@@ -759,7 +785,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   else
     hs::store_contact_stored(stored, slots);
 
-  if (s.report) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
+  if (!kUnbonded && s.report) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
 }
 
 /* The pair for compute pair/gran/local (which sized its arrays for pairs

@@ -71,7 +71,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   int history_offset() const { return history_offset_; }
   int history_slots() const { return history_slots_; }
   /* E* = 4/3 Y_eff of a type pair (Eq. 4), valid after init */
-  double effective_modulus(int itype, int jtype) const;
+  double effective_modulus(int itype, int jtype) const
+  {
+    return meltable::contact::effective_modulus_from_yeff(yeff_[itype][jtype]);
+  }
   /* fix melt/layer: the group whose heat it integrates, whether a contact
    * at that group's edge gives all its heat to the grain inside
    * (model::heat_share_of_i; group bit 0: half to each grain), and the
@@ -83,7 +86,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     heat_group_bit_ = heat_group_bit;
     edge_heat_inside_ = edge_heat_inside;
-    conductivity_ = conductivity;
+    tabulate_mean_conductivity(conductivity);
     fix_heat_temp_ = temp;
     fix_conduction_ = conduction;
   }
@@ -91,7 +94,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     heat_group_bit_ = 0;
     edge_heat_inside_ = false;
-    conductivity_.clear();
+    mean_conductivity_.clear();
     fix_heat_temp_ = fix_conduction_ = NULL;
   }
   double heat_share_of_i(int i, int j) const;
@@ -116,10 +119,17 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void read_bond_parameters();
   void check_time_step();
   double contact_viscosity(int i, int j, int itype, int jtype) const;
+  double mixed_melt_viscosity(int itype, int jtype) const;
   meltable::model::PairParams pair_params(int itype, int jtype) const;
   void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s, int addflag);
-  template <bool kDry>
+  /* which pairs compute_pair was instantiated for (the caller checks) */
+  enum PairPath {
+    PATH_GENERAL,   /* any pair: melt, bond record, apart, any step */
+    PATH_UNBONDED,  /* touching, no bond record, contact flags, StepData::dry_path */
+    PATH_DRY        /* PATH_UNBONDED and no melt on either grain */
+  };
+  template <int kPath>
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                     double *rec, const double *del, double rsq, bool touching, int addflag);
   void register_history_slots(bool contact_output);
@@ -127,6 +137,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
   void conduct(const StepData &s, int i, int j, double a) const;
+  void tabulate_mean_conductivity(const std::vector<double> &conductivity);
   void apply_load(const StepData &s, int i, int j, const double *force,
                   const double *torque_i, const double *torque_j);
 
@@ -165,7 +176,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   LAMMPS_NS::FixPropertyAtom *fix_stiffness_;   /* stiffnessPower: the ledger item of docs/model.md 10.7 */
   LAMMPS_NS::FixPropertyAtom *fix_temp_;
   /* conduction for fix melt/layer (set_heat_model) */
-  std::vector<double> conductivity_;              /* per type, 1-based */
+  /* the harmonic mean k_s of the two types' conductivities, per type pair
+   * (1-based): [itype * conductivity_stride_ + jtype] */
+  std::vector<double> mean_conductivity_;
+  int conductivity_stride_;
   LAMMPS_NS::FixPropertyAtom *fix_heat_temp_;     /* Temp */
   LAMMPS_NS::FixPropertyAtom *fix_conduction_;    /* conductionPower (written) */
 };

@@ -8,9 +8,11 @@ count compared with stock on 1 rank).  The deck has > 500 grains, runs
 4,000 steps and has many contacts sliding at the Coulomb limit.
 
 The pair loop evaluates a dry pair without bond record through a
-specialisation of its sub-models (compute_pair<true>) unless `contact_output
-yes` asks for every slot: the two must give the same trajectories to the
-last bit (the specialisation drops only branches that cannot be taken).
+specialisation of its sub-models (compute_pair<PATH_DRY>) unless
+`contact_output yes` asks for every slot: the two must give the same
+trajectories to the last bit (the specialisation drops only branches that
+cannot be taken; tests/decks/test_pair_paths.py does the same for a melting
+cell).
 """
 import numpy as np
 import pytest

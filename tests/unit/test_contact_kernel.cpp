@@ -388,6 +388,24 @@ TEST(NormalEnergy, IntegralOfForce)
     }
 }
 
+/* From the cores' radii: the energy of contact_elastic_energy at R*_s =
+ * R_i R_j / (R_i + R_j), to the bit, on every branch (bonded, no bond, a
+ * broken bond's frozen reference; apart and overlapping); Hertz's closed
+ * form without bond. */
+TEST(NormalEnergy, FromCoreRadii)
+{
+  const double es = 3.7, ci = 0.9, cj = 0.6, rs = ci * cj / (ci + cj);
+  for (double db : {-0.2, -0.02, 0., 0.02, 0.3})
+    for (double ds : {-0.5, -0.2, -0.02, -0.01, 0., 0.01, 0.02, 0.15, 0.3, 0.6}) {
+      EXPECT_EQ(mc::contact_elastic_energy_of_cores(es, ci, cj, ds, db), mc::contact_elastic_energy(es, rs, ds, db))
+          << "ds=" << ds << " db=" << db;
+    }
+  EXPECT_REL(mc::contact_elastic_energy_of_cores(es, ci, cj, 0.05, 0.), 0.4 * es * std::sqrt(rs) * std::pow(0.05, 2.5),
+             1e-14);
+  EXPECT_EQ(mc::contact_elastic_energy_of_cores(es, ci, cj, -0.05, 0.), 0.);
+  EXPECT_GT(mc::contact_elastic_energy_of_cores(es, ci, cj, -0.05, 0.02), 0.);   /* a bond in tension */
+}
+
 TEST(NormalEnergy, ZeroAtBondAndHertzClosedForm)
 {
   EXPECT_NEAR(mc::normal_elastic_energy(2., 0.5, 0.02, 0.02), 0., 1e-18);
