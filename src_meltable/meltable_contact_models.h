@@ -363,22 +363,29 @@ inline double heat_share_of_i(bool i_in_heat_group, bool j_in_heat_group, bool e
 }
 
 /* The load as force on i and torques on i and j (lever arms from the
- * geometry; the force on j is -force). */
+ * geometry; the force on j is -force).  bond_moment: add the bond moment
+ * load.Mb (false: a pair without bond, whose Mb is 0; the torques then
+ * differ at most in the sign of a zero, which the sums of the torques on
+ * the grains do not keep, as they start at +0). */
 MELTABLE_CONTACT_INLINE void contact_force_and_torques(const ContactLoad &load, const ContactKinematics &k,
-                                                       const contact::ContactGeometry &g, double *force,
-                                                       double *torque_i, double *torque_j)
+                                                       const contact::ContactGeometry &g, bool bond_moment,
+                                                       double *force, double *torque_i, double *torque_j)
 {
   /* local copies: the outputs may alias nothing, but the compiler cannot know */
   const double en[3] = {k.en[0], k.en[1], k.en[2]};
   const double Ft[3] = {load.Ft[0], load.Ft[1], load.Ft[2]};
-  const double Mb[3] = {load.Mb[0], load.Mb[1], load.Mb[2]};
   const double Fn = load.Fn, arm_i = g.arm_i, arm_j = g.arm_j;
   const double tor[3] = {en[1] * Ft[2] - en[2] * Ft[1], en[2] * Ft[0] - en[0] * Ft[2], en[0] * Ft[1] - en[1] * Ft[0]};
   for (int d = 0; d < 3; d++) {
     force[d] = Fn * en[d] + Ft[d];
-    torque_i[d] = -arm_i * tor[d] + Mb[d];
-    torque_j[d] = -arm_j * tor[d] - Mb[d];
+    torque_i[d] = -arm_i * tor[d];
+    torque_j[d] = -arm_j * tor[d];
   }
+  if (bond_moment)
+    for (int d = 0; d < 3; d++) {
+      torque_i[d] += load.Mb[d];
+      torque_j[d] -= load.Mb[d];
+    }
 }
 
 }  // namespace model

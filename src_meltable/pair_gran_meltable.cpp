@@ -627,14 +627,14 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
        * bond, and for two dry grains without the melt, decided at compile
        * time (the same arithmetic as the general path takes for it) */
       double *const hist = &all_hist[s.dnum * jj];
-      if (touching && !rec && plain_i) {
-        if (dry_i && s.melt[j] == 0.)
-          compute_pair<PATH_DRY>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
-        else
-          compute_pair<PATH_UNBONDED>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
-      } else {
+      if (!plain_i)
         compute_pair<PATH_GENERAL>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);
-      }
+      else if (rec)
+        compute_pair<PATH_RECORD>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);
+      else if (dry_i && s.melt[j] == 0.)   /* touching: a pair apart without record was passed over */
+        compute_pair<PATH_DRY>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
+      else
+        compute_pair<PATH_UNBONDED>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
@@ -691,35 +691,37 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a)
 
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics.  kPath (the
- * caller checks it): PATH_UNBONDED, a touching pair without bond record,
- * with contact flags, on a step where StepData::dry_path holds (a real
- * step: history updated, forces applied, no report; per-atom masses, no
- * rigid bodies; the history without contact_output); PATH_DRY, such a pair
- * of two grains without melt.  The compiler then drops the bond branches
- * and those switches, and for PATH_DRY the melt branches (the arithmetic
- * left is the general path's for such a pair, so trajectories do not
- * depend on which one ran). */
+ * caller checks it): PATH_RECORD, a pair with a bond record, with contact
+ * flags, on a step where StepData::dry_path holds (a real step: history
+ * updated, forces applied, no report; per-atom masses, no rigid bodies; the
+ * history without contact_output); PATH_UNBONDED, such a pair touching and
+ * without bond record; PATH_DRY, such a pair of two grains without melt.
+ * The compiler then drops those switches, the bond branches off the
+ * record path, and for PATH_DRY the melt branches (the arithmetic left is
+ * the general path's for such a pair, so trajectories do not depend on
+ * which one ran). */
 template <int kPath>
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
 {
-  constexpr bool kUnbonded = kPath != PATH_GENERAL;
+  constexpr bool kPlain = kPath != PATH_GENERAL;  /* StepData::dry_path holds, contact flags */
+  constexpr bool kUnbonded = kPath == PATH_UNBONDED || kPath == PATH_DRY;
   constexpr bool kDry = kPath == PATH_DRY;
   if (kUnbonded) {
     rec = NULL;
     touching = true;
   }
   const int itype = s.type[i], jtype = s.type[j];
-  if (kUnbonded || flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
+  if (kPlain || flag) *flag |= ContactModels::CONTACT_NORMAL_MODEL | ContactModels::CONTACT_TANGENTIAL_MODEL;
   /* the pair's slots in the table's layout: its history (n_hist slots
    * stored) and its bond record */
-  const int n_hist = kUnbonded ? int(hs::CONTACT_STORED) : history_slots_;
+  const int n_hist = kPlain ? int(hs::CONTACT_STORED) : history_slots_;
   double slots[hs::COUNT];
   MeltableBonds::load_slots(slots, hist + history_offset_, n_hist, rec);
-  const bool update = kUnbonded || s.update_history;
+  const bool update = kPlain || s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
-  const mm::PairInertia m = pair_inertia<kUnbonded>(s, i, j);
+  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j);
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
@@ -727,7 +729,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
                                                          s.omega + 3 * j, g.arm_i, g.arm_j);
   mm::ContactLoad load = {};
 
-  const bool bond_bit = !flag || (*flag & MeltableBonds::kBondFlag);
+  const bool bond_bit = (!kPlain && !flag) || (*flag & MeltableBonds::kBondFlag);
   /* bond state lives in bond records only: a pair without one has none */
   const mm::BondSpringStep bond = (!kUnbonded && rec)
                                       ? mm::bond_springs(slots, g, p, k, s.omega + 3 * i, s.omega + 3 * j, s.dt,
@@ -738,7 +740,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     bonds_.record_break(i, j, bond.mode == mb::BROKEN_TENSION ? MeltableBonds::BROKEN_TENSION
                                                               : MeltableBonds::BROKEN_SHEAR,
                         bond.normal_energy, bond.stretched ? 1 : 0);
-  if ((kUnbonded || flag) && update) {
+  if ((kPlain || flag) && update) {
     if (bond.bonded) *flag |= MeltableBonds::kBondFlag;
     else *flag &= ~MeltableBonds::kBondFlag;
   }
@@ -754,8 +756,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
 
   ContactModels::ForceData i_forces;
   double torque_j[3];
-  mm::contact_force_and_torques(load, k, g, i_forces.delta_F, i_forces.delta_torque, torque_j);
-  if (kUnbonded || s.apply_forces) apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
+  mm::contact_force_and_torques(load, k, g, bond.bonded, i_forces.delta_F, i_forces.delta_torque, torque_j);
+  if (kPlain || s.apply_forces) apply_load(s, i, j, i_forces.delta_F, i_forces.delta_torque, torque_j);
 
   /* diagnostics, then on a real step the heat tally, the stiffness-change
    * ledger item (half to each grain; heat: see heat_share_of_i) and
@@ -785,7 +787,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   else
     hs::store_contact_stored(stored, slots);
 
-  if (!kUnbonded && s.report) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
+  if (!kPlain && s.report) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
 }
 
 /* The pair for compute pair/gran/local (which sized its arrays for pairs

@@ -125,7 +125,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s, int addflag);
   /* which pairs compute_pair was instantiated for (the caller checks) */
   enum PairPath {
-    PATH_GENERAL,   /* any pair: melt, bond record, apart, any step */
+    PATH_GENERAL,   /* any pair on any step */
+    PATH_RECORD,    /* a pair with a bond record (touching or not), contact flags, StepData::dry_path */
     PATH_UNBONDED,  /* touching, no bond record, contact flags, StepData::dry_path */
     PATH_DRY        /* PATH_UNBONDED and no melt on either grain */
   };

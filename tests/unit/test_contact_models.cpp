@@ -161,12 +161,23 @@ TEST(ContactLoad, AngularMomentumBalance)
       load.Mb[d] = g(gen);
     }
     double F[3], Ti[3], Tj[3], rxF[3];
-    mm::contact_force_and_torques(load, k, geo, F, Ti, Tj);
+    mm::contact_force_and_torques(load, k, geo, true, F, Ti, Tj);
     const double del[3] = {r * k.en[0], r * k.en[1], r * k.en[2]};
     cross(del, F, rxF);
     for (int d = 0; d < 3; d++) {
       EXPECT_NEAR(F[d], load.Fn * k.en[d] + load.Ft[d], 1e-14);
       EXPECT_NEAR(Ti[d] + Tj[d] + rxF[d], 0., 1e-12);
+    }
+    /* without the bond moment: the lever arms' torques only, i's of the
+     * contact point's force about its centre, -(arm_i n) x F_t */
+    double Fn[3], Ti0[3], Tj0[3], nxFt[3];
+    mm::contact_force_and_torques(load, k, geo, false, Fn, Ti0, Tj0);
+    cross(k.en, load.Ft, nxFt);
+    for (int d = 0; d < 3; d++) {
+      EXPECT_EQ(Fn[d], F[d]);
+      EXPECT_NEAR(Ti0[d], -geo.arm_i * nxFt[d], 1e-14);
+      EXPECT_NEAR(Ti0[d] + Tj0[d] + rxF[d], 0., 1e-12);
+      EXPECT_NEAR(Ti[d] - Ti0[d], load.Mb[d], 1e-14);
     }
   }
 }
