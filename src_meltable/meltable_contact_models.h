@@ -289,7 +289,8 @@ MELTABLE_CONTACT_INLINE void tangential_force(double *s, const contact::ContactG
     if (update) {
       shear[0] = shear[1] = shear[2] = 0.;
       s[history::TANGENTIAL_STIFFNESS] = 0.;
-      load.power += spring_energy_prev / dt;
+      /* (a spring cleared before holds +0: power + 0 / dt = power) */
+      if (spring_energy_prev != 0.) load.power += spring_energy_prev / dt;
     }
     return;
   }

@@ -459,7 +459,7 @@ struct GranularMeltable::StepData {
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
   bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
-  bool dry_path;             /* compute_pair<PATH_UNBONDED / PATH_DRY> may take touching pairs without bond
+  bool dry_path;             /* compute_pair<PATH_WET / PATH_DRY> may take touching pairs without bond
                               * record: a real step with per-atom masses, no rigid bodies, no report, the
                               * history without contact_output */
   bool heat_group_read;      /* the heat share (edge rule) or the conduction read the heat group's bits */
@@ -633,8 +633,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         compute_pair<PATH_RECORD>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);
       else if (dry_i && s.melt[j] == 0.)   /* touching: a pair apart without record was passed over */
         compute_pair<PATH_DRY>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
+      else if (s.melt[i] + s.melt[j] > 0.)   /* melt-involved, as contact_geometry decides it */
+        compute_pair<PATH_WET>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
       else
-        compute_pair<PATH_UNBONDED>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
+        compute_pair<PATH_GENERAL>(pg, s, i, j, flag, hist, NULL, del, rsq, true, addflag);
     }
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
@@ -694,8 +696,9 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a)
  * caller checks it): PATH_RECORD, a pair with a bond record, with contact
  * flags, on a step where StepData::dry_path holds (a real step: history
  * updated, forces applied, no report; per-atom masses, no rigid bodies; the
- * history without contact_output); PATH_UNBONDED, such a pair touching and
- * without bond record; PATH_DRY, such a pair of two grains without melt.
+ * history without contact_output); PATH_WET, such a pair touching, without
+ * bond record and melt-involved; PATH_DRY, the same of two grains without
+ * melt.
  * The compiler then drops those switches, the bond branches off the
  * record path, and for PATH_DRY the melt branches (the arithmetic left is
  * the general path's for such a pair, so trajectories do not depend on
@@ -705,8 +708,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
 {
   constexpr bool kPlain = kPath != PATH_GENERAL;  /* StepData::dry_path holds, contact flags */
-  constexpr bool kUnbonded = kPath == PATH_UNBONDED || kPath == PATH_DRY;
-  constexpr bool kDry = kPath == PATH_DRY;
+  constexpr bool kUnbonded = kPath == PATH_WET || kPath == PATH_DRY;
+  constexpr bool kDry = kPath == PATH_DRY, kWet = kPath == PATH_WET;
   if (kUnbonded) {
     rec = NULL;
     touching = true;
@@ -725,6 +728,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
+  if (kWet) g.melt_involved = true;   /* what contact_geometry found: the caller checked D_i + D_j > 0 */
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i,
                                                          s.omega + 3 * j, g.arm_i, g.arm_j);
   mm::ContactLoad load = {};
@@ -775,8 +779,12 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
     s.power_atom[i] += share_i * load.power;
     if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
-    s.stiffness_atom[i] += 0.5 * load.stiffness_power;
-    if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
+    /* a wet pair without bond has no spring whose stiffness changes: its
+     * +0 left out (the tallies start at +0, so adding +0 changes no bit) */
+    if (!kWet) {
+      s.stiffness_atom[i] += 0.5 * load.stiffness_power;
+      if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
+    }
     if (s.conduction_atom && touching && i_in && j_in) conduct(s, i, j, g.a);
     /* pairs without a record gain none here (only Eq. 5 forms bonds) */
     if (!kUnbonded && rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());

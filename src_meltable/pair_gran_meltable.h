@@ -127,8 +127,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   enum PairPath {
     PATH_GENERAL,   /* any pair on any step */
     PATH_RECORD,    /* a pair with a bond record (touching or not), contact flags, StepData::dry_path */
-    PATH_UNBONDED,  /* touching, no bond record, contact flags, StepData::dry_path */
-    PATH_DRY        /* PATH_UNBONDED and no melt on either grain */
+    PATH_WET,       /* touching, no bond record, D_i + D_j > 0, contact flags, StepData::dry_path */
+    PATH_DRY        /* touching, no bond record, D_i = D_j = 0, contact flags, StepData::dry_path */
   };
   template <int kPath>
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,

@@ -1,17 +1,17 @@
 """The pair loop's specialised paths give the general path's trajectories to the last bit, in a
 melting, bonding shear cell (examples/shear_cell/in.shear_cell).
 
-The pair loop (docs/architecture.md, "The contact") evaluates a touching pair without bond record
-through compute_pair<PATH_UNBONDED> (melt on a grain) or <PATH_DRY> (no melt), in which the
-compiler drops the bond branches (and the melt ones) and the step's switches, unless `contact_output
-yes` asks for every history slot: then every pair takes the general path.  The two runs must agree
-bit for bit (the specialisations only drop branches that cannot be taken).  Oracle: the general path
+The pair loop (docs/architecture.md, "The contact") evaluates a pair with a bond record through
+compute_pair<PATH_RECORD> and a touching pair without one through <PATH_WET> (melt on a grain) or
+<PATH_DRY> (no melt), in which the compiler drops the step's switches (and the bond, friction or
+melt branches that cannot be taken), unless `contact_output yes` asks for every history slot: then
+every pair takes the general path.  The two runs must agree bit for bit.  Oracle: the general path
 of the same executable, which tests/decks/test_meltable_vs_stock.py compares with stock LIGGGHTS
 for dry pairs and the tests of the contact models with closed forms for melt and bonds.  The cell
 is the short run of test_rank_invariance.py (the paper preset, theta_m - theta_0 = 0.01: grains
 melt from step ~200 and weld); the test asks that melt-involved contacts and bonds were there, so
-that both specialised paths and the bonded general path ran.  A change of 1e-13 in the unbonded
-path's viscous force (checked once by hand) fails it.
+that every specialised path ran.  A change of 1e-13 in the wet path's viscous force (checked once
+by hand) fails it.
 """
 import numpy as np
 import pytest
