@@ -224,16 +224,17 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
   if (!first_hist || !first_flag) return;
   /* only the grains of a broken pair hold a copy of it: the others'
    * neighbours are not searched (the same copies, in the same order) */
-  broken_tags_.clear();
+  std::vector<int> broken_tags;
+  broken_tags.reserve(2 * breaks_.size());
   for (const Event &e : breaks_) {
-    broken_tags_.push_back(e.tag_lo);
-    broken_tags_.push_back(e.tag_hi);
+    broken_tags.push_back(e.tag_lo);
+    broken_tags.push_back(e.tag_hi);
   }
-  std::sort(broken_tags_.begin(), broken_tags_.end());
+  std::sort(broken_tags.begin(), broken_tags.end());
   NeighList *list = pg->list;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (store_->empty(i) || !std::binary_search(broken_tags_.begin(), broken_tags_.end(), tag[i])) continue;
+    if (store_->empty(i) || !std::binary_search(broken_tags.begin(), broken_tags.end(), tag[i])) continue;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       int *const flag = &first_flag[i][jj];

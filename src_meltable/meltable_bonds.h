@@ -175,7 +175,6 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
 
   std::vector<Event> my_breaks_;      /* this rank, this step */
   std::vector<Event> breaks_;         /* all ranks, step breaks_step_ */
-  std::vector<int> broken_tags_;      /* the tags of the pairs in breaks_, sorted (synchronise_breaks) */
   LAMMPS_NS::bigint breaks_step_;
   std::vector<Event> my_melt_events_; /* formations / meltings of this rank, this step (file only) */
   bool warned_stretch_;

@@ -411,17 +411,11 @@ double GranularMeltable::melt_viscosity_at(int type, double theta) const
   return mc::arrhenius_viscosity(melt_viscosity_[type], activation_temp_[type], theta, reference_temp_[type]);
 }
 
-/* The mean of the two types' melt viscosity (docs: "mixing"). */
-double GranularMeltable::mixed_melt_viscosity(int itype, int jtype) const
+/* Arrhenius: the mean over the molten grains of the contact, each at its
+ * own temperature (none molten: the type pair's constant-law value). */
+double GranularMeltable::arrhenius_contact_viscosity(int i, int j, int itype, int jtype,
+                                                     const mm::PairParams &p) const
 {
-  return 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);
-}
-
-double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) const
-{
-  if (viscosity_law_ == VISCOSITY_CONSTANT) return mixed_melt_viscosity(itype, jtype);
-  /* Arrhenius: the mean over the molten grains of the contact, each at its
-   * own temperature */
   const double *temp = fix_temp_->vector_atom;
   const double *melt = fix_melt_->vector_atom;
   double sum = 0., n = 0.;
@@ -435,7 +429,7 @@ double GranularMeltable::contact_viscosity(int i, int j, int itype, int jtype) c
     sum += melt_viscosity_at(types[k], theta);
     n += 1.;
   }
-  return n > 0. ? sum / n : mixed_melt_viscosity(itype, jtype);
+  return n > 0. ? sum / n : p.melt_viscosity;
 }
 
 /* What every pair of one step reads: LIGGGHTS's arrays and the step's switches. */
@@ -459,9 +453,9 @@ struct GranularMeltable::StepData {
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
   bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
-  bool dry_path;             /* compute_pair<PATH_WET / PATH_DRY> may take touching pairs without bond
-                              * record: a real step with per-atom masses, no rigid bodies, no report, the
-                              * history without contact_output */
+  bool plain_step;           /* compute_pair<PATH_RECORD / PATH_WET / PATH_DRY> may take pairs: a real step
+                              * with per-atom masses, no rigid bodies, no report, the history without
+                              * contact_output */
   bool heat_group_read;      /* the heat share (edge rule) or the conduction read the heat group's bits */
 };
 
@@ -479,7 +473,7 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_springs = bond_springs_;
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
-  p.melt_viscosity = mixed_melt_viscosity(itype, jtype);
+  p.melt_viscosity = 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);   /* docs: "mixing" */
   return p;
 }
 
@@ -495,14 +489,14 @@ void GranularMeltable::tabulate_pair_params()
 }
 
 /* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner).
- * kDryPath: StepData::dry_path holds, so per-atom masses and no rigid bodies. */
-template <bool kDryPath>
+ * kPlainStep: StepData::plain_step holds, so per-atom masses and no rigid bodies. */
+template <bool kPlainStep>
 static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j)
 {
   mm::PairInertia m;
-  m.m_i = (kDryPath || s.rmass) ? s.rmass[i] : s.mass[s.type[i]];
-  m.m_j = (kDryPath || s.rmass) ? s.rmass[j] : s.mass[s.type[j]];
-  if (!kDryPath && s.mass_rigid) {
+  m.m_i = (kPlainStep || s.rmass) ? s.rmass[i] : s.mass[s.type[i]];
+  m.m_j = (kPlainStep || s.rmass) ? s.rmass[j] : s.mass[s.type[j]];
+  if (!kPlainStep && s.mass_rigid) {
     if (s.mass_rigid[i] > 0.0) m.m_i = s.mass_rigid[i];
     if (s.mass_rigid[j] > 0.0) m.m_j = s.mass_rigid[j];
   }
@@ -538,7 +532,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
   s.apply_forces = pg->computeflag();
   s.report = (pg->cpl() && addflag) || pg->evflag;
-  s.dry_path = history_slots_ == hs::CONTACT_STORED && s.update_history && s.apply_forces && !s.report &&
+  s.plain_step = history_slots_ == hs::CONTACT_STORED && s.update_history && s.apply_forces && !s.report &&
                s.rmass && !s.mass_rigid;
 
   /* melt thickness of ghosts: valid after every neighbour rebuild (static
@@ -605,7 +599,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
     /* i's data in locals: the stores of the loop body could alias them */
     const double x_i[3] = {s.x[3 * i], s.x[3 * i + 1], s.x[3 * i + 2]};
     const double radius_i = s.radius[i];
-    const bool plain_i = s.dry_path && flags;
+    const bool plain_i = s.plain_step && flags;
     const bool dry_i = plain_i && s.melt[i] == 0.;
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
@@ -623,9 +617,9 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         *flag &= ~MeltableBonds::kBondFlag;
         continue;
       }
-      /* a touching pair without bond record: the sub-models without the
-       * bond, and for two dry grains without the melt, decided at compile
-       * time (the same arithmetic as the general path takes for it) */
+      /* on a plain step, the sub-models specialised at compile time for a
+       * pair with a record, a melt-involved or a dry pair without one (the
+       * same arithmetic as the general path takes for it) */
       double *const hist = &all_hist[s.dnum * jj];
       if (!plain_i)
         compute_pair<PATH_GENERAL>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);
@@ -694,7 +688,7 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a)
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics.  kPath (the
  * caller checks it): PATH_RECORD, a pair with a bond record, with contact
- * flags, on a step where StepData::dry_path holds (a real step: history
+ * flags, on a step where StepData::plain_step holds (a real step: history
  * updated, forces applied, no report; per-atom masses, no rigid bodies; the
  * history without contact_output); PATH_WET, such a pair touching, without
  * bond record and melt-involved; PATH_DRY, the same of two grains without
@@ -707,7 +701,7 @@ template <int kPath>
 void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
                                     double *rec, const double *del, double rsq, bool touching, int addflag)
 {
-  constexpr bool kPlain = kPath != PATH_GENERAL;  /* StepData::dry_path holds, contact flags */
+  constexpr bool kPlain = kPath != PATH_GENERAL;  /* StepData::plain_step holds, contact flags */
   constexpr bool kUnbonded = kPath == PATH_WET || kPath == PATH_DRY;
   constexpr bool kDry = kPath == PATH_DRY, kWet = kPath == PATH_WET;
   if (kUnbonded) {
@@ -752,10 +746,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   mm::tangential_force(slots, g, p, m.meff, k, s.dt, update, load);
   if (bond.bonded) mm::bond_loads(slots, bond, p, m, k, load);
   if (!kDry && g.melt_involved && g.delta > 0.) {
-    /* the constant law's viscosity per type pair (PairParams); Arrhenius: the grains' temperatures */
-    const double eta = viscosity_law_ == VISCOSITY_CONSTANT ? p.melt_viscosity
-                                                            : contact_viscosity(i, j, itype, jtype);
-    mm::melt_viscous_force(mc::melt_viscous_coefficient(eta, g.reff, viscous_factor_), k, load);
+    mm::melt_viscous_force(mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype, p), g.reff,
+                                                        viscous_factor_), k, load);
   }
 
   ContactModels::ForceData i_forces;

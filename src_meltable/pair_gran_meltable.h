@@ -118,17 +118,23 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void read_viscosity_parameters();
   void read_bond_parameters();
   void check_time_step();
-  double contact_viscosity(int i, int j, int itype, int jtype) const;
-  double mixed_melt_viscosity(int itype, int jtype) const;
+  /* eta of a melt-involved contact: the type pair's (PairParams::melt_viscosity)
+   * under the constant law, from the grains' temperatures under Arrhenius */
+  double contact_viscosity(int i, int j, int itype, int jtype, const meltable::model::PairParams &p) const
+  {
+    return viscosity_law_ == VISCOSITY_CONSTANT ? p.melt_viscosity
+                                                : arrhenius_contact_viscosity(i, j, itype, jtype, p);
+  }
+  double arrhenius_contact_viscosity(int i, int j, int itype, int jtype, const meltable::model::PairParams &p) const;
   meltable::model::PairParams pair_params(int itype, int jtype) const;
   void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s, int addflag);
   /* which pairs compute_pair was instantiated for (the caller checks) */
   enum PairPath {
     PATH_GENERAL,   /* any pair on any step */
-    PATH_RECORD,    /* a pair with a bond record (touching or not), contact flags, StepData::dry_path */
-    PATH_WET,       /* touching, no bond record, D_i + D_j > 0, contact flags, StepData::dry_path */
-    PATH_DRY        /* touching, no bond record, D_i = D_j = 0, contact flags, StepData::dry_path */
+    PATH_RECORD,    /* a pair with a bond record (touching or not), contact flags, StepData::plain_step */
+    PATH_WET,       /* touching, no bond record, D_i + D_j > 0, contact flags, StepData::plain_step */
+    PATH_DRY        /* touching, no bond record, D_i = D_j = 0, contact flags, StepData::plain_step */
   };
   template <int kPath>
   void compute_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, int *flag, double *hist,
