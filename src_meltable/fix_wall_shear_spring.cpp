@@ -2,6 +2,8 @@
  * docs/fix_wall_shear_spring.md). */
 #include "fix_wall_shear_spring.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -46,6 +48,7 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
   wall_pairs_list_ = NULL;
   wall_pairs_build_ = -1;
+  local_grains_build_ = -1;
   bool have_kd = false, have_vd = false, have_sigma = false;
   meltable::KeywordArgs kw(error, kStyle, narg, arg, 3,
                            "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, heat_loss_temperature, ks, "
@@ -117,6 +120,9 @@ double FixWallShearSpring::mean_y(int bit) const
 
 void FixWallShearSpring::init()
 {
+  /* the groups may have changed since the last run: the grain lists and the
+   * gouge-wall pairs are made again */
+  local_grains_build_ = wall_pairs_build_ = -1;
   if (group_count(groupbit) == 0.) fail(error, std::string("wall group '") + group->names[igroup] + "' is empty");
   if (group_count(bottom_bit_) == 0.) fail(error, "bottom group is empty");
   if (group_count(gouge_bit_) == 0.) fail(error, "gouge group is empty");
@@ -161,12 +167,36 @@ void FixWallShearSpring::init()
   }
 }
 
+/* The local grains of the wall group, of the gouge group and of the gouge
+ * in fix melt/layer's group, in index order (the order of a loop over the
+ * local grains), made again after each neighbour rebuild: between two
+ * rebuilds LIGGGHTS neither moves grains between ranks nor reorders them
+ * (groups are taken as they are at the rebuild). */
+const FixWallShearSpring::LocalGrains &FixWallShearSpring::local_grains()
+{
+  if (neighbor->ncalls == local_grains_build_ && atom->nlocal == local_grains_.nlocal) return local_grains_;
+  local_grains_build_ = neighbor->ncalls;
+  LocalGrains &g = local_grains_;
+  g.nlocal = atom->nlocal;
+  g.wall.clear();
+  g.gouge.clear();
+  g.gouge_heat.clear();
+  const int heat_bits = gouge_bit_ | (melt_ ? melt_->groupbit : 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int m = atom->mask[i];
+    if (m & groupbit) g.wall.push_back(i);
+    if (m & gouge_bit_) g.gouge.push_back(i);
+    if (melt_ && (m & heat_bits) == heat_bits) g.gouge_heat.push_back(i);
+  }
+  return g;
+}
+
 /* sum of the forces on the wall's grains (pair forces and any other) */
 void FixWallShearSpring::grain_force(double *fg)
 {
   double s[2] = {0., 0.};
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) { s[0] += atom->f[i][0]; s[1] += atom->f[i][1]; }
+  double **f = atom->f;
+  for (const int i : local_grains().wall) { s[0] += f[i][0]; s[1] += f[i][1]; }
   MPI_Allreduce(s, fg, 2, MPI_DOUBLE, MPI_SUM, world);
   if (contain_) fg[1] += contain_reaction_y_;   /* the top plane's push on the wall (contain_grains) */
 }
@@ -201,15 +231,14 @@ void FixWallShearSpring::initial_integrate(int)
   v_[1] += dtf * f_prev_[1] / mass_;
   const double dx = dt * v_[0], dy = dt * v_[1];
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) {
-      x[i][0] += dx;
-      x[i][1] += dy;
-      v[i][0] = v_[0];
-      v[i][1] = v_[1];
-      v[i][2] = 0.;
-      omega[i][0] = omega[i][1] = omega[i][2] = 0.;
-    }
+  for (const int i : local_grains().wall) {
+    x[i][0] += dx;
+    x[i][1] += dy;
+    v[i][0] = v_[0];
+    v[i][1] = v_[1];
+    v[i][2] = 0.;
+    omega[i][0] = omega[i][1] = omega[i][2] = 0.;
+  }
   xw_ += dx;
   yw_ += dy;
   gap_ += dy;
@@ -225,8 +254,11 @@ void FixWallShearSpring::check_escaped_grains()
   const double y_top = y_bottom_ + gap_;
   double **x = atom->x;
   int mine = 0, escaped = 0;
-  for (int i = 0; i < atom->nlocal && !mine; i++)
-    if ((atom->mask[i] & gouge_bit_) && (x[i][1] > y_top || x[i][1] < y_bottom_)) mine = atom->tag[i];
+  for (const int i : local_grains().gouge)
+    if (x[i][1] > y_top || x[i][1] < y_bottom_) {
+      mine = atom->tag[i];
+      break;
+    }
   MPI_Allreduce(&mine, &escaped, 1, MPI_INT, MPI_MAX, world);
   if (!escaped) return;
   char buf[400];
@@ -308,12 +340,11 @@ void FixWallShearSpring::final_integrate()
   dashpot_heat_ += etad_ * area_ * 0.5 * (u_prev_ * u_prev_ + u * u) * dt;
   u_prev_ = u;
   double **v = atom->v;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) {
-      v[i][0] = v_[0];
-      v[i][1] = v_[1];
-      v[i][2] = 0.;
-    }
+  for (const int i : local_grains().wall) {
+    v[i][0] = v_[0];
+    v[i][1] = v_[1];
+    v[i][2] = 0.;
+  }
 }
 
 /* Wall heat loss (docs/model.md section 4): each of the two walls removes
@@ -340,15 +371,13 @@ void FixWallShearSpring::wall_heat_loss()
 
 /* Mean temperature of the gouge grains fix melt/layer integrates: the
  * paper's fault-average theta_bar (the same set as its output 1). */
-double FixWallShearSpring::gouge_mean_temperature(const double *T) const
+double FixWallShearSpring::gouge_mean_temperature(const double *T)
 {
-  const int heat_bits = gouge_bit_ | melt_->groupbit;
   double s[2] = {0., 0.}, all[2];
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & heat_bits) == heat_bits) {
-      s[0] += T[i];
-      s[1] += 1.;
-    }
+  for (const int i : local_grains().gouge_heat) {
+    s[0] += T[i];
+    s[1] += 1.;
+  }
   MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
   return all[1] > 0. ? all[0] / all[1] : melt_->theta0();
 }
@@ -373,10 +402,11 @@ void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &
   }
 }
 
-/* The neighbour-list entries (i, j) of a gouge grain and a wall grain: the
- * only pairs that can make a face grain.  Made again after each neighbour
- * rebuild (local indices and lists are fixed in between), so that the face
- * search of each step visits these pairs only, not the whole list. */
+/* The neighbour-list entries of a gouge grain g of fix melt/layer's group
+ * (local) and a wall grain w, as triples (g, w, face bit: 1 the top wall, 2
+ * the bottom wall): the only pairs that can make a face grain.  Made again
+ * after each neighbour rebuild (local indices, lists and groups are fixed in
+ * between), so that the face search of each step visits these pairs only. */
 const std::vector<int> &FixWallShearSpring::gouge_wall_pairs()
 {
   NeighList *list = pair_->list;
@@ -385,60 +415,71 @@ const std::vector<int> &FixWallShearSpring::gouge_wall_pairs()
   wall_pairs_build_ = neighbor->ncalls;
   wall_pairs_.clear();
   const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
   const int wall_bits = groupbit | bottom_bit_;
+  const int face_grain_bits = gouge_bit_ | melt_->groupbit;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const bool i_wall = mask[i] & wall_bits;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       if (i_wall == bool(mask[j] & wall_bits)) continue;
-      wall_pairs_.push_back(i);
-      wall_pairs_.push_back(j);
+      for (int side = 0; side < 2; side++) {
+        const int g = side ? j : i, w = side ? i : j;
+        if (g >= nlocal || (mask[g] & face_grain_bits) != face_grain_bits) continue;
+        const int bit = (mask[w] & groupbit) ? 1 : (mask[w] & bottom_bit_) ? 2 : 0;
+        if (!bit) continue;
+        wall_pairs_.push_back(g);
+        wall_pairs_.push_back(w);
+        wall_pairs_.push_back(bit);
+      }
     }
   }
   return wall_pairs_;
 }
 
-void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, double &lost)
+/* The face grains of this step (gouge grains touching a wall grain) in
+ * ascending order, with their bits in face_ (which the caller clears). */
+void FixWallShearSpring::find_face_grains(std::vector<int> &grains, double *count)
 {
-  if (!pair_ || !pair_->list) return;
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
   double **x = atom->x;
   const double *radius = atom->radius;
   std::vector<int> &face = face_;
-  face.assign(nlocal, 0);
+  if (face.size() < size_t(atom->nlocal)) face.resize(atom->nlocal, 0);
+  grains.clear();
+  count[0] = count[1] = 0.;
   const std::vector<int> &pairs = gouge_wall_pairs();
-  for (size_t k = 0; k < pairs.size(); k += 2) {
-    const int i = pairs[k], j = pairs[k + 1];
-    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-    const double rs = radius[i] + radius[j];
+  for (size_t k = 0; k < pairs.size(); k += 3) {
+    const int g = pairs[k], w = pairs[k + 1], bit = pairs[k + 2];
+    const double dx = x[g][0] - x[w][0], dy = x[g][1] - x[w][1], dz = x[g][2] - x[w][2];
+    const double rs = radius[g] + radius[w];
     if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
-    for (int side = 0; side < 2; side++) {
-      const int g = side ? j : i, w = side ? i : j;
-      if (g >= nlocal || !(mask[g] & gouge_bit_) || !(mask[g] & melt_->groupbit)) continue;
-      if (mask[w] & groupbit) face[g] |= 1;
-      else if (mask[w] & bottom_bit_) face[g] |= 2;
-    }
+    if (!face[g]) grains.push_back(g);
+    if (!(face[g] & bit)) count[bit - 1] += 1.;
+    face[g] |= bit;
   }
-  double n[2] = {0., 0.}, nall[2];
-  for (int i = 0; i < nlocal; i++) {
-    if (face[i] & 1) n[0] += 1.;
-    if (face[i] & 2) n[1] += 1.;
-  }
+  std::sort(grains.begin(), grains.end());
+}
+
+void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, double &lost)
+{
+  if (!pair_ || !pair_->list) return;
+  std::vector<int> &grains = face_grains_;
+  double n[2], nall[2];
+  find_face_grains(grains, n);
   MPI_Allreduce(n, nall, 2, MPI_DOUBLE, MPI_SUM, world);
   const double theta0 = melt_->theta0();
   const bool from_mean = heat_loss_temperature_ == LOSS_FROM_MEAN;
   const double theta_bar = from_mean ? gouge_mean_temperature(T) : 0.;
-  for (int i = 0; i < nlocal; i++) {
-    if (!face[i]) continue;
+  for (const int i : grains) {
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
     const double q = meltable::heat::wall_heat_flux(k, from_mean ? theta_bar : T[i], theta0, gap_);
     double p = 0.;
-    if (face[i] & 1) p += q * area_ / nall[0];
-    if (face[i] & 2) p += q * area_ / nall[1];
+    if (face_[i] & 1) p += q * area_ / nall[0];
+    if (face_[i] & 2) p += q * area_ / nall[1];
     sink[i] += p;
     lost += p;
+    face_[i] = 0;
   }
 }
 

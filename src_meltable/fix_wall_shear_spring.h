@@ -53,8 +53,14 @@ class FixWallShearSpring : public Fix {
   void contain_grains();
   void loss_from_layer(const double *T, double *sink, double &lost);
   void loss_from_face_grains(const double *T, double *sink, double &lost);
+  struct LocalGrains {
+    int nlocal = -1;
+    std::vector<int> wall, gouge, gouge_heat;
+  };
+  const LocalGrains &local_grains();
   const std::vector<int> &gouge_wall_pairs();
-  double gouge_mean_temperature(const double *T) const;
+  void find_face_grains(std::vector<int> &grains, double *count);
+  double gouge_mean_temperature(const double *T);
 
   /* parameters */
   double sigma_, kd_, vd_, etad_, mass_;
@@ -88,12 +94,18 @@ class FixWallShearSpring : public Fix {
   /* heat_loss yes: looked up at init */
   class FixPropertyAtom *temp_, *sink_;
   class PairGran *pair_;
-  std::vector<int> face_;   /* per local grain: 1 touches the top wall, 2 the bottom wall (reused) */
-  /* gouge-wall neighbour pairs (i, j flattened) of the list wall_pairs_list_
-   * as built by neighbour build number wall_pairs_build_ (gouge_wall_pairs) */
+  /* per local grain: 1 touches the top wall, 2 the bottom wall (0 between
+   * the face searches), and this step's face grains */
+  std::vector<int> face_, face_grains_;
+  /* gouge-wall neighbour pairs (g, w, face bit flattened) of the list
+   * wall_pairs_list_ as built by neighbour build number wall_pairs_build_
+   * (gouge_wall_pairs) */
   std::vector<int> wall_pairs_;
   class NeighList *wall_pairs_list_;
   bigint wall_pairs_build_;
+  /* local_grains: the lists as of neighbour build number local_grains_build_ */
+  LocalGrains local_grains_;
+  bigint local_grains_build_;
 };
 
 }  // namespace LAMMPS_NS

@@ -193,6 +193,35 @@ std::vector<MeltableBonds::Event> MeltableBonds::allgather(const std::vector<Eve
  * a periodic image) see the same loads up to the last bits of the ghost
  * positions, so a bond right at its strength could otherwise break one step
  * later on one side. */
+/* The grains of this step's broken pairs (breaks_) in the pair style's
+ * neighbour list `list`, in its order: LIGGGHTS's granular lists take the
+ * local grains by index (ilist[ii] = ii, ii < inum).  Through atom->map
+ * where the deck keeps one (atom_modify map), else one pass over the tags. */
+std::vector<int> MeltableBonds::listed_grains_of_breaks(const NeighList *list) const
+{
+  std::vector<int> tags;
+  tags.reserve(2 * breaks_.size());
+  for (const Event &e : breaks_) {
+    tags.push_back(e.tag_lo);
+    tags.push_back(e.tag_hi);
+  }
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  const int inum = list->inum;
+  std::vector<int> grains;
+  if (atom->map_style) {
+    for (const int t : tags) {
+      const int i = atom->map(t);   /* a local grain's own index where it has ghost images too */
+      if (i >= 0 && i < inum) grains.push_back(i);
+    }
+    std::sort(grains.begin(), grains.end());
+  } else {
+    for (int i = 0; i < inum; i++)
+      if (std::binary_search(tags.begin(), tags.end(), atom->tag[i])) grains.push_back(i);
+  }
+  return grains;
+}
+
 void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pair, double *power_atom)
 {
   breaks_step_ = update->ntimestep;
@@ -224,17 +253,9 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
   if (!first_hist || !first_flag) return;
   /* only the grains of a broken pair hold a copy of it: the others'
    * neighbours are not searched (the same copies, in the same order) */
-  std::vector<int> broken_tags;
-  broken_tags.reserve(2 * breaks_.size());
-  for (const Event &e : breaks_) {
-    broken_tags.push_back(e.tag_lo);
-    broken_tags.push_back(e.tag_hi);
-  }
-  std::sort(broken_tags.begin(), broken_tags.end());
   NeighList *list = pg->list;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (store_->empty(i) || !std::binary_search(broken_tags.begin(), broken_tags.end(), tag[i])) continue;
+  for (const int i : listed_grains_of_breaks(list)) {
+    if (store_->empty(i)) continue;
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       int *const flag = &first_flag[i][jj];

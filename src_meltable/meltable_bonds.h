@@ -37,6 +37,7 @@
 
 namespace LAMMPS_NS {
 class PairGran;
+class NeighList;
 }
 
 namespace LIGGGHTS {
@@ -172,6 +173,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   Event make_event(int i, int j, int kind) const;
   void set_copy(int j, int tag_i, const double *rec);
   std::vector<Event> allgather(const std::vector<Event> &mine) const;
+  std::vector<int> listed_grains_of_breaks(const LAMMPS_NS::NeighList *list) const;
 
   std::vector<Event> my_breaks_;      /* this rank, this step */
   std::vector<Event> breaks_;         /* all ranks, step breaks_step_ */

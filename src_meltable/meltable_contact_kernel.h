@@ -72,7 +72,8 @@ struct ContactGeometry {
   double delta;      /* total overlap R_i + R_j - r */
   double delta_s;    /* solid-core overlap delta - (D_i + D_j) (may be < 0) */
   double reff;       /* R*   */
-  double reff_s;     /* R*_s (solid cores) */
+  double reff_s;     /* R*_s (solid cores); 0 where nothing depends on it: a melt-involved
+                        contact without solid overlap and without bond state (delta_b = 0) */
   double a;          /* total contact radius sqrt(R* delta), 0 if delta <= 0 */
   double a_s;        /* solid contact radius sqrt(R*_s delta_s), 0 if delta_s <= 0 */
   double a_b;        /* bond radius sqrt(R*_s delta_b), 0 if delta_b <= 0 */
@@ -91,8 +92,11 @@ MELTABLE_CONTACT_INLINE ContactGeometry contact_geometry(double R_i, double R_j,
   g.reff = R_i * R_j / (R_i + R_j);
   g.melt_involved = (D_i + D_j) > 0.;
   /* without melt the cores are the grains: the same product and sum, one
-   * division less per dry contact */
-  g.reff_s = g.melt_involved ? effective_radius(R_i - D_i, R_j - D_j) : g.reff;
+   * division less per dry contact; with melt the division only where a
+   * quantity depends on R*_s (the cores overlap, or bond state: a_b, a
+   * broken bond's reference), not where only the melt layers touch */
+  const bool cores_matter = g.delta_s > 0. || delta_b != 0.;
+  g.reff_s = !g.melt_involved ? g.reff : (cores_matter ? effective_radius(R_i - D_i, R_j - D_j) : 0.);
   g.a_s = g.delta_s > 0. ? std::sqrt(g.reff_s * g.delta_s) : 0.;
   /* without melt the cores are the grains: a = a_s to the last bit (same
    * products), one square root less per dry contact */

@@ -52,7 +52,7 @@ struct PairParams {
 struct PairInertia {
   double m_i, m_j, R_i, R_j;
   bool frozen_i, frozen_j;
-  double meff;                   /* contact::effective_mass */
+  double meff;                   /* contact::effective_mass (0 where no dashpot reads it: see pair_inertia) */
 };
 
 /* Relative motion at the contact point (stock surface model "default"). */
@@ -212,8 +212,9 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
   }
   if (!(update && g.a_b > 0.)) return out;
   const double sq = dot3(bshear, bshear), rq = dot3(broll, broll);
-  /* Eq. 3 from the overlaps (the same radii as g.a_s, g.a_b) */
-  const double fn_el = contact::normal_elastic_force(p.e_star, g.reff_s, g.delta_s, delta_b);
+  /* Eq. 3 through the geometry's radii g.a_s, g.a_b (delta_b has not
+   * changed since contact_geometry took a_b from it) */
+  const double fn_el = contact::normal_elastic_force_radii(p.e_star, g.a_s, g.a_b, g.delta_s, delta_b);
   const bond::Stress st = bond::stresses(fn_el, out.k.shear * std::sqrt(sq), out.k.bending * std::sqrt(rq),
                                          out.k.twisting * std::fabs(btwist), g.a_b);
   out.mode = bond::break_mode(st, p.bond_strength, p.mu);

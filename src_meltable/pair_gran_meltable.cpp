@@ -489,9 +489,12 @@ void GranularMeltable::tabulate_pair_params()
 }
 
 /* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner).
- * kPlainStep: StepData::plain_step holds, so per-atom masses and no rigid bodies. */
+ * kPlainStep: StepData::plain_step holds, so per-atom masses and no rigid
+ * bodies.  damped: the contact has a solid overlap or a bond (delta_s > 0
+ * or delta_b > 0), the only contacts whose dashpots read m_eff; else m_eff
+ * is left 0 (one division less per contact where only melt layers touch). */
 template <bool kPlainStep>
-static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j)
+static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j, bool damped)
 {
   mm::PairInertia m;
   m.m_i = (kPlainStep || s.rmass) ? s.rmass[i] : s.mass[s.type[i]];
@@ -504,7 +507,7 @@ static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, 
   m.R_j = s.radius[j];
   m.frozen_i = (s.mask[i] & s.freeze_group_bit) != 0;
   m.frozen_j = (s.mask[j] & s.freeze_group_bit) != 0;
-  m.meff = mc::effective_mass(m.m_i, m.m_j, m.frozen_i, m.frozen_j);
+  m.meff = damped ? mc::effective_mass(m.m_i, m.m_j, m.frozen_i, m.frozen_j) : 0.;
   return m;
 }
 
@@ -718,11 +721,12 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const bool update = kPlain || s.update_history;
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
-  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j);
   const mm::PairParams &p = pair_params_[itype * pair_params_stride_ + jtype];
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
   if (kWet) g.melt_involved = true;   /* what contact_geometry found: the caller checked D_i + D_j > 0 */
+  /* a touching dry pair overlaps (delta_s = delta > 0) */
+  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j, kDry || g.delta_s > 0. || slots[hs::DELTA_B] > 0.);
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i,
                                                          s.omega + 3 * j, g.arm_i, g.arm_j);
   mm::ContactLoad load = {};

@@ -15,6 +15,9 @@ the loading, and the break (step, mode) must agree with the reference: the
 formation and melting updates take the same inputs on both copies (the two
 melt changes, summed in either order, and the solid overlap), breaks are
 decided once and applied to every copy (MeltableBonds::synchronise_breaks).
+The straddling pair runs with and without an atom map (atom_map 0: a deck
+without atom_modify map; synchronise_breaks then finds the grains of a
+broken pair by a pass over the tags instead of atom->map).
 The positions of a periodic image carry the box length, rounded: the forces
 may differ by round-off, bounded here by 1e-9 of the largest force."""
 import numpy as np
@@ -37,14 +40,14 @@ def grains(where):
     return [Grain(1, 2 * R, 1.0, HALF_BOX - X, 0, 0), Grain(1, 2 * R, 1.0, -HALF_BOX + X, 0, 0)]
 
 
-def run_pair(case, where, nranks):
-    wd = workdir(f"bond_periodic.{case}.{where}.{nranks}")
+def run_pair(case, where, nranks, atom_map=1):
+    wd = workdir(f"bond_periodic.{case}.{where}.{nranks}.map{atom_map}")
     write_data(str(wd / "grains.data"), grains(where), ((-HALF_BOX, HALF_BOX), (-1.5, 1.5), (-1.5, 1.5)), ntypes=2)
     load, nload = LOADS[case]
     (wd / "load.in").write_text(load + "\n")
     v = dict(data="grains.data", melt=D0, sink=-1.0, dt=DT, nfreeze=NFREEZE, nload=nload, every=10,
              s11=SIGMA_U, s12=SIGMA_U, s21=SIGMA_U, s22=SIGMA_U, rest=1.0, mu=MU, load="load.in",
-             state="state", contacts="contacts", events="events", bx="p")
+             state="state", contacts="contacts", events="events", bx="p", atom_map=atom_map)
     blocks, _, _ = run_deck(DECK, nranks, wd, v)
     state = read_steps(wd / "state")
     forces = np.array([np.concatenate([snap[c] for c in ("fx", "fy", "fz", "tqx", "tqy", "tqz")])
@@ -58,10 +61,11 @@ def test_bond_across_periodic_and_rank_boundary(case):
     kinds = [e[3] for e in ref["events"]]
     assert kinds[0] == "formed" and kinds[-1] == case, ref["events"]          # it forms, then breaks in this mode
     scale = np.abs(ref["forces"]).max()
-    for nranks in (1, 2):
-        got = run_pair(case, "straddle", nranks)
+    for nranks, atom_map in ((1, 1), (2, 1), (1, 0), (2, 0)):
+        got = run_pair(case, "straddle", nranks, atom_map)
         assert got["steps"] == ref["steps"]
         # the same events at the same steps (formation, break and its mode), each reported once
-        assert [(e[0], e[3]) for e in got["events"]] == [(e[0], e[3]) for e in ref["events"]], (nranks, got["events"])
+        assert [(e[0], e[3]) for e in got["events"]] == [(e[0], e[3]) for e in ref["events"]], \
+            (nranks, atom_map, got["events"])
         diff = np.abs(got["forces"] - ref["forces"]).max()
-        assert diff <= 1e-9 * scale, (nranks, diff / scale)
+        assert diff <= 1e-9 * scale, (nranks, atom_map, diff / scale)
