@@ -191,13 +191,19 @@ const FixWallShearSpring::LocalGrains &FixWallShearSpring::local_grains()
   return g;
 }
 
-/* sum of the forces on the wall's grains (pair forces and any other) */
-void FixWallShearSpring::grain_force(double *fg)
+/* sum of the forces on the wall's grains (pair forces and any other); with
+ * escaped, in the same reduction, the number of gouge grains that passed
+ * through a wall (escaped_grains_here; one collective per step less) */
+void FixWallShearSpring::grain_force(double *fg, double *escaped)
 {
-  double s[2] = {0., 0.};
+  double s[3] = {0., 0., 0.}, all[3];
   double **f = atom->f;
   for (const int i : local_grains().wall) { s[0] += f[i][0]; s[1] += f[i][1]; }
-  MPI_Allreduce(s, fg, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (escaped) s[2] = escaped_grains_here() ? 1. : 0.;
+  MPI_Allreduce(s, all, escaped ? 3 : 2, MPI_DOUBLE, MPI_SUM, world);
+  fg[0] = all[0];
+  fg[1] = all[1];
+  if (escaped) *escaped = all[2];
   if (contain_) fg[1] += contain_reaction_y_;   /* the top plane's push on the wall (contain_grains) */
 }
 
@@ -249,18 +255,21 @@ void FixWallShearSpring::initial_integrate(int)
  * through the wall (a molten grain with a small solid core slips between
  * the wall grains): stop with an error that names it, before LIGGGHTS loses
  * it at the box boundary. */
-void FixWallShearSpring::check_escaped_grains()
+int FixWallShearSpring::escaped_grains_here()
 {
   const double y_top = y_bottom_ + gap_;
   double **x = atom->x;
-  int mine = 0, escaped = 0;
   for (const int i : local_grains().gouge)
-    if (x[i][1] > y_top || x[i][1] < y_bottom_) {
-      mine = atom->tag[i];
-      break;
-    }
+    if (x[i][1] > y_top || x[i][1] < y_bottom_) return atom->tag[i];
+  return 0;
+}
+
+/* n_escaped: the ranks' count of escaped_grains_here (grain_force) */
+void FixWallShearSpring::check_escaped_grains(double n_escaped)
+{
+  if (n_escaped == 0.) return;
+  int mine = escaped_grains_here(), escaped = 0;
   MPI_Allreduce(&mine, &escaped, 1, MPI_INT, MPI_MAX, world);
-  if (!escaped) return;
   char buf[400];
   snprintf(buf, sizeof(buf), "%s: gouge grain %d passed through a wall at step " BIGINT_FORMAT " (gap %g): a molten "
            "grain's solid core is smaller than the openings between the wall grains (fix melt/layer "
@@ -315,7 +324,8 @@ void FixWallShearSpring::contain_grains()
 void FixWallShearSpring::final_integrate()
 {
   const double dt = update->dt, dtf = 0.5 * dt;
-  grain_force(fg_);
+  double n_escaped = 0.;
+  grain_force(fg_, &n_escaped);
   const double fs = area_ * kd_ * (xd_ - xw_);
   const double fn = -sigma_ * area_;
   /* x: dashpot eta_D A (v - v_D) taken implicitly in the second half kick */
@@ -333,7 +343,7 @@ void FixWallShearSpring::final_integrate()
              kStyle, gap_, min_gap_);
     error->all(FLERR, buf);
   }
-  check_escaped_grains();
+  check_escaped_grains(n_escaped);
   driver_work_ += drive_force_ * vd_ * dt;
   /* dashpot dissipation, trapezoid over the step (second order) */
   const double u = v_[0] - vd_;
@@ -369,17 +379,16 @@ void FixWallShearSpring::wall_heat_loss()
   heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
 }
 
-/* Mean temperature of the gouge grains fix melt/layer integrates: the
- * paper's fault-average theta_bar (the same set as its output 1). */
-double FixWallShearSpring::gouge_mean_temperature(const double *T)
+/* This rank's sum of the temperatures of the gouge grains fix melt/layer
+ * integrates, and their count: over all ranks, the paper's fault-average
+ * theta_bar (the same set as fix melt/layer's output 1). */
+void FixWallShearSpring::gouge_temperature_sums(const double *T, double *sums)
 {
-  double s[2] = {0., 0.}, all[2];
+  sums[0] = sums[1] = 0.;
   for (const int i : local_grains().gouge_heat) {
-    s[0] += T[i];
-    s[1] += 1.;
+    sums[0] += T[i];
+    sums[1] += 1.;
   }
-  MPI_Allreduce(s, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  return all[1] > 0. ? all[0] / all[1] : melt_->theta0();
 }
 
 void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &lost)
@@ -446,18 +455,27 @@ void FixWallShearSpring::find_face_grains(std::vector<int> &grains, double *coun
   const double *radius = atom->radius;
   std::vector<int> &face = face_;
   if (face.size() < size_t(atom->nlocal)) face.resize(atom->nlocal, 0);
-  grains.clear();
-  count[0] = count[1] = 0.;
   const std::vector<int> &pairs = gouge_wall_pairs();
+  /* without branches on the (unpredictable) touching test: every pair
+   * writes its grain into the list, which advances only for a grain
+   * touching for the first time */
+  grains.resize(pairs.size() / 3 + 1);
+  int n_grains = 0, n_face[2] = {0, 0};
   for (size_t k = 0; k < pairs.size(); k += 3) {
     const int g = pairs[k], w = pairs[k + 1], bit = pairs[k + 2];
     const double dx = x[g][0] - x[w][0], dy = x[g][1] - x[w][1], dz = x[g][2] - x[w][2];
     const double rs = radius[g] + radius[w];
-    if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
-    if (!face[g]) grains.push_back(g);
-    if (!(face[g] & bit)) count[bit - 1] += 1.;
-    face[g] |= bit;
+    const int touches = dx * dx + dy * dy + dz * dz < rs * rs;
+    const int was = face[g], added = bit & -touches;
+    grains[n_grains] = g;
+    n_grains += (was == 0) & (added != 0);
+    n_face[0] += added & ~was & 1;
+    n_face[1] += (added & ~was) >> 1;
+    face[g] = was | added;
   }
+  grains.resize(n_grains);
+  count[0] = n_face[0];
+  count[1] = n_face[1];
   std::sort(grains.begin(), grains.end());
 }
 
@@ -465,12 +483,14 @@ void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, do
 {
   if (!pair_ || !pair_->list) return;
   std::vector<int> &grains = face_grains_;
-  double n[2], nall[2];
-  find_face_grains(grains, n);
-  MPI_Allreduce(n, nall, 2, MPI_DOUBLE, MPI_SUM, world);
-  const double theta0 = melt_->theta0();
   const bool from_mean = heat_loss_temperature_ == LOSS_FROM_MEAN;
-  const double theta_bar = from_mean ? gouge_mean_temperature(T) : 0.;
+  /* the face counts and (mean rule) the gouge's temperature sums in one reduction */
+  double n[4], nall[4];
+  find_face_grains(grains, n);
+  if (from_mean) gouge_temperature_sums(T, n + 2);
+  MPI_Allreduce(n, nall, from_mean ? 4 : 2, MPI_DOUBLE, MPI_SUM, world);
+  const double theta0 = melt_->theta0();
+  const double theta_bar = !from_mean ? 0. : nall[3] > 0. ? nall[2] / nall[3] : theta0;
   for (const int i : grains) {
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
     const double q = meltable::heat::wall_heat_flux(k, from_mean ? theta_bar : T[i], theta0, gap_);

@@ -45,11 +45,12 @@ class FixWallShearSpring : public Fix {
   };
 
  private:
-  void grain_force(double *fg);
+  void grain_force(double *fg, double *escaped = NULL);
   double mean_y(int groupbit_of) const;
   double group_count(int groupbit_of) const;
   void wall_heat_loss();
-  void check_escaped_grains();
+  int escaped_grains_here();
+  void check_escaped_grains(double n_escaped);
   void contain_grains();
   void loss_from_layer(const double *T, double *sink, double &lost);
   void loss_from_face_grains(const double *T, double *sink, double &lost);
@@ -60,7 +61,7 @@ class FixWallShearSpring : public Fix {
   const LocalGrains &local_grains();
   const std::vector<int> &gouge_wall_pairs();
   void find_face_grains(std::vector<int> &grains, double *count);
-  double gouge_mean_temperature(const double *T);
+  void gouge_temperature_sums(const double *T, double *sums);
 
   /* parameters */
   double sigma_, kd_, vd_, etad_, mass_;
