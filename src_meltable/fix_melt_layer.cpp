@@ -386,14 +386,21 @@ void FixMeltLayer::end_of_step()
   double *sink_pending = fix_sink_pending_->vector_atom;
   const double *power = fix_power_->vector_atom;
   const double *stiffness = fix_stiffness_->vector_atom;
+  const int *mask = atom->mask;
+  /* the running sums in locals, in the same order (the stores to the
+   * per-grain arrays could alias the members, which the compiler then
+   * reloads and stores for every grain); heat_removed_ stays a member, as
+   * apply_pending_heat adds to it in between */
+  double stiffness_release = stiffness_release_, heat_outside = heat_outside_;
+  double heat_generated = heat_generated_, heat_added = heat_added_;
   for (int i = 0; i < nlocal; i++) {
     dD[i] = 0.;
     /* the springs' stiffness-change energy: a ledger item of every grain (output 18) */
-    stiffness_release_ += stiffness[i] * dt;
-    if (!(atom->mask[i] & groupbit)) {
+    stiffness_release += stiffness[i] * dt;
+    if (!(mask[i] & groupbit)) {
       /* heat the contacts put into grains outside the group (e.g. wall
        * grains): not stored, reported as output 13 */
-      heat_outside_ += power[i] * dt;
+      heat_outside += power[i] * dt;
       continue;
     }
     /* net heat: conduction + generation + external source (section 5);
@@ -403,10 +410,14 @@ void FixMeltLayer::end_of_step()
     if (sink[i] > 0.) sink_pending[i] += sink[i] * dt;
     sink[i] = 0.;
     if (heat_step) apply_pending_heat(i);
-    heat_generated_ += power[i] * dt;
-    if (source[i] > 0.) heat_added_ += source[i] * dt;
+    heat_generated += power[i] * dt;
+    if (source[i] > 0.) heat_added += source[i] * dt;
     else heat_removed_ -= source[i] * dt;
   }
+  stiffness_release_ = stiffness_release;
+  heat_outside_ = heat_outside;
+  heat_generated_ = heat_generated;
+  heat_added_ = heat_added;
   if (heat_step) {
     comm->forward_comm_fix(this);
     /* Eq. 5 and the elastic energy it frees where a melt layer changed */
