@@ -14,8 +14,7 @@ in.prepare), with the same number of steps each, alternating the cases `--repeat
 each on the rank counts of --ranks (default 1 and 2).  With --heat-every N the two cell cases
 run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5 every N
 steps).  Prints, per case: ns per atom-step of the whole loop (median), the ratio to stock of
-the same size and rank count (of the medians, and of the best runs: other load on a shared
-machine only ever adds time, so the best of the repeats is the least disturbed), the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
+the same size and rank count, the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
 4 8 ...), LIGGGHTS's memory estimate per rank, and its Pair / Neigh / Comm / Outpt / Other
 split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
@@ -181,21 +180,18 @@ def main():
                     run_deck(deck, nranks, wd, variables, log="log.bench", lmp=exe)
                     f = log_figures((wd / "log.bench").read_text())
                     rows.setdefault((size, nranks, name), []).append(f)
-    print(f"# bench/suite.py: {a.steps} steps per case, median and best of {a.repeats}, {lmp}")
-    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | / stock, best | speed-up vs 1 rank | "
-             "MB / rank | " + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (9 + len(SPLIT)) + "|"]
+    print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp}")
+    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | speed-up vs 1 rank | MB / rank | "
+             + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (8 + len(SPLIT)) + "|"]
     for (size, nranks, name), fs in rows.items():
         cost = statistics.median(f["loop"] * nranks / (f["atoms"] * f["steps"]) for f in fs)
         wall = {n: statistics.median(g["loop"] for g in rows[(size, n, name)]) for n in a.ranks
                 if (size, n, name) in rows}
-        stock_runs = [g["loop"] for g in rows[(size, nranks, "stock")]]
-        stock = statistics.median(stock_runs)
-        # best of the repeats against stock's best: other load on the machine only adds time
-        best = min(f["loop"] for f in fs) / min(stock_runs)
+        stock = statistics.median(g["loop"] for g in rows[(size, nranks, "stock")])
         speedup = f"{wall[1] / wall[nranks]:.2f}" if nranks > 1 and 1 in wall else ""
         split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
         table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
-                     f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {best:.3f} | {speedup} | "
+                     f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | "
                      f"{fs[0]['memory_mb']:.1f} | {split} |")
     print("\n".join(table))
     if a.record:
