@@ -230,6 +230,36 @@ TEST(Geometry, Bonded)
   EXPECT_FALSE(t.melt_involved);
 }
 
+TEST(Geometry, CoreRadiusWhereItMatters)
+{
+  /* R = 1, 1, D = 1/8 each (cores 7/8: R*_s = 7/16), r = 1.875: delta =
+   * 1/8, delta_s = -1/8 (only the melt layers touch) */
+  const double core_reff = 7. / 16.;
+  /* bond state with the cores apart: a bond (delta_b > 0) and a broken
+   * bond's reference (delta_b < 0) both read R*_s */
+  const mc::Geometry b = mc::contact_geometry(1., 1., 0.125, 0.125, 1.875, 0.03125);
+  EXPECT_EQ(b.reff_s, mc::effective_radius(0.875, 0.875));
+  EXPECT_REL(b.reff_s, core_reff, 1e-15);
+  EXPECT_REL(b.a_b, std::sqrt(core_reff * 0.03125), 1e-15);
+  const mc::Geometry f = mc::contact_geometry(1., 1., 0.125, 0.125, 1.875, -0.03125);
+  EXPECT_EQ(f.reff_s, mc::effective_radius(0.875, 0.875));
+  /* no bond state, cores apart: R*_s left 0, and nothing that depends on it
+   * changes (force, energy and radii as with the true R*_s) */
+  const mc::Geometry m = mc::contact_geometry(1., 1., 0.125, 0.125, 1.875, 0.);
+  EXPECT_EQ(m.reff_s, 0.);
+  EXPECT_EQ(m.a_s, 0.);
+  EXPECT_EQ(m.a_b, 0.);
+  EXPECT_REL(m.a, std::sqrt(0.5 * 0.125), 1e-15);
+  EXPECT_EQ(mc::normal_elastic_force_radii(1., m.a_s, m.a_b, m.delta_s, 0.),
+            mc::normal_elastic_force(1., core_reff, m.delta_s, 0.));
+  EXPECT_EQ(mc::contact_elastic_energy(1., m.reff_s, m.delta_s, 0.),
+            mc::contact_elastic_energy(1., core_reff, m.delta_s, 0.));
+  /* the cores overlap (r = 1.7: delta_s = 0.05): R*_s taken */
+  const mc::Geometry o = mc::contact_geometry(1., 1., 0.125, 0.125, 1.7, 0.);
+  EXPECT_EQ(o.reff_s, mc::effective_radius(0.875, 0.875));
+  EXPECT_REL(o.a_s, std::sqrt(core_reff * 0.05), 1e-14);
+}
+
 /* ---- Eq. 3 normal elastic force ------------------------------------------ */
 
 TEST(NormalForce, HertzBitwiseWithoutMeltOrBond)
