@@ -48,7 +48,7 @@ def test_sweep_point_runs_and_continues_after_a_kill():
     deadline = time.time() + 120
     while not (point / f"cell.restart.{2 * RESTART_EVERY}").exists():    # then the one before it is complete
         assert b.poll() is None and time.time() < deadline, "the run ended before it could be killed"
-        time.sleep(0.02)
+        time.sleep(0.005)
     os.killpg(b.pid, signal.SIGKILL)
     b.wait()
     assert not (point / "summary.json").exists()
@@ -56,7 +56,9 @@ def test_sweep_point_runs_and_continues_after_a_kill():
     c = subprocess.run(sweep_cmd(wd / "B", "--prepared", str(prepared)), env=env(), capture_output=True, text=True,
                        timeout=300)
     assert c.returncode == 0, c.stdout + c.stderr
-    assert any(f"resumed from step {k * RESTART_EVERY}" in c.stdout for k in (1, 2)), c.stdout
+    # from a restart before the end: the kill comes once the second exists, but on a busy machine (ctest -j,
+    # the test's own process waiting for a core) the run may have completed the third before the kill lands
+    assert any(f"resumed from step {k * RESTART_EVERY}" in c.stdout for k in (1, 2, 3)), c.stdout
     sb = json.loads((point / "summary.json").read_text())
     assert sb["logs"][:2] == ["log.cell", "log.resume1"] and sb["last_step"] == NSTEPS
     ta = read_series([wd / "A" / POINT / "log.cell"])
