@@ -46,9 +46,8 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
     area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
-  wall_pairs_list_ = NULL;
-  wall_pairs_build_ = -1;
   local_grains_build_ = -1;
+  local_grains_list_ = NULL;
   bool have_kd = false, have_vd = false, have_sigma = false;
   meltable::KeywordArgs kw(error, kStyle, narg, arg, 3,
                            "sigma, kd, vd, etad, mass, bottom, gouge, heat_loss, heat_loss_temperature, ks, "
@@ -122,7 +121,7 @@ void FixWallShearSpring::init()
 {
   /* the groups may have changed since the last run: the grain lists and the
    * gouge-wall pairs are made again */
-  local_grains_build_ = wall_pairs_build_ = -1;
+  local_grains_build_ = -1;
   if (group_count(groupbit) == 0.) fail(error, std::string("wall group '") + group->names[igroup] + "' is empty");
   if (group_count(bottom_bit_) == 0.) fail(error, "bottom group is empty");
   if (group_count(gouge_bit_) == 0.) fail(error, "gouge group is empty");
@@ -169,13 +168,18 @@ void FixWallShearSpring::init()
 
 /* The local grains of the wall group, of the gouge group and of the gouge
  * in fix melt/layer's group, in index order (the order of a loop over the
- * local grains), made again after each neighbour rebuild: between two
- * rebuilds LIGGGHTS neither moves grains between ranks nor reorders them
- * (groups are taken as they are at the rebuild). */
+ * local grains), and (heat_loss yes) the gouge-wall neighbour pairs
+ * (face_pairs), made again after each neighbour rebuild: between two
+ * rebuilds LIGGGHTS neither moves grains between ranks nor reorders them,
+ * and the neighbour list is fixed (groups are taken as they are at the
+ * rebuild). */
 const FixWallShearSpring::LocalGrains &FixWallShearSpring::local_grains()
 {
-  if (neighbor->ncalls == local_grains_build_ && atom->nlocal == local_grains_.nlocal) return local_grains_;
+  NeighList *list = pair_ ? pair_->list : NULL;
+  if (neighbor->ncalls == local_grains_build_ && atom->nlocal == local_grains_.nlocal && list == local_grains_list_)
+    return local_grains_;
   local_grains_build_ = neighbor->ncalls;
+  local_grains_list_ = list;
   LocalGrains &g = local_grains_;
   g.nlocal = atom->nlocal;
   g.wall.clear();
@@ -188,6 +192,8 @@ const FixWallShearSpring::LocalGrains &FixWallShearSpring::local_grains()
     if (m & gouge_bit_) g.gouge.push_back(i);
     if (melt_ && (m & heat_bits) == heat_bits) g.gouge_heat.push_back(i);
   }
+  g.face_pairs.clear();
+  if (list && melt_) add_face_pairs(list, g.face_pairs);
   return g;
 }
 
@@ -297,8 +303,7 @@ void FixWallShearSpring::contain_grains()
   const double *D = melt_thickness_ ? melt_thickness_->vector_atom : NULL;
   double **x = atom->x, **f = atom->f;
   double mine[3] = {0., 0., 0.}, all[3];   /* reaction on the top wall, grains touching, elastic energy */
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & gouge_bit_)) continue;
+  for (const int i : local_grains().gouge) {
     const double core = atom->radius[i] - (D ? D[i] : 0.);
     const double over_top = x[i][1] + core - y_top, over_bottom = y_bottom_ - (x[i][1] - core);
     if (!(over_top > 0. || over_bottom > 0.)) continue;
@@ -393,17 +398,12 @@ void FixWallShearSpring::gouge_temperature_sums(const double *T, double *sums)
 
 void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &lost)
 {
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  const int heat_bits = gouge_bit_ | melt_->groupbit;
-  double n = 0., n_all = 0.;
-  for (int i = 0; i < nlocal; i++)
-    if ((mask[i] & heat_bits) == heat_bits) n += 1.;
+  const std::vector<int> &grains = local_grains().gouge_heat;
+  double n = grains.size(), n_all = 0.;
   MPI_Allreduce(&n, &n_all, 1, MPI_DOUBLE, MPI_SUM, world);
   if (n_all == 0.) return;
   const double theta0 = melt_->theta0();
-  for (int i = 0; i < nlocal; i++) {
-    if ((mask[i] & heat_bits) != heat_bits) continue;
+  for (const int i : grains) {
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
     const double p = 2. * meltable::heat::wall_heat_flux(k, T[i], theta0, gap_) * area_ / n_all;
     sink[i] += p;
@@ -413,16 +413,10 @@ void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &
 
 /* The neighbour-list entries of a gouge grain g of fix melt/layer's group
  * (local) and a wall grain w, as triples (g, w, face bit: 1 the top wall, 2
- * the bottom wall): the only pairs that can make a face grain.  Made again
- * after each neighbour rebuild (local indices, lists and groups are fixed in
- * between), so that the face search of each step visits these pairs only. */
-const std::vector<int> &FixWallShearSpring::gouge_wall_pairs()
+ * the bottom wall): the only pairs that can make a face grain, so that the
+ * face search of each step visits these pairs only (local_grains). */
+void FixWallShearSpring::add_face_pairs(const NeighList *list, std::vector<int> &pairs) const
 {
-  NeighList *list = pair_->list;
-  if (list == wall_pairs_list_ && neighbor->ncalls == wall_pairs_build_) return wall_pairs_;
-  wall_pairs_list_ = list;
-  wall_pairs_build_ = neighbor->ncalls;
-  wall_pairs_.clear();
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int wall_bits = groupbit | bottom_bit_;
@@ -438,13 +432,12 @@ const std::vector<int> &FixWallShearSpring::gouge_wall_pairs()
         if (g >= nlocal || (mask[g] & face_grain_bits) != face_grain_bits) continue;
         const int bit = (mask[w] & groupbit) ? 1 : (mask[w] & bottom_bit_) ? 2 : 0;
         if (!bit) continue;
-        wall_pairs_.push_back(g);
-        wall_pairs_.push_back(w);
-        wall_pairs_.push_back(bit);
+        pairs.push_back(g);
+        pairs.push_back(w);
+        pairs.push_back(bit);
       }
     }
   }
-  return wall_pairs_;
 }
 
 /* The face grains of this step (gouge grains touching a wall grain) in
@@ -455,7 +448,7 @@ void FixWallShearSpring::find_face_grains(std::vector<int> &grains, double *coun
   const double *radius = atom->radius;
   std::vector<int> &face = face_;
   if (face.size() < size_t(atom->nlocal)) face.resize(atom->nlocal, 0);
-  const std::vector<int> &pairs = gouge_wall_pairs();
+  const std::vector<int> &pairs = local_grains().face_pairs;
   /* without branches on the (unpredictable) touching test: every pair
    * writes its grain into the list, which advances only for a grain
    * touching for the first time */

@@ -57,9 +57,10 @@ class FixWallShearSpring : public Fix {
   struct LocalGrains {
     int nlocal = -1;
     std::vector<int> wall, gouge, gouge_heat;
+    std::vector<int> face_pairs;   /* (gouge grain, wall grain, face bit) flattened: add_face_pairs */
   };
   const LocalGrains &local_grains();
-  const std::vector<int> &gouge_wall_pairs();
+  void add_face_pairs(const class NeighList *list, std::vector<int> &pairs) const;
   void find_face_grains(std::vector<int> &grains, double *count);
   void gouge_temperature_sums(const double *T, double *sums);
 
@@ -98,15 +99,11 @@ class FixWallShearSpring : public Fix {
   /* per local grain: 1 touches the top wall, 2 the bottom wall (0 between
    * the face searches), and this step's face grains */
   std::vector<int> face_, face_grains_;
-  /* gouge-wall neighbour pairs (g, w, face bit flattened) of the list
-   * wall_pairs_list_ as built by neighbour build number wall_pairs_build_
-   * (gouge_wall_pairs) */
-  std::vector<int> wall_pairs_;
-  class NeighList *wall_pairs_list_;
-  bigint wall_pairs_build_;
-  /* local_grains: the lists as of neighbour build number local_grains_build_ */
+  /* local_grains: the lists as of neighbour build number local_grains_build_
+   * of the pair's list local_grains_list_ */
   LocalGrains local_grains_;
   bigint local_grains_build_;
+  class NeighList *local_grains_list_;
 };
 
 }  // namespace LAMMPS_NS

@@ -187,12 +187,6 @@ std::vector<MeltableBonds::Event> MeltableBonds::allgather(const std::vector<Eve
   return all;
 }
 
-/* After the pair loop of a real step: every rank learns every bond broken
- * this step (they are few), and breaks the copies of those pairs it holds
- * that are still bonded.  The two copies of a pair across ranks (or across
- * a periodic image) see the same loads up to the last bits of the ghost
- * positions, so a bond right at its strength could otherwise break one step
- * later on one side. */
 /* The grains of this step's broken pairs (breaks_) in the pair style's
  * neighbour list `list`, in its order: LIGGGHTS's granular lists take the
  * local grains by index (ilist[ii] = ii, ii < inum).  Through atom->map
@@ -222,6 +216,12 @@ std::vector<int> MeltableBonds::listed_grains_of_breaks(const NeighList *list) c
   return grains;
 }
 
+/* After the pair loop of a real step: every rank learns every bond broken
+ * this step (they are few), and breaks the copies of those pairs it holds
+ * that are still bonded.  The two copies of a pair across ranks (or across
+ * a periodic image) see the same loads up to the last bits of the ghost
+ * positions, so a bond right at its strength could otherwise break one step
+ * later on one side. */
 void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pair, double *power_atom)
 {
   breaks_step_ = update->ntimestep;

@@ -80,6 +80,11 @@ struct ContactGeometry {
   double arm_i;      /* lever arm of the contact point from i's centre, R_i - delta/2 */
   double arm_j;      /* the same from j's centre, R_j - delta/2 */
   bool melt_involved;/* D_i + D_j > 0 */
+  /* the cores overlap or the pair has bond state (delta_s > 0 or delta_b
+   * != 0): the only contacts whose quantities read R*_s or, through the
+   * dashpots, the effective mass; a melt-involved contact without it is
+   * a film of melt between cores apart */
+  bool cores_matter;
 };
 typedef ContactGeometry Geometry;
 
@@ -95,8 +100,8 @@ MELTABLE_CONTACT_INLINE ContactGeometry contact_geometry(double R_i, double R_j,
    * division less per dry contact; with melt the division only where a
    * quantity depends on R*_s (the cores overlap, or bond state: a_b, a
    * broken bond's reference), not where only the melt layers touch */
-  const bool cores_matter = g.delta_s > 0. || delta_b != 0.;
-  g.reff_s = !g.melt_involved ? g.reff : (cores_matter ? effective_radius(R_i - D_i, R_j - D_j) : 0.);
+  g.cores_matter = g.delta_s > 0. || delta_b != 0.;
+  g.reff_s = !g.melt_involved ? g.reff : (g.cores_matter ? effective_radius(R_i - D_i, R_j - D_j) : 0.);
   g.a_s = g.delta_s > 0. ? std::sqrt(g.reff_s * g.delta_s) : 0.;
   /* without melt the cores are the grains: a = a_s to the last bit (same
    * products), one square root less per dry contact */

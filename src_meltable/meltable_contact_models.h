@@ -52,7 +52,7 @@ struct PairParams {
 struct PairInertia {
   double m_i, m_j, R_i, R_j;
   bool frozen_i, frozen_j;
-  double meff;                   /* contact::effective_mass (0 where no dashpot reads it: see pair_inertia) */
+  double meff;                   /* contact::effective_mass (0 without ContactGeometry::cores_matter: no dashpot reads it) */
 };
 
 /* Relative motion at the contact point (stock surface model "default"). */

@@ -490,9 +490,9 @@ void GranularMeltable::tabulate_pair_params()
 
 /* Masses as stock LIGGGHTS takes them (rigid bodies, a frozen partner).
  * kPlainStep: StepData::plain_step holds, so per-atom masses and no rigid
- * bodies.  damped: the contact has a solid overlap or a bond (delta_s > 0
- * or delta_b > 0), the only contacts whose dashpots read m_eff; else m_eff
- * is left 0 (one division less per contact where only melt layers touch). */
+ * bodies.  damped: ContactGeometry::cores_matter, the only contacts whose
+ * dashpots read m_eff; else m_eff is left 0 (one division less per contact
+ * where only melt layers touch). */
 template <bool kPlainStep>
 static inline mm::PairInertia pair_inertia(const GranularMeltable::StepData &s, int i, int j, bool damped)
 {
@@ -725,8 +725,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
   if (kWet) g.melt_involved = true;   /* what contact_geometry found: the caller checked D_i + D_j > 0 */
-  /* a touching dry pair overlaps (delta_s = delta > 0) */
-  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j, kDry || g.delta_s > 0. || slots[hs::DELTA_B] > 0.);
+  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j, g.cores_matter);
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i,
                                                          s.omega + 3 * j, g.arm_i, g.arm_j);
   mm::ContactLoad load = {};

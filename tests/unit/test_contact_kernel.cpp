@@ -241,12 +241,15 @@ TEST(Geometry, CoreRadiusWhereItMatters)
   EXPECT_EQ(b.reff_s, mc::effective_radius(0.875, 0.875));
   EXPECT_REL(b.reff_s, core_reff, 1e-15);
   EXPECT_REL(b.a_b, std::sqrt(core_reff * 0.03125), 1e-15);
+  EXPECT_TRUE(b.cores_matter);
   const mc::Geometry f = mc::contact_geometry(1., 1., 0.125, 0.125, 1.875, -0.03125);
   EXPECT_EQ(f.reff_s, mc::effective_radius(0.875, 0.875));
+  EXPECT_TRUE(f.cores_matter);
   /* no bond state, cores apart: R*_s left 0, and nothing that depends on it
    * changes (force, energy and radii as with the true R*_s) */
   const mc::Geometry m = mc::contact_geometry(1., 1., 0.125, 0.125, 1.875, 0.);
   EXPECT_EQ(m.reff_s, 0.);
+  EXPECT_FALSE(m.cores_matter);
   EXPECT_EQ(m.a_s, 0.);
   EXPECT_EQ(m.a_b, 0.);
   EXPECT_REL(m.a, std::sqrt(0.5 * 0.125), 1e-15);
@@ -257,6 +260,7 @@ TEST(Geometry, CoreRadiusWhereItMatters)
   /* the cores overlap (r = 1.7: delta_s = 0.05): R*_s taken */
   const mc::Geometry o = mc::contact_geometry(1., 1., 0.125, 0.125, 1.7, 0.);
   EXPECT_EQ(o.reff_s, mc::effective_radius(0.875, 0.875));
+  EXPECT_TRUE(o.cores_matter);
   EXPECT_REL(o.a_s, std::sqrt(core_reff * 0.05), 1e-14);
 }
 
