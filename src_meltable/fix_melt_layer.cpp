@@ -257,38 +257,52 @@ void FixMeltLayer::setup(int)
   comm->forward_comm_fix(this);
   count_contacts();
   local_sums();
+  keep_contacts_of_next_heat_step();
 }
 
-/* The walk over the pair style's neighbour list that both contact passes
- * share: every entry (i, j) that passes `wanted(i, j)` (tested before the
- * distance is taken) and touches or holds a bond (a bond holds its grains
- * also beyond touching; a pair that never touched, contact flag 0, has
- * none) is handed to visit(i, j, flag, touching, delta) with the total
- * overlap delta = R_i + R_j - r. */
+/* The walk over the pair style's neighbour-list entries that both contact
+ * passes share: every entry (i, j) that passes `wanted(i, j)` (tested
+ * before the distance is taken) and touches or holds a bond (a bond holds
+ * its grains also beyond touching; a pair that never touched, contact flag
+ * 0, has none) is handed to visit(i, j, flag, touching, delta) with the
+ * total overlap delta = R_i + R_j - r.  On a step whose pair loop kept the
+ * entries it evaluated (GranularMeltable::contacts_of: touching, or holding
+ * bond state; those of the whole list in its order) only those are
+ * candidates: no entry the full walk would visit is left out, and the
+ * visits are the same in the same order. */
 template <class Wanted, class Visit>
 void FixMeltLayer::for_each_contact(Wanted wanted, Visit visit)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
+  MeltableBonds &bonds = meltable_->bonds();
+  auto consider = [&](int i, int j, int *flag) {
+    if (!wanted(i, j)) return;
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double radsum = radius[i] + radius[j];
+    const bool touching = rsq < radsum * radsum;
+    if (!touching && (!*flag || !bonds.is_bonded(i, j, flag))) return;
+    visit(i, j, flag, touching, radsum - std::sqrt(rsq));
+  };
+  if (const std::vector<GranularMeltable::EvaluatedContact> *kept = meltable_->contacts_of(update->ntimestep)) {
+    for (const GranularMeltable::EvaluatedContact &c : *kept) consider(c.i, c.j, c.flag);
+    return;
+  }
   NeighList *list = pair_->list;
   int **first_flag = pair_->listgranhistory ? pair_->listgranhistory->firstneigh : NULL;
-  MeltableBonds &bonds = meltable_->bonds();
   if (!list || !first_flag) return;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!wanted(i, j)) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radius[i] + radius[j];
-      const bool touching = rsq < radsum * radsum;
-      int *const flag = &first_flag[i][jj];
-      if (!touching && (!*flag || !bonds.is_bonded(i, j, flag))) continue;
-      visit(i, j, flag, touching, radsum - std::sqrt(rsq));
-    }
+    for (int jj = 0; jj < list->numneigh[i]; jj++) consider(i, jlist[jj] & NEIGHMASK, &first_flag[i][jj]);
   }
+}
+
+/* The pair loop keeps its contacts on the next heat step (for_each_contact). */
+void FixMeltLayer::keep_contacts_of_next_heat_step()
+{
+  meltable_->keep_contacts_at((update->ntimestep / every_ + 1) * every_);
 }
 
 bool FixMeltLayer::reports_pair(int i, int j) const
@@ -298,20 +312,51 @@ bool FixMeltLayer::reports_pair(int i, int j) const
 
 /* Eq. 5 after the melt changed: the bond overlap of every contact of two
  * group grains of which a melt layer changed this step follows it
- * (MeltableBonds::follow_melt), and the elastic energy the change frees is
- * tallied (output 16) for the contacts with a group grain.  Pairs whose two
- * layers did not change are passed over before their distance is taken. */
+ * (MeltableBonds::follow_melt), and the elastic energy the change frees
+ * without work is tallied for the contacts with a group grain (output 16,
+ * an item of the energy ledger; half counted for each local grain).  Pairs
+ * whose two layers did not change are passed over before their distance is
+ * taken, those without record and without solid overlap before and after
+ * the change (melt_change_is_inert_without_bond) after it.  The counts and
+ * the sum run in locals, in the order of the visits. */
 void FixMeltLayer::follow_melt_pass()
 {
-  const int *mask = atom->mask;
-  const double *dD = fix_dD_->vector_atom;
-  const int bit = groupbit;
+  namespace mc = meltable::contact;
+  const int *mask = atom->mask, *type = atom->type;
+  const double *radius = atom->radius;
+  const double *D = fix_melt_->vector_atom, *dD = fix_dD_->vector_atom;
+  const int bit = groupbit, nlocal = atom->nlocal;
+  MeltableBonds &bonds = meltable_->bonds();
+  double formed = bonds_formed_, melted = bonds_melted_, release = melt_elastic_release_;
   for_each_contact(
       [&](int i, int j) { return (dD[i] != 0. || dD[j] != 0.) && ((mask[i] & bit) || (mask[j] & bit)); },
       [&](int i, int j, int *flag, bool, double delta) {
-        const bool both = (mask[i] & bit) && (mask[j] & bit);
-        follow_melt_at_contact(i, j, flag, both, reports_pair(i, j), delta);
+        /* most contacts of a melting gouge: only the melt layers touch, no
+         * record; nothing to do (the same expressions of delta_s as
+         * melt_change_elastic_release and the Eq. 5 call below) */
+        if (!(*flag & MeltableBonds::kRecordFlag) &&
+            mh::melt_change_is_inert_without_bond(delta - ((D[i] - dD[i]) + (D[j] - dD[j])), delta - (D[i] + D[j])))
+          return;
+        double old, now;
+        if ((mask[i] & bit) && (mask[j] & bit)) {
+          const MeltableBonds::MeltStep step =
+              bonds.follow_melt(i, j, flag, delta - (D[i] + D[j]), dD[i], dD[j], reports_pair(i, j));
+          if (step.kind == MeltableBonds::FORMED) formed += 1.;
+          if (step.kind == MeltableBonds::MELTED) melted += 1.;
+          old = step.delta_b_old;
+          now = step.delta_b_new;
+        } else {
+          const double *rec = bonds.record(i, j, flag);
+          old = now = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
+        }
+        const double half = 0.5 * mc::melt_change_elastic_release(meltable_->effective_modulus(type[i], type[j]),
+                                                                  radius[i], radius[j], D[i], D[j], dD[i], dD[j],
+                                                                  delta, old, now);
+        release += j < nlocal ? 2. * half : half;
       });
+  bonds_formed_ = formed;
+  bonds_melted_ = melted;
+  melt_elastic_release_ = release;
 }
 
 /* This step's bonds and melt-involved contacts between group grains (outputs
@@ -331,39 +376,6 @@ void FixMeltLayer::count_contacts()
         if (!touching || bonds.is_bonded(i, j, flag)) n_bonds_ += 1.;
         if (touching && D[i] + D[j] > 0.) n_melt_contacts_ += 1.;
       });
-}
-
-/* One contact whose melt changed (total overlap delta): Eq. 5 between two
- * group grains, and the elastic energy of Eq. 3 the change frees without
- * work, an item of the energy ledger (output 16; the model does not make it
- * heat), half counted for each local grain. */
-void FixMeltLayer::follow_melt_at_contact(int i, int j, int *flag, bool both, bool counted, double delta)
-{
-  namespace mc = meltable::contact;
-  const double *radius = atom->radius;
-  const int *type = atom->type;
-  const double *D = fix_melt_->vector_atom;
-  const double *dD = fix_dD_->vector_atom;
-  MeltableBonds &bonds = meltable_->bonds();
-  double old, now;
-  if (both) {
-    const MeltableBonds::MeltStep step = bonds.follow_melt(i, j, flag, delta - (D[i] + D[j]), dD[i], dD[j], counted);
-    if (step.kind == MeltableBonds::FORMED) bonds_formed_ += 1.;
-    if (step.kind == MeltableBonds::MELTED) bonds_melted_ += 1.;
-    old = step.delta_b_old;
-    now = step.delta_b_new;
-  } else {
-    const double *rec = bonds.record(i, j, flag);
-    old = now = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
-  }
-  const double e_star = meltable_->effective_modulus(type[i], type[j]);
-  const double Di0 = D[i] - dD[i], Dj0 = D[j] - dD[j];
-  const double u_old =
-      mc::contact_elastic_energy_of_cores(e_star, radius[i] - Di0, radius[j] - Dj0, delta - (Di0 + Dj0), old);
-  const double u_new =
-      mc::contact_elastic_energy_of_cores(e_star, radius[i] - D[i], radius[j] - D[j], delta - (D[i] + D[j]), now);
-  const double half = 0.5 * (u_old - u_new);
-  melt_elastic_release_ += j < atom->nlocal ? 2. * half : half;
 }
 
 /* Each step: the heat of the step (conduction, dissipation, sources; sinks
@@ -423,6 +435,7 @@ void FixMeltLayer::end_of_step()
     /* Eq. 5 and the elastic energy it frees where a melt layer changed */
     if (melt_changed_here()) follow_melt_pass();
   }
+  keep_contacts_of_next_heat_step();
   /* the bond and melt-contact counts and the sums of the outputs are taken
    * when an output asks for them (compute_vector: the same state, as
    * nothing moves before the output) */

@@ -72,12 +72,12 @@ class FixMeltLayer : public Fix {
   void sync_melt_volume_with_thickness();
   template <class Wanted, class Visit>
   void for_each_contact(Wanted wanted, Visit visit);
+  void keep_contacts_of_next_heat_step();
   void follow_melt_pass();
   void count_contacts();
   /* a pair seen from both grains' ranks is reported by one copy only: the
    * one whose j is local, or whose i has the smaller tag */
   bool reports_pair(int i, int j) const;
-  void follow_melt_at_contact(int i, int j, int *flag, bool both, bool counted, double delta);
   void apply_pending_heat(int i);
   void local_sums();
   bool melt_changed_here() const;

@@ -90,11 +90,14 @@ void MeltableBonds::set_copy(int j, int tag_i, const double *rec)
 void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const double *slots, bool copy_to_j)
 {
   double b[hs::BOND_RECORD_SIZE];
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) b[k] = slots[hs::kBondRecord[k]];
+  store_record_values(i, j, flag, rec, b, copy_to_j);
+}
+
+void MeltableBonds::store_record_values(int i, int j, int *flag, double *rec, const double *b, bool copy_to_j)
+{
   bool any = false;
-  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) {
-    b[k] = slots[hs::kBondRecord[k]];
-    any = any || b[k] != 0.;
-  }
+  for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) any = any || b[k] != 0.;
   const int *tag = atom->tag;
   const bool j_local = j < atom->nlocal;
   if (!any) {
@@ -113,29 +116,18 @@ void MeltableBonds::store_record(int i, int j, int *flag, double *rec, const dou
   if (j_local && copy_to_j) set_copy(j, tag[i], b);
 }
 
-MeltableBonds::MeltStep MeltableBonds::follow_melt(int i, int j, int *flag, double delta_s, double dD_i,
-                                                   double dD_j, bool counted)
+void MeltableBonds::store_delta_b(int i, int j, int *flag, double *rec, double delta_b)
 {
-  double *rec = record(i, j, flag);
-  MeltStep out;
-  out.kind = -1;
-  out.delta_b_old = rec ? rec[kRecordDeltaB] : 0.;
-  out.delta_b_new = meltable::heat::bond_overlap_update(out.delta_b_old, dD_i, dD_j, delta_s);
-  if (out.delta_b_new != out.delta_b_old) {
-    double slots[hs::COUNT] = {};
-    if (rec) load_record(slots, rec);
-    slots[hs::DELTA_B] = out.delta_b_new;
-    store_record(i, j, flag, rec, slots, copies_this_step_);
-  }
-  if (out.delta_b_old <= 0. && out.delta_b_new > 0.) {
-    /* a new bond: the pair loop evaluates it also when apart */
-    if (flag) *flag |= kBondFlag;
-    if (counted) out.kind = FORMED;
-  } else if (out.delta_b_old > 0. && out.delta_b_new == 0. && counted) {
-    out.kind = MELTED;
-  }
-  if (out.kind >= 0 && writing_events()) my_melt_events_.push_back(make_event(i, j, out.kind));
-  return out;
+  double values[hs::BOND_RECORD_SIZE] = {};
+  if (rec)
+    for (int k = 0; k < hs::BOND_RECORD_SIZE; k++) values[k] = rec[k];
+  values[kRecordDeltaB] = delta_b;
+  store_record_values(i, j, flag, rec, values, copies_this_step_);
+}
+
+void MeltableBonds::note_melt_event(int i, int j, int kind)
+{
+  my_melt_events_.push_back(make_event(i, j, kind));
 }
 
 void MeltableBonds::record_break(int i, int j, int kind, double normal_energy, int stretched)

@@ -32,6 +32,7 @@
 #include "atom.h"
 #include "fix_meltable_bond_store.h"
 #include "lmptype.h"
+#include "meltable_heat_kernel.h"
 #include "meltable_history.h"
 #include "pointers.h"
 
@@ -101,6 +102,8 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
    * copy_to_j, or when the record is new, the copy of a local j follows
    * (vectors flipped); kRecordFlag follows */
   void store_record(int i, int j, int *flag, double *rec, const double *slots, bool copy_to_j = true);
+  /* the same with the record's slots given in the record's own layout */
+  void store_record_values(int i, int j, int *flag, double *rec, const double *values, bool copy_to_j);
   /* the pair loop's copy_to_j this step: only when a restart file is written
    * at its end (sync_copies brings the copies in line otherwise) */
   bool copies_this_step() const { return copies_this_step_; }
@@ -145,7 +148,24 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
     int kind;                 /* FORMED, MELTED or -1 */
     double delta_b_old, delta_b_new;
   };
-  MeltStep follow_melt(int i, int j, int *flag, double delta_s, double dD_i, double dD_j, bool counted);
+  MeltStep follow_melt(int i, int j, int *flag, double delta_s, double dD_i, double dD_j, bool counted)
+  {
+    double *rec = record(i, j, flag);
+    MeltStep out;
+    out.kind = -1;
+    out.delta_b_old = rec ? rec[kRecordDeltaB] : 0.;
+    out.delta_b_new = meltable::heat::bond_overlap_update(out.delta_b_old, dD_i, dD_j, delta_s);
+    if (out.delta_b_new != out.delta_b_old) store_delta_b(i, j, flag, rec, out.delta_b_new);
+    if (out.delta_b_old <= 0. && out.delta_b_new > 0.) {
+      /* a new bond: the pair loop evaluates it also when apart */
+      if (flag) *flag |= kBondFlag;
+      if (counted) out.kind = FORMED;
+    } else if (out.delta_b_old > 0. && out.delta_b_new == 0. && counted) {
+      out.kind = MELTED;
+    }
+    if (out.kind >= 0 && writing_events()) note_melt_event(i, j, out.kind);
+    return out;
+  }
 
   /* ---- breakage (pair style) ---- */
   void begin_step() { my_breaks_.clear(); }
@@ -171,6 +191,10 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
 
  private:
   Event make_event(int i, int j, int kind) const;
+  /* follow_melt's rare steps, out of line: a changed bond overlap stored
+   * (the other slots of the record kept), a formation or melting for the file */
+  void store_delta_b(int i, int j, int *flag, double *rec, double delta_b);
+  void note_melt_event(int i, int j, int kind);
   void set_copy(int j, int tag_i, const double *rec);
   std::vector<Event> allgather(const std::vector<Event> &mine) const;
   std::vector<int> listed_grains_of_breaks(const LAMMPS_NS::NeighList *list) const;

@@ -175,11 +175,15 @@ inline double normal_elastic_energy(double e_star, double reff_s, double delta_s
     return 0.75 * e_star * sr * std::sqrt(delta_b) * d * d;
   }
   if (delta_s <= 0.) return 0.;
-  const double db = delta_b > 0. ? delta_b : 0.;
   /* x^(5/2) = x^2 sqrt(x), x^(3/2) = x sqrt(x): square roots, not pow (which
    * costs several times as much; fix melt/layer calls this per contact whose
    * melt changed) */
-  const double rs = std::sqrt(delta_s), rb = std::sqrt(db);
+  const double rs = std::sqrt(delta_s);
+  /* no bond: 2/5 E* sqrt(R*_s) delta_s^(5/2), the lines below with db = 0
+   * to the bit (x - 0 = x), without their terms in db */
+  if (!(delta_b > 0.)) return e_star * sr * (0.4 * (delta_s * delta_s * rs));
+  const double db = delta_b;
+  const double rb = std::sqrt(db);
   const double p5 = delta_s * delta_s * rs - db * db * rb;
   return e_star * sr * (0.4 * p5 - db * rb * (delta_s - db));
 }
@@ -202,6 +206,20 @@ inline double contact_elastic_energy_of_cores(double e_star, double core_i, doub
 {
   if (delta_b <= 0. && delta_s <= -delta_b) return 0.;
   return contact_elastic_energy(e_star, effective_radius(core_i, core_j), delta_s, delta_b);
+}
+
+/* The elastic energy (Eq. 3) a melt change frees at a contact without work
+ * (the energy ledger's item; the model does not make it heat): U before the
+ * change (melt thicknesses D - dD, bond overlap delta_b_old) minus U after
+ * (D, delta_b_new), at the same total overlap delta = R_i + R_j - r. */
+inline double melt_change_elastic_release(double e_star, double R_i, double R_j, double D_i, double D_j,
+                                          double dD_i, double dD_j, double delta, double delta_b_old,
+                                          double delta_b_new)
+{
+  const double Di0 = D_i - dD_i, Dj0 = D_j - dD_j;
+  const double u_old = contact_elastic_energy_of_cores(e_star, R_i - Di0, R_j - Dj0, delta - (Di0 + Dj0), delta_b_old);
+  const double u_new = contact_elastic_energy_of_cores(e_star, R_i - D_i, R_j - D_j, delta - (D_i + D_j), delta_b_new);
+  return u_old - u_new;
 }
 
 /* ---- damping of the solid core (stock LIGGGHTS Hertz) ---------------------

@@ -136,6 +136,16 @@ inline double bond_overlap_update(double delta_b, double dD_i, double dD_j, doub
   return b < 0. ? 0. : b;
 }
 
+/* A contact without bond state (delta_b = 0, no bond record) whose solid
+ * cores overlap neither before nor after a melt change (delta_s <= 0 both
+ * times): Eq. 5 leaves delta_b at 0 (bond_overlap_update caps the growth at
+ * delta_s) and the elastic energy of the cores (Eq. 3) is 0 before and
+ * after, so the change does nothing at the contact. */
+inline bool melt_change_is_inert_without_bond(double delta_s_before, double delta_s_after)
+{
+  return delta_s_before <= 0. && delta_s_after <= 0.;
+}
+
 /* Boundary heat loss of one wall face (section 4): q_b = k_s (theta - theta_0)/h
  * per area, never below theta_0 (no heating by the wall). */
 inline double wall_heat_flux(double k_s, double theta, double theta0, double h)

@@ -85,7 +85,8 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
-    conductivity_stride_(0), fix_heat_temp_(NULL), fix_conduction_(NULL)
+    conductivity_stride_(0), fix_heat_temp_(NULL), fix_conduction_(NULL), keep_contacts_step_(-1),
+    kept_contacts_step_(-1), kept_contacts_build_(-1)
 {
   /* the history slots are registered by settings() or, for a pair style
    * read from a restart file, read_restart_settings() */
@@ -587,6 +588,11 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   NeighList *const list = pg->list;
   int **first_contact_flag = pg->listgranhistory ? pg->listgranhistory->firstneigh : NULL;
   double **first_contact_hist = pg->listgranhistory ? pg->listgranhistory->firstdouble : NULL;
+  const bool keep_contacts = s.update_history && first_contact_flag && update->ntimestep == keep_contacts_step_;
+  if (keep_contacts) {
+    kept_contacts_.clear();
+    kept_contacts_step_ = -1;
+  }
   /* Which neighbour pairs the loop evaluates: touching ones and, as their
    * bond is carried also when apart, pairs holding bond state (the flag bit
    * kBondFlag caches MeltableBonds::record_holds_bond_state; kRecordFlag:
@@ -623,6 +629,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
       /* on a plain step, the sub-models specialised at compile time for a
        * pair with a record, a melt-involved or a dry pair without one (the
        * same arithmetic as the general path takes for it) */
+      if (keep_contacts) kept_contacts_.push_back({i, j, flag});
       double *const hist = &all_hist[s.dnum * jj];
       if (!plain_i)
         compute_pair<PATH_GENERAL>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);
@@ -638,6 +645,15 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
   }
   if (pg->cpl() && addflag) pg->cpl_pair_finalize();
   if (s.update_history) bonds_.synchronise_breaks(pg, *this, s.power_atom);
+  if (keep_contacts) {
+    kept_contacts_step_ = update->ntimestep;
+    kept_contacts_build_ = neighbor->ncalls;
+  }
+}
+
+const std::vector<GranularMeltable::EvaluatedContact> *GranularMeltable::contacts_of(bigint step) const
+{
+  return step == kept_contacts_step_ && neighbor->ncalls == kept_contacts_build_ ? &kept_contacts_ : NULL;
 }
 
 /* Forces and torques on i and (if local) j (the caller checks that forces

@@ -96,6 +96,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     edge_heat_inside_ = false;
     mean_conductivity_.clear();
     fix_heat_temp_ = fix_conduction_ = NULL;
+    keep_contacts_step_ = -1;
   }
   double heat_share_of_i(int i, int j) const;
   /* melt viscosity of a grain of this type at temperature theta (the
@@ -108,6 +109,20 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * the energy that becomes heat (springs, and the tension a frozen
    * reference frees) */
   double break_copy(int i, int j, double *slots) const;
+
+  /* The neighbour-list entries the pair loop of one step evaluated
+   * (touching, or holding bond state), in the list's order: kept on the
+   * real step that keep_contacts_at names (fix melt/layer: its next heat
+   * step), so that its passes over the contacts need not walk the whole
+   * neighbour list again (the positions do not change between the pair
+   * loop and end_of_step).  contacts_of(step): the entries of that step,
+   * NULL if the loop did not keep them then. */
+  struct EvaluatedContact {
+    int i, j;
+    int *flag;   /* the entry's contact flag */
+  };
+  void keep_contacts_at(LAMMPS_NS::bigint step) { keep_contacts_step_ = step; }
+  const std::vector<EvaluatedContact> *contacts_of(LAMMPS_NS::bigint step) const;
 
   /* per-step data of the pair loop (pair_gran_meltable.cpp) */
   struct StepData;
@@ -189,6 +204,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   int conductivity_stride_;
   LAMMPS_NS::FixPropertyAtom *fix_heat_temp_;     /* Temp */
   LAMMPS_NS::FixPropertyAtom *fix_conduction_;    /* conductionPower (written) */
+  /* keep_contacts_at / contacts_of */
+  LAMMPS_NS::bigint keep_contacts_step_, kept_contacts_step_;
+  LAMMPS_NS::bigint kept_contacts_build_;   /* neighbor->ncalls when kept: a rebuild drops them */
+  std::vector<EvaluatedContact> kept_contacts_;
 };
 
 }  // namespace PairStyles

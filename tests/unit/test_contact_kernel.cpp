@@ -12,9 +12,11 @@
 
 #include "meltable_bond_kernel.h"
 #include "meltable_contact_kernel.h"
+#include "meltable_heat_kernel.h"
 
 namespace mc = meltable::contact;
 namespace mb = meltable::bond;
+namespace mh = meltable::heat;
 
 using meltable_test::kPiT;
 using meltable_test::eq3_force;
@@ -452,6 +454,67 @@ TEST(NormalEnergy, ZeroAtBondAndHertzClosedForm)
   EXPECT_EQ(mc::normal_elastic_energy(2., 0.5, -0.1, 0.), 0.);
   /* bonded branch: 3/4 E* a_b (ds - db)^2 = 0.75 * 2 * 0.1 * 0.03^2 */
   EXPECT_REL(mc::normal_elastic_energy(2., 0.5, -0.01, 0.02), 1.35e-4, 1e-13);
+}
+
+/* Without bond (delta_b <= 0) the energy is the general expression at
+ * db = 0, to the bit (the branch that leaves out the terms in db). */
+TEST(NormalEnergy, UnbondedBranchIsTheGeneralExpressionAtZero)
+{
+  const double es = 3.7, rs = 0.8;
+  for (double db : {0., -0., -0.02})
+    for (double ds : {1e-9, 0.01, 0.15, 0.6}) {
+      const double z = 0., rz = std::sqrt(z), rds = std::sqrt(ds);
+      const double general = es * std::sqrt(rs) * (0.4 * (ds * ds * rds - z * z * rz) - z * rz * (ds - z));
+      EXPECT_EQ(mc::normal_elastic_energy(es, rs, ds, db), general) << "ds=" << ds << " db=" << db;
+    }
+}
+
+/* ---- a melt change at a contact (fix melt/layer's pass of Eq. 5) ---------- */
+
+/* melt_change_is_inert_without_bond: where it holds, Eq. 5 forms no bond
+ * from delta_b = 0 (melting or freezing) and the cores' energy is 0 before
+ * and after; where it does not, the energy before or after is not 0. */
+TEST(MeltChange, InertWithoutBondExactlyWhereNothingChanges)
+{
+  const double es = 3.7, ci = 0.9, cj = 0.6;
+  for (double before : {-0.3, -1e-9, -0., 0., 1e-9, 0.2})
+    for (double after : {-0.3, -1e-9, -0., 0., 1e-9, 0.2}) {
+      const double u_before = mc::contact_elastic_energy_of_cores(es, ci, cj, before, 0.);
+      const double u_after = mc::contact_elastic_energy_of_cores(es, ci, cj, after, 0.);
+      if (mh::melt_change_is_inert_without_bond(before, after)) {
+        for (double dD : {-1e-3, 1e-3}) EXPECT_EQ(mh::bond_overlap_update(0., dD, dD, after), 0.);
+        EXPECT_EQ(u_before, 0.);
+        EXPECT_EQ(u_after, 0.);
+      } else {
+        EXPECT_TRUE(u_before > 0. || u_after > 0.) << "before=" << before << " after=" << after;
+      }
+    }
+  /* freezing into solid overlap forms a bond: not inert */
+  EXPECT_GT(mh::bond_overlap_update(0., -1e-3, -1e-3, 1e-9), 0.);
+  EXPECT_FALSE(mh::melt_change_is_inert_without_bond(-1e-3, 1e-9));
+}
+
+/* The energy a melt change frees: Hertz's 2/5 E* sqrt(R*_s) delta_s^5/2 of
+ * the cores before (D - dD) minus after (D), written out with pow; with a
+ * bond, Eq. 3's energy of each state (normal_elastic_energy's closed form,
+ * E* sqrt(R*_s) [2/5 (ds^5/2 - db^5/2) - db^3/2 (ds - db)]). */
+TEST(MeltChange, ElasticReleaseClosedForm)
+{
+  const double es = 3.7, Ri = 1., Rj = 0.8, Di = 0.05, Dj = 0.02, dDi = 0.01, dDj = 0.005, delta = 0.1;
+  const double ci0 = Ri - (Di - dDi), cj0 = Rj - (Dj - dDj), ci1 = Ri - Di, cj1 = Rj - Dj;
+  const double rs0 = ci0 * cj0 / (ci0 + cj0), rs1 = ci1 * cj1 / (ci1 + cj1);
+  const double ds0 = delta - (Di - dDi) - (Dj - dDj), ds1 = delta - Di - Dj;   /* 0.045, 0.03 */
+  const double hertz = 0.4 * es * (std::sqrt(rs0) * std::pow(ds0, 2.5) - std::sqrt(rs1) * std::pow(ds1, 2.5));
+  EXPECT_GT(hertz, 0.);
+  EXPECT_REL(mc::melt_change_elastic_release(es, Ri, Rj, Di, Dj, dDi, dDj, delta, 0., 0.), hertz, 1e-13);
+  auto eq3_energy = [&](double rs, double ds, double db) {
+    return es * std::sqrt(rs) * (0.4 * (std::pow(ds, 2.5) - std::pow(db, 2.5)) - std::pow(db, 1.5) * (ds - db));
+  };
+  const double b0 = 0.01, b1 = 0.005;   /* the bond shrinks as the layers melt (Eq. 5) */
+  EXPECT_REL(mc::melt_change_elastic_release(es, Ri, Rj, Di, Dj, dDi, dDj, delta, b0, b1),
+             eq3_energy(rs0, ds0, b0) - eq3_energy(rs1, ds1, b1), 1e-13);
+  /* no change, no release */
+  EXPECT_EQ(mc::melt_change_elastic_release(es, Ri, Rj, Di, Dj, 0., 0., delta, b0, b0), 0.);
 }
 
 /* ---- solid damping (stock LIGGGHTS Hertz) --------------------------------- */
