@@ -46,6 +46,9 @@ struct PairParams {
    * of the two types' (under the Arrhenius law the pair style takes the
    * grains' temperatures instead) */
   double melt_viscosity;
+  /* k_s of the conduction (docs/model.md 4.1): the harmonic mean of the two
+   * types' thermal conductivities, fix melt/layer's (0 without it) */
+  double mean_conductivity;
 };
 
 /* Masses and radii of the pair (frozen: in the fix freeze group). */

@@ -85,7 +85,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
-    conductivity_stride_(0), fix_heat_temp_(NULL), fix_conduction_(NULL), keep_contacts_step_(-1),
+    fix_heat_temp_(NULL), fix_conduction_(NULL), keep_contacts_step_(-1),
     kept_contacts_step_(-1), kept_contacts_build_(-1)
 {
   /* the history slots are registered by settings() or, for a pair style
@@ -475,6 +475,9 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
   p.melt_viscosity = 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);   /* docs: "mixing" */
+  const int n_k = int(heat_conductivity_.size());
+  p.mean_conductivity =
+      itype < n_k && jtype < n_k ? meltable::harmonic_mean(heat_conductivity_[itype], heat_conductivity_[jtype]) : 0.;
   return p;
 }
 
@@ -681,24 +684,13 @@ inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const 
   t_j[2] += torque_j[2];
 }
 
-/* k_s of every type pair from the per-type conductivities (1-based), once
- * per fix melt/layer init. */
-void GranularMeltable::tabulate_mean_conductivity(const std::vector<double> &conductivity)
-{
-  conductivity_stride_ = int(conductivity.size());
-  mean_conductivity_.assign(conductivity.size() * conductivity.size(), 0.);
-  for (int i = 1; i < conductivity_stride_; i++)
-    for (int j = 1; j < conductivity_stride_; j++)
-      mean_conductivity_[i * conductivity_stride_ + j] = meltable::harmonic_mean(conductivity[i], conductivity[j]);
-}
-
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
  * touching contact of two grains of fix melt/layer's group (the caller
- * checks the group), through the total contact radius a; into
- * conductionPower, which the fix integrates. */
-inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a) const
+ * checks the group), through the total contact radius a, k_s the type
+ * pair's (PairParams::mean_conductivity); into conductionPower, which the
+ * fix integrates. */
+inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a, double k_s) const
 {
-  const double k_s = mean_conductivity_[s.type[i] * conductivity_stride_ + s.type[j]];
   const double q = mh::contact_conductance_of_mean(a, k_s) * (s.temp[j] - s.temp[i]);
   s.conduction_atom[i] += q;
   if (j < s.nlocal) s.conduction_atom[j] -= q;
@@ -796,7 +788,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
       s.stiffness_atom[i] += 0.5 * load.stiffness_power;
       if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
     }
-    if (s.conduction_atom && touching && i_in && j_in) conduct(s, i, j, g.a);
+    if (s.conduction_atom && touching && i_in && j_in) conduct(s, i, j, g.a, p.mean_conductivity);
     /* pairs without a record gain none here (only Eq. 5 forms bonds) */
     if (!kUnbonded && rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
   }

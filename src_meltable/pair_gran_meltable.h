@@ -86,7 +86,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     heat_group_bit_ = heat_group_bit;
     edge_heat_inside_ = edge_heat_inside;
-    tabulate_mean_conductivity(conductivity);
+    heat_conductivity_ = conductivity;
+    tabulate_pair_params();
     fix_heat_temp_ = temp;
     fix_conduction_ = conduction;
   }
@@ -94,7 +95,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     heat_group_bit_ = 0;
     edge_heat_inside_ = false;
-    mean_conductivity_.clear();
+    heat_conductivity_.clear();   /* pair_params_ follow at the next init (unread until then) */
     fix_heat_temp_ = fix_conduction_ = NULL;
     keep_contacts_step_ = -1;
   }
@@ -158,8 +159,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void report_pair(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, double *hist,
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
-  void conduct(const StepData &s, int i, int j, double a) const;
-  void tabulate_mean_conductivity(const std::vector<double> &conductivity);
+  void conduct(const StepData &s, int i, int j, double a, double k_s) const;
   void apply_load(const StepData &s, int i, int j, const double *force,
                   const double *torque_i, const double *torque_j);
 
@@ -197,11 +197,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   LAMMPS_NS::FixPropertyAtom *fix_power_;
   LAMMPS_NS::FixPropertyAtom *fix_stiffness_;   /* stiffnessPower: the ledger item of docs/model.md 10.7 */
   LAMMPS_NS::FixPropertyAtom *fix_temp_;
-  /* conduction for fix melt/layer (set_heat_model) */
-  /* the harmonic mean k_s of the two types' conductivities, per type pair
-   * (1-based): [itype * conductivity_stride_ + jtype] */
-  std::vector<double> mean_conductivity_;
-  int conductivity_stride_;
+  /* conduction for fix melt/layer (set_heat_model): its per-type thermal
+   * conductivities (1-based; empty without it), into pair_params_ */
+  std::vector<double> heat_conductivity_;
   LAMMPS_NS::FixPropertyAtom *fix_heat_temp_;     /* Temp */
   LAMMPS_NS::FixPropertyAtom *fix_conduction_;    /* conductionPower (written) */
   /* keep_contacts_at / contacts_of */
