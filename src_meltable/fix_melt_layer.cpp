@@ -401,10 +401,12 @@ void FixMeltLayer::end_of_step()
   const int *mask = atom->mask;
   /* the running sums in locals, in the same order (the stores to the
    * per-grain arrays could alias the members, which the compiler then
-   * reloads and stores for every grain); heat_removed_ stays a member, as
-   * apply_pending_heat adds to it in between */
+   * reloads and stores for every grain); the sink heat a heat step
+   * removes is added where apply_pending_heat added it (+0 without sink:
+   * the sum is never -0, so no bit changes) */
   double stiffness_release = stiffness_release_, heat_outside = heat_outside_;
-  double heat_generated = heat_generated_, heat_added = heat_added_;
+  double heat_generated = heat_generated_, heat_added = heat_added_, heat_removed = heat_removed_;
+  const GrainHeatArrays grains = grain_heat_arrays();
   for (int i = 0; i < nlocal; i++) {
     dD[i] = 0.;
     /* the springs' stiffness-change energy: a ledger item of every grain (output 18) */
@@ -421,15 +423,16 @@ void FixMeltLayer::end_of_step()
     pending[i] += (conduction[i] + power[i] + source[i]) * dt;
     if (sink[i] > 0.) sink_pending[i] += sink[i] * dt;
     sink[i] = 0.;
-    if (heat_step) apply_pending_heat(i);
+    if (heat_step) heat_removed += apply_pending_heat(i, grains);
     heat_generated += power[i] * dt;
     if (source[i] > 0.) heat_added += source[i] * dt;
-    else heat_removed_ -= source[i] * dt;
+    else heat_removed -= source[i] * dt;
   }
   stiffness_release_ = stiffness_release;
   heat_outside_ = heat_outside;
   heat_generated_ = heat_generated;
   heat_added_ = heat_added;
+  heat_removed_ = heat_removed;
   if (heat_step) {
     comm->forward_comm_fix(this);
     /* Eq. 5 and the elastic energy it frees where a melt layer changed */
@@ -445,40 +448,50 @@ void FixMeltLayer::end_of_step()
   reduced_step_ = -1;
 }
 
+FixMeltLayer::GrainHeatArrays FixMeltLayer::grain_heat_arrays() const
+{
+  GrainHeatArrays a;
+  a.type = atom->type;
+  a.radius = atom->radius;
+  a.rmass = atom->rmass;
+  a.T = fix_temp_->vector_atom;
+  a.D = fix_melt_->vector_atom;
+  a.Vm = fix_vm_->vector_atom;
+  a.dD = fix_dD_->vector_atom;
+  a.pending = fix_pending_->vector_atom;
+  a.sink_pending = fix_sink_pending_->vector_atom;
+  return a;
+}
+
 /* Grain i's pending heat into its temperature and melt volume (the exact
  * phase split of meltable_heat_kernel.h), then its pending sink, never
  * below theta0, i.e. at most the heat content above solid at theta0; the
- * melt thickness and its change follow. */
-void FixMeltLayer::apply_pending_heat(int i)
+ * melt thickness and its change follow.  Returns the sink heat removed. */
+double FixMeltLayer::apply_pending_heat(int i, const GrainHeatArrays &a) const
 {
-  const int t = atom->type[i];
-  const double R = atom->radius[i];
-  double *T = fix_temp_->vector_atom;
-  double *D = fix_melt_->vector_atom;
-  double *Vm = fix_vm_->vector_atom;
-  double *dD = fix_dD_->vector_atom;
-  double *pending = fix_pending_->vector_atom;
-  double *sink_pending = fix_sink_pending_->vector_atom;
+  const int t = a.type[i];
+  const double R = a.radius[i];
   const double V = mh::sphere_volume(R);
-  const double C = atom->rmass[i] * capacity_[t];
-  const double rhoL = atom->rmass[i] / V * latent_[t];
+  const double C = a.rmass[i] * capacity_[t];
+  const double rhoL = a.rmass[i] / V * latent_[t];
   /* the meltable volume: the whole grain, or its outer shell of depth f R */
   const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : V;
-  mh::PhaseState s = mh::add_heat({T[i], Vm[i]}, pending[i], C, rhoL, Vmax, theta_m_[t]);
-  pending[i] = 0.;
-  if (sink_pending[i] > 0.) {
+  mh::PhaseState s = mh::add_heat({a.T[i], a.Vm[i]}, a.pending[i], C, rhoL, Vmax, theta_m_[t]);
+  a.pending[i] = 0.;
+  double removed = 0.;
+  if (a.sink_pending[i] > 0.) {
     const double above = mh::heat_content(s, C, rhoL) - C * theta0_;
-    const double Es = std::min(sink_pending[i], std::max(above, 0.));
-    s = mh::add_heat(s, -Es, C, rhoL, Vmax, theta_m_[t]);
-    heat_removed_ += Es;
+    removed = std::min(a.sink_pending[i], std::max(above, 0.));
+    s = mh::add_heat(s, -removed, C, rhoL, Vmax, theta_m_[t]);
   }
-  sink_pending[i] = 0.;
+  a.sink_pending[i] = 0.;
   /* a fully molten shell has D = f R exactly (the inverse may round above it) */
   const double D_new = (max_melt_depth_ < 1. && s.Vm >= Vmax) ? max_melt_depth_ * R : mh::melt_thickness(R, s.Vm);
-  dD[i] = D_new - D[i];
-  D[i] = D_new;
-  T[i] = s.theta;
-  Vm[i] = s.Vm;
+  a.dD[i] = D_new - a.D[i];
+  a.D[i] = D_new;
+  a.T[i] = s.theta;
+  a.Vm[i] = s.Vm;
+  return removed;
 }
 
 /* Whether any local or ghost grain's melt layer changed this step (dD of

@@ -78,7 +78,14 @@ class FixMeltLayer : public Fix {
   /* a pair seen from both grains' ranks is reported by one copy only: the
    * one whose j is local, or whose i has the smaller tag */
   bool reports_pair(int i, int j) const;
-  void apply_pending_heat(int i);
+  /* the per-grain arrays a heat step reads and writes, looked up once per step */
+  struct GrainHeatArrays {
+    const int *type;
+    const double *radius, *rmass;
+    double *T, *D, *Vm, *dD, *pending, *sink_pending;
+  };
+  GrainHeatArrays grain_heat_arrays() const;
+  double apply_pending_heat(int i, const GrainHeatArrays &a) const;
   void local_sums();
   bool melt_changed_here() const;
   void bond_events_of_step();
