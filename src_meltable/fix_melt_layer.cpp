@@ -331,16 +331,16 @@ void FixMeltLayer::follow_melt_pass()
   for_each_contact(
       [&](int i, int j) { return (dD[i] != 0. || dD[j] != 0.) && ((mask[i] & bit) || (mask[j] & bit)); },
       [&](int i, int j, int *flag, bool, double delta) {
+        const mc::MeltChange c = mc::melt_change_at_contact(radius[i], radius[j], D[i], D[j], dD[i], dD[j], delta);
         /* most contacts of a melting gouge: only the melt layers touch, no
-         * record; nothing to do (the same expressions of delta_s as
-         * melt_change_elastic_release and the Eq. 5 call below) */
+         * record; nothing to do */
         if (!(*flag & MeltableBonds::kRecordFlag) &&
-            mh::melt_change_is_inert_without_bond(delta - ((D[i] - dD[i]) + (D[j] - dD[j])), delta - (D[i] + D[j])))
+            mh::melt_change_is_inert_without_bond(c.delta_s_before, c.delta_s_after))
           return;
         double old, now;
         if ((mask[i] & bit) && (mask[j] & bit)) {
           const MeltableBonds::MeltStep step =
-              bonds.follow_melt(i, j, flag, delta - (D[i] + D[j]), dD[i], dD[j], reports_pair(i, j));
+              bonds.follow_melt(i, j, flag, c.delta_s_after, dD[i], dD[j], reports_pair(i, j));
           if (step.kind == MeltableBonds::FORMED) formed += 1.;
           if (step.kind == MeltableBonds::MELTED) melted += 1.;
           old = step.delta_b_old;
@@ -349,9 +349,8 @@ void FixMeltLayer::follow_melt_pass()
           const double *rec = bonds.record(i, j, flag);
           old = now = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
         }
-        const double half = 0.5 * mc::melt_change_elastic_release(meltable_->effective_modulus(type[i], type[j]),
-                                                                  radius[i], radius[j], D[i], D[j], dD[i], dD[j],
-                                                                  delta, old, now);
+        const double half =
+            0.5 * mc::melt_change_elastic_release(meltable_->effective_modulus(type[i], type[j]), c, old, now);
         release += j < nlocal ? 2. * half : half;
       });
   bonds_formed_ = formed;

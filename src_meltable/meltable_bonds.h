@@ -102,8 +102,6 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
    * copy_to_j, or when the record is new, the copy of a local j follows
    * (vectors flipped); kRecordFlag follows */
   void store_record(int i, int j, int *flag, double *rec, const double *slots, bool copy_to_j = true);
-  /* the same with the record's slots given in the record's own layout */
-  void store_record_values(int i, int j, int *flag, double *rec, const double *values, bool copy_to_j);
   /* the pair loop's copy_to_j this step: only when a restart file is written
    * at its end (sync_copies brings the copies in line otherwise) */
   bool copies_this_step() const { return copies_this_step_; }
@@ -191,8 +189,11 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
 
  private:
   Event make_event(int i, int j, int kind) const;
-  /* follow_melt's rare steps, out of line: a changed bond overlap stored
-   * (the other slots of the record kept), a formation or melting for the file */
+  /* store_record with the record's slots given in the record's own layout */
+  void store_record_values(int i, int j, int *flag, double *rec, const double *values, bool copy_to_j);
+  /* follow_melt's less frequent steps, out of line: a changed bond overlap
+   * stored (the other slots of the record kept), a formation or melting for
+   * the file */
   void store_delta_b(int i, int j, int *flag, double *rec, double delta_b);
   void note_melt_event(int i, int j, int kind);
   void set_copy(int j, int tag_i, const double *rec);

@@ -208,17 +208,30 @@ inline double contact_elastic_energy_of_cores(double e_star, double core_i, doub
   return contact_elastic_energy(e_star, effective_radius(core_i, core_j), delta_s, delta_b);
 }
 
-/* The elastic energy (Eq. 3) a melt change frees at a contact without work
- * (the energy ledger's item; the model does not make it heat): U before the
- * change (melt thicknesses D - dD, bond overlap delta_b_old) minus U after
- * (D, delta_b_new), at the same total overlap delta = R_i + R_j - r. */
-inline double melt_change_elastic_release(double e_star, double R_i, double R_j, double D_i, double D_j,
-                                          double dD_i, double dD_j, double delta, double delta_b_old,
-                                          double delta_b_new)
+/* A contact of total overlap delta = R_i + R_j - r across a melt change:
+ * the radii of the two solid cores and their overlap before the change
+ * (melt thicknesses D - dD) and after it (D); positions unchanged. */
+struct MeltChange {
+  double core_i_before, core_j_before, delta_s_before;
+  double core_i_after, core_j_after, delta_s_after;
+};
+
+inline MeltChange melt_change_at_contact(double R_i, double R_j, double D_i, double D_j, double dD_i, double dD_j,
+                                         double delta)
 {
   const double Di0 = D_i - dD_i, Dj0 = D_j - dD_j;
-  const double u_old = contact_elastic_energy_of_cores(e_star, R_i - Di0, R_j - Dj0, delta - (Di0 + Dj0), delta_b_old);
-  const double u_new = contact_elastic_energy_of_cores(e_star, R_i - D_i, R_j - D_j, delta - (D_i + D_j), delta_b_new);
+  return {R_i - Di0, R_j - Dj0, delta - (Di0 + Dj0), R_i - D_i, R_j - D_j, delta - (D_i + D_j)};
+}
+
+/* The elastic energy (Eq. 3) a melt change frees at a contact without work
+ * (the energy ledger's item; the model does not make it heat): U before the
+ * change (bond overlap delta_b_old) minus U after (delta_b_new). */
+inline double melt_change_elastic_release(double e_star, const MeltChange &c, double delta_b_old, double delta_b_new)
+{
+  const double u_old =
+      contact_elastic_energy_of_cores(e_star, c.core_i_before, c.core_j_before, c.delta_s_before, delta_b_old);
+  const double u_new =
+      contact_elastic_energy_of_cores(e_star, c.core_i_after, c.core_j_after, c.delta_s_after, delta_b_new);
   return u_old - u_new;
 }
 

@@ -629,10 +629,10 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         *flag &= ~MeltableBonds::kBondFlag;
         continue;
       }
+      if (keep_contacts) kept_contacts_.push_back({i, j, flag});
       /* on a plain step, the sub-models specialised at compile time for a
        * pair with a record, a melt-involved or a dry pair without one (the
        * same arithmetic as the general path takes for it) */
-      if (keep_contacts) kept_contacts_.push_back({i, j, flag});
       double *const hist = &all_hist[s.dnum * jj];
       if (!plain_i)
         compute_pair<PATH_GENERAL>(pg, s, i, j, flag, hist, rec, del, rsq, touching, addflag);

@@ -504,17 +504,22 @@ TEST(MeltChange, ElasticReleaseClosedForm)
   const double ci0 = Ri - (Di - dDi), cj0 = Rj - (Dj - dDj), ci1 = Ri - Di, cj1 = Rj - Dj;
   const double rs0 = ci0 * cj0 / (ci0 + cj0), rs1 = ci1 * cj1 / (ci1 + cj1);
   const double ds0 = delta - (Di - dDi) - (Dj - dDj), ds1 = delta - Di - Dj;   /* 0.045, 0.03 */
+  const mc::MeltChange c = mc::melt_change_at_contact(Ri, Rj, Di, Dj, dDi, dDj, delta);
+  EXPECT_REL(c.delta_s_before, 0.045, 1e-14);
+  EXPECT_REL(c.delta_s_after, 0.03, 1e-14);
+  EXPECT_REL(c.core_i_before, 0.96, 1e-15);
+  EXPECT_REL(c.core_j_after, 0.78, 1e-15);
   const double hertz = 0.4 * es * (std::sqrt(rs0) * std::pow(ds0, 2.5) - std::sqrt(rs1) * std::pow(ds1, 2.5));
   EXPECT_GT(hertz, 0.);
-  EXPECT_REL(mc::melt_change_elastic_release(es, Ri, Rj, Di, Dj, dDi, dDj, delta, 0., 0.), hertz, 1e-13);
+  EXPECT_REL(mc::melt_change_elastic_release(es, c, 0., 0.), hertz, 1e-13);
   auto eq3_energy = [&](double rs, double ds, double db) {
     return es * std::sqrt(rs) * (0.4 * (std::pow(ds, 2.5) - std::pow(db, 2.5)) - std::pow(db, 1.5) * (ds - db));
   };
   const double b0 = 0.01, b1 = 0.005;   /* the bond shrinks as the layers melt (Eq. 5) */
-  EXPECT_REL(mc::melt_change_elastic_release(es, Ri, Rj, Di, Dj, dDi, dDj, delta, b0, b1),
-             eq3_energy(rs0, ds0, b0) - eq3_energy(rs1, ds1, b1), 1e-13);
+  EXPECT_REL(mc::melt_change_elastic_release(es, c, b0, b1), eq3_energy(rs0, ds0, b0) - eq3_energy(rs1, ds1, b1),
+             1e-13);
   /* no change, no release */
-  EXPECT_EQ(mc::melt_change_elastic_release(es, Ri, Rj, Di, Dj, 0., 0., delta, b0, b0), 0.);
+  EXPECT_EQ(mc::melt_change_elastic_release(es, mc::melt_change_at_contact(Ri, Rj, Di, Dj, 0., 0., delta), b0, b0), 0.);
 }
 
 /* ---- solid damping (stock LIGGGHTS Hertz) --------------------------------- */
