@@ -95,7 +95,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     heat_group_bit_ = 0;
     edge_heat_inside_ = false;
-    heat_conductivity_.clear();   /* pair_params_ follow at the next init (unread until then) */
+    heat_conductivity_.clear();
+    /* the table as pair_params gives it without conductivities */
+    for (meltable::model::PairParams &p : pair_params_) p.mean_conductivity = 0.;
     fix_heat_temp_ = fix_conduction_ = NULL;
     keep_contacts_step_ = -1;
   }
