@@ -15,8 +15,9 @@ each on the rank counts of --ranks (default 1 and 2).  With --heat-every N the t
 run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5 every N
 steps).  Prints, per case: ns per atom-step of the whole loop (median), the ratio to stock of
 the same size and rank count, the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
-4 8 ...), LIGGGHTS's memory estimate per rank, and its Pair / Neigh / Comm / Outpt / Other
-split (Other: the fixes).
+4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
+largest rank (bench/peak_rss.py: the whole process, executable and MPI included), and its Pair /
+Neigh / Comm / Outpt / Other split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
 With --record FILE the table, with the date, machine, commit and command, also replaces the
 block between `<!-- suite-record begin -->` and `<!-- suite-record end -->` in FILE (for
@@ -46,6 +47,7 @@ from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, r
 
 REPO = Path(__file__).resolve().parents[1]
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
+PEAK_RSS = REPO / "bench" / "peak_rss.py"
 # packings (meltable_post.packing.shear_cell): 604, 2,668, 8,356 and 28,310 grains (walls included)
 SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers": 14},
          "8k": {"seed": 1, "nx": 34, "nz": 17, "layers": 16}, "30k": {"seed": 1, "nx": 66, "nz": 33, "layers": 14}}
@@ -63,6 +65,23 @@ def log_figures(text: str) -> dict:
     for name in SPLIT:
         out[name] = float(re.findall(rf"^{name}\s+time \(%\) = [\d.eE+-]+ \(([\d.eE+-]+)\)", text, re.M)[-1])
     return out
+
+
+def run_measuring_peak_rss(deck: Path, nranks: int, wd: Path, variables: dict, exe: str) -> float:
+    """Run one case (log.bench in wd) with each rank under bench/peak_rss.py; return the largest
+    peak resident memory of its ranks, MB (the whole process: executable, MPI and all arrays)."""
+    out = wd / "peak_rss"
+    for old in wd.glob("peak_rss.*"):
+        old.unlink()
+    wrapper = wd / "peak_rss_lmp.sh"
+    wrapper.write_text(f"#!/bin/sh\nexec {shlex.quote(sys.executable)} {shlex.quote(str(PEAK_RSS))} "
+                       f"{shlex.quote(str(out))} {shlex.quote(exe)} \"$@\"\n")
+    wrapper.chmod(0o755)
+    run_deck(deck, nranks, wd, variables, log="log.bench", lmp=str(wrapper))
+    peaks = [int(f.read_text()) for f in wd.glob("peak_rss.[0-9]*")]
+    if len(peaks) != nranks:
+        raise RuntimeError(f"peak_rss: {len(peaks)} of {nranks} ranks wrote their peak memory ({out}.RANK)")
+    return max(peaks) / 1024.
 
 
 def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
@@ -177,12 +196,13 @@ def main():
             todo = cases(size, wd, a.steps, lmp, a.baseline, common, restart, a.heat_every)
             for _ in range(a.repeats):
                 for name, exe, deck, variables in todo:
-                    run_deck(deck, nranks, wd, variables, log="log.bench", lmp=exe)
-                    f = log_figures((wd / "log.bench").read_text())
+                    peak = run_measuring_peak_rss(deck, nranks, wd, variables, exe)
+                    f = dict(log_figures((wd / "log.bench").read_text()), peak_rss_mb=peak)
                     rows.setdefault((size, nranks, name), []).append(f)
     print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp}")
     table = ["| size | atoms | ranks | case | ns / atom-step | / stock | speed-up vs 1 rank | MB / rank | "
-             + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (8 + len(SPLIT)) + "|"]
+             "peak RSS MB / rank | "
+             + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (9 + len(SPLIT)) + "|"]
     for (size, nranks, name), fs in rows.items():
         cost = statistics.median(f["loop"] * nranks / (f["atoms"] * f["steps"]) for f in fs)
         wall = {n: statistics.median(g["loop"] for g in rows[(size, n, name)]) for n in a.ranks
@@ -192,7 +212,7 @@ def main():
         split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
         table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
                      f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | "
-                     f"{fs[0]['memory_mb']:.1f} | {split} |")
+                     f"{fs[0]['memory_mb']:.1f} | {statistics.median(f['peak_rss_mb'] for f in fs):.1f} | {split} |")
     print("\n".join(table))
     if a.record:
         record(a.record, table)
