@@ -9,7 +9,9 @@ in.prepare), with the same number of steps each, alternating the cases `--repeat
   cell loading  examples/shear_cell/in.shear_cell with the helper's parameters (G = 1, M = 0.5,
                 h/Delta = 0.1): pair + fix melt/layer + fix wall/shear/spring, before any melt
   cell slip     the same cell continued from a restart written while its first slip melts
-                (melt and bonds present; small size only: the run to the slip is prepared once)
+                (its onset: the first restart with over 1 % melt; melt and bonds present; small
+                size only: the run to the slip, 700,000 steps, is made once per --work folder)
+  cell slip, peak melt   the same from the restart of that run with the most melt
 
 each on the rank counts of --ranks (default 1 and 2).  With --heat-every N the two cell cases
 run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5 every N
@@ -43,7 +45,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 from meltable_post.outputs import MELT_LAYER  # noqa: E402
 from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
-from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, run_deck  # noqa: E402
+from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, read_thermo, run_deck  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
@@ -90,23 +92,31 @@ def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
     return "params.in"
 
 
-def slip_restart(wd: Path, nranks: int, lmp: str) -> str:
-    """A restart file of the small cell written while its first slip melts (made once)."""
-    done = wd / "slip_restart.txt"
-    if done.exists():
-        return done.read_text().strip()
-    params = cell_params(wd, SLIP_SEARCH_STEPS, 1000)
-    blocks, _, _ = run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": params, "out": "slip",
-                                               "restart_every": SLIP_RESTART_EVERY}, log="log.slip", lmp=lmp)
-    steps = [s for b in blocks for s, f in zip(b["Step"], b[HEAT("melt_fraction")]) if f > 0.01]
-    if not steps:
-        raise RuntimeError(f"no melting slip within {SLIP_SEARCH_STEPS} steps (log.slip)")
-    step = int(-(-steps[0] // SLIP_RESTART_EVERY) * SLIP_RESTART_EVERY)
-    done.write_text(f"slip.restart.{step}\n")
-    return f"slip.restart.{step}"
+def slip_restarts(wd: Path, nranks: int, lmp: str) -> dict:
+    """Restart files of the small cell during its first melting slip (the run to it made once per
+    work folder, by the executable of that first invocation): {"cell slip": the first written
+    with more than 1 % of melt (the slip's onset), "cell slip, peak melt": the one of the largest
+    melt fraction}."""
+    onset_file, peak_file = wd / "slip_restart.txt", wd / "slip_peak_restart.txt"
+    if not (wd / "log.slip").exists() or not onset_file.exists():
+        params = cell_params(wd, SLIP_SEARCH_STEPS, 1000)
+        run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": params, "out": "slip",
+                                    "restart_every": SLIP_RESTART_EVERY}, log="log.slip", lmp=lmp)
+    if not onset_file.exists() or not peak_file.exists():
+        rows = [(int(s), f) for b in read_thermo(str(wd / "log.slip"))
+                for s, f in zip(b["Step"], b[HEAT("melt_fraction")])]
+        melting = [s for s, f in rows if f > 0.01]
+        if not melting:
+            raise RuntimeError(f"no melting slip within {SLIP_SEARCH_STEPS} steps ({wd / 'log.slip'})")
+        onset = int(-(-melting[0] // SLIP_RESTART_EVERY) * SLIP_RESTART_EVERY)
+        written = [(f, s) for s, f in rows if s % SLIP_RESTART_EVERY == 0 and (wd / f"slip.restart.{s}").exists()]
+        peak = max(written)[1]
+        onset_file.write_text(f"slip.restart.{onset}\n")
+        peak_file.write_text(f"slip.restart.{peak}\n")
+    return {"cell slip": onset_file.read_text().strip(), "cell slip, peak melt": peak_file.read_text().strip()}
 
 
-def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restart: str | None,
+def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restarts: dict,
           heat_every: int | None = None):
     """(name, executable, deck, variables) of one size."""
     stock = dict(common, data="prepared.data", nshear=steps, thermo_every=steps)
@@ -117,12 +127,12 @@ def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, commo
         out.append((f"melting off{tag}", exe, STOCK_SHEAR / "in.shear", dict(stock, model="meltable")))
         out.append((f"cell loading{tag}", exe, CELL, {"data": "prepared.data", "params": params, "out": "b",
                                                        "restart_every": 0}))
-        if restart:
-            out.append((f"cell slip{tag}", exe, CELL, {"params": params, "out": "b", "restart_every": 0,
-                                                        "resume": 1, "restart_file": restart,
-                                                        "nsteps": steps + int(restart.rsplit(".", 1)[1])}))
+        for name, restart in restarts.items():
+            out.append((f"{name}{tag}", exe, CELL, {"params": params, "out": "b", "restart_every": 0,
+                                                     "resume": 1, "restart_file": restart,
+                                                     "nsteps": steps + int(restart.rsplit(".", 1)[1])}))
     if heat_every:
-        for name, exe, deck, variables in [c for c in out if c[0] in ("cell loading", "cell slip")]:
+        for name, exe, deck, variables in [c for c in out if c[0] == "cell loading" or c[0] in restarts]:
             out.append((f"{name}, heat every {heat_every}", exe, deck, dict(variables, heat_every=heat_every)))
     return out
 
@@ -152,7 +162,7 @@ def commit() -> str:
     return head + ("+changes" if changed else "")
 
 
-def record(path: Path, table: list[str]) -> None:
+def record(path: Path, table: list[str], notes: list[str]) -> None:
     """Replace the suite-record block of `path` with the table and how it was made."""
     text = path.read_text()
     if RECORD_BEGIN not in text or RECORD_END not in text:
@@ -162,7 +172,7 @@ def record(path: Path, table: list[str]) -> None:
     block = [RECORD_BEGIN, "",
              f"Recorded by `bench/suite.py --record` on {datetime.date.today().isoformat()}, machine "
              f"{machine()}, commit {commit()}, Open MPI binding {binding}:", "",
-             "```sh", cmd, "```", "", *table, "", RECORD_END]
+             "```sh", cmd, "```", "", *table, "", *notes, *([""] if notes else []), RECORD_END]
     head, rest = text.split(RECORD_BEGIN, 1)
     tail = rest.split(RECORD_END, 1)[1]
     path.write_text(head + "\n".join(block) + tail)
@@ -183,7 +193,7 @@ def main():
     ap.add_argument("--record", type=Path, help="also write the table into this file's suite-record block")
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
-    rows = {}
+    rows, notes = {}, []
     for size in a.sizes:
         wd = Path(a.work) / size
         wd.mkdir(parents=True, exist_ok=True)
@@ -191,9 +201,12 @@ def main():
             geo, _ = prepare_shear_cell(wd, lmp=lmp, nranks=max(a.ranks), **SIZES[size])
             (wd / "geometry.json").write_text(json.dumps({"area": geo["area"], "ntop": geo["n_wall"]}))
         common = dict(json.loads((wd / "geometry.json").read_text()), deckdir=STOCK_SHEAR)
-        restart = None if (a.no_slip or size != "small") else slip_restart(wd, max(a.ranks), lmp)
+        restarts = {} if (a.no_slip or size != "small") else slip_restarts(wd, max(a.ranks), lmp)
+        if restarts:
+            notes.append("Slip cases from " + ", ".join(f"`{r}` ({n})" for n, r in restarts.items())
+                         + f" of {wd / 'log.slip'}.")
         for nranks in a.ranks:
-            todo = cases(size, wd, a.steps, lmp, a.baseline, common, restart, a.heat_every)
+            todo = cases(size, wd, a.steps, lmp, a.baseline, common, restarts, a.heat_every)
             for _ in range(a.repeats):
                 for name, exe, deck, variables in todo:
                     peak = run_measuring_peak_rss(deck, nranks, wd, variables, exe)
@@ -213,9 +226,9 @@ def main():
         table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
                      f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | "
                      f"{fs[0]['memory_mb']:.1f} | {statistics.median(f['peak_rss_mb'] for f in fs):.1f} | {split} |")
-    print("\n".join(table))
+    print("\n".join(table + notes))
     if a.record:
-        record(a.record, table)
+        record(a.record, table, notes)
     return 0
 
 
