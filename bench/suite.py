@@ -9,13 +9,16 @@ in.prepare), with the same number of steps each, alternating the cases `--repeat
   cell loading  examples/shear_cell/in.shear_cell with the helper's parameters (G = 1, M = 0.5,
                 h/Delta = 0.1): pair + fix melt/layer + fix wall/shear/spring, before any melt
   cell slip     the same cell continued from a restart written while its first slip melts
-                (its onset: the first restart with over 1 % melt; melt and bonds present; small
-                size only: the run to the slip, 700,000 steps, is made once per --work folder)
-  cell slip, peak melt   the same from the restart of that run with the most melt
+                (its onset: the first restart, of those written every 10,000 steps, at or after
+                the first thermo step with over 1 % melt; melt and bonds present; small size
+                only: the run to the slip, 700,000 steps, is made once per --work folder)
+  cell slip, peak melt   the same from the restart of that 700,000-step run with the most melt
+                (the first slip's peak, or a later slip's)
 
-each on the rank counts of --ranks (default 1 and 2).  With --heat-every N the two cell cases
-run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5 every N
-steps).  Prints, per case: ns per atom-step of the whole loop (median), the ratio to stock of
+each on the rank counts of --ranks (default 1 and 2).  With --heat-every N cell loading and the
+two slip cases run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5
+every N steps; with the main executable only).  Prints, per case: the cost per atom-step of the
+whole loop in ns (loop time x ranks / (atoms x steps), median), the ratio to stock of
 the same size and rank count, the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
 4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
 largest rank (bench/peak_rss.py: the whole process, executable and MPI included), and its Pair /
@@ -25,8 +28,13 @@ With --record FILE the table, with the date, machine, commit and command, also r
 block between `<!-- suite-record begin -->` and `<!-- suite-record end -->` in FILE (for
 docs/performance.md).
 
-    python bench/suite.py [--steps 10000] [--repeats 2] [--sizes small large] [--ranks 1 2]
-                          [--baseline OLD_LMP] [--no-slip] [--heat-every N] [--work DIR] [--record FILE]
+    python bench/suite.py [--steps 10000] [--repeats 2] [--sizes small large 8k 30k] [--ranks 1 2]
+                          [--lmp LMP] [--baseline OLD_LMP] [--no-slip] [--heat-every N]
+                          [--work DIR] [--record FILE]
+
+Sizes: small 604 grains (walls included), large 2,668, 8k 8,356, 30k 28,310 (default small large).
+--lmp: the executable (default $MELTABLE_LMP, else build/lmp_meltable); --work: the packings and
+the slip restarts, one folder per size, kept between runs (default /tmp/meltable-bench).
 """
 from __future__ import annotations
 
