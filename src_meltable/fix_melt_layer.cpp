@@ -61,7 +61,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
     } else if (key == "every") {
       const double n = kw.number();
       if (!(n >= 1. && n <= 1e9 && n == std::floor(n)))
-        kw.fail("every '" + kw.value() + "' (allowed: an integer >= 1, the steps between heat updates)");
+        kw.fail("every '" + kw.value() + "' (allowed: an integer, 1 <= N <= 1e9, the steps between heat updates)");
       every_ = static_cast<int>(n);
     } else {
       kw.unknown();

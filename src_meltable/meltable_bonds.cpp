@@ -358,8 +358,13 @@ void MeltableBonds::refresh_after_rebuild(PairGran *pg)
 
 void MeltableBonds::open_event_file(const std::string &path, const char *fix_id)
 {
-  if (path.empty() || !events_path_.empty()) return;
+  /* the same file as before: go on writing to it; another (or none): the
+   * fix of this run asked for it, close the old one */
+  if (path == events_path_) return;
+  if (events_fp_) fclose(events_fp_);
+  events_fp_ = NULL;
   events_path_ = path;
+  if (path.empty()) return;
   int ok = 1;
   if (comm->me == 0) {
     events_fp_ = fopen(path.c_str(), "w");

@@ -180,7 +180,9 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   void refresh_after_rebuild(LAMMPS_NS::PairGran *pg);
 
   /* ---- event file ---- */
-  /* collective; the first call opens the file (rank 0), later calls keep it */
+  /* collective, at each fix melt/layer init: a path other than the open
+   * file's (or none) closes that file and opens (truncates) the new one on
+   * rank 0; the same path keeps writing to it */
   void open_event_file(const std::string &path, const char *fix_id);
   bool writing_events() const { return !events_path_.empty(); }
   /* collective: this step's formations / meltings of all ranks and the

@@ -226,9 +226,10 @@ void GranularMeltable::check_type_pair_tables()
   {
     const double *nu = registry.getVectorProperty("poissonsRatio", kCaller)->data;
     for (int t = 1; t <= ntypes; t++)
-      if (!(nu[t] > -1. && nu[t] < 0.5)) {
+      /* LIGGGHTS refuses nu < 0 before (createYeff); 0.5 gives no finite shear modulus here */
+      if (!(nu[t] >= 0. && nu[t] < 0.5)) {
         char buf[256];
-        snprintf(buf, sizeof(buf), "%s: poissonsRatio of atom type %d is %g (allowed: -1 < nu < 0.5)",
+        snprintf(buf, sizeof(buf), "%s: poissonsRatio of atom type %d is %g (allowed: 0 <= nu < 0.5)",
                  kCaller, t, nu[t]);
         error->all(FLERR, buf);
       }

@@ -6,9 +6,9 @@ import pytest
 from lmprun import TWO_GRAINS, expect_error, expect_good_deck_runs, expect_warning, table_catalogue
 
 BASE = TWO_GRAINS + """fix m1 all property/global youngsModulus peratomtype {E}
-fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m2 all property/global poissonsRatio peratomtype {nu}
 fix m3 all property/global coefficientRestitution peratomtypepair 1 {e}
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 {mu}
 {visc}
 pair_style gran model meltable {model_args}
 pair_coeff * *
@@ -18,13 +18,18 @@ fix integrate all nve/sphere
 run 10
 """
 
-GOOD = dict(newton="newton off", E="1.0e4", e="0.5", visc="fix m5 all property/global meltViscosity peratomtype 1.0",
+GOOD = dict(newton="newton off", E="1.0e4", nu="0.3", e="0.5", mu="0.5", visc="fix m5 all property/global meltViscosity peratomtype 1.0",
             model_args="tangential history", extra="", dt="1e-4")
 
 CASES = {
     "missing_viscosity": (dict(visc=""), ["meltViscosity"]),
     "zero_modulus": (dict(E="0.0"), ["youngsModulus"]),
     "restitution_above_one": (dict(e="1.5"), ["coefficientRestitution", "<= 1"]),
+    # nu = 0.5 passes LIGGGHTS's own check (0 <= nu <= 0.5) but gives no finite shear modulus
+    "poisson_half": (dict(nu="0.5"), ["pair_style gran model meltable", "poissonsRatio of atom type 1 is 0.5",
+                                      "allowed: 0 <= nu < 0.5"]),
+    "negative_friction": (dict(mu="-0.1"), ["pair_style gran model meltable", "coefficientFriction of types 1 1",
+                                            "allowed: >= 0"]),
     "negative_viscosity": (dict(visc="fix m5 all property/global meltViscosity peratomtype -1.0"),
                            ["pair_style gran model meltable", "meltViscosity", "allowed: > 0"]),
     "zero_viscous_factor": (dict(extra="fix m6 all property/global meltViscousFactor scalar 0.0"),

@@ -59,7 +59,8 @@ CASES = {
                                         ["fix melt/layer", "timestep 0.0001", "conduction time",
                                          "allowed: timestep <= 0.5 x"]),
     "every_zero": (dict(fixargs="theta0 1.0 every 0"),
-                   ["fix melt/layer", "every '0'", "allowed: an integer >= 1"]),
+                   ["fix melt/layer", "every '0'", "allowed: an integer, 1 <= N <= 1e9"]),
+    "every_too_large": (dict(fixargs="theta0 1.0 every 2e9"), ["fix melt/layer", "every '2e9'", "1 <= N <= 1e9"]),
     "every_not_an_integer": (dict(fixargs="theta0 1.0 every 2.5"), ["fix melt/layer", "every '2.5'"]),
     # k_s = 1e3: conduction time 5.2e-4; heat step every x timestep = 4e-4 = 0.77 of it
     "every_beyond_conduction_time": (dict(k="fix t1 all property/global thermalConductivity peratomtype 1.0e3",
