@@ -583,7 +583,7 @@ def main(argv=None):
     r.add_argument("--out", required=True, help="sweep folder")
     r.add_argument("--nsteps", type=int, help="steps per point (default: quick 1.5M, paper 3M)")
     r.add_argument("--thermo-every", type=int, default=1000)
-    r.add_argument("--dump-every", type=int, help="grain dump interval (default: the final state only)")
+    r.add_argument("--dump-every", type=int, help="grain dump interval (default: the first and the final state only)")
     r.add_argument("--restart-every", type=int, help="restart interval (default about nsteps/20)")
     r.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="keyword of meltable_post.params.shear_cell_params (the model options)")
