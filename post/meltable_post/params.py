@@ -113,12 +113,13 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         eta = viscosity_from_viscous_number(viscous_number, mu, vd, sigma)
     sigma_u = (bond_strength_fraction * E if bond_strength_fraction is not None
                else bond_strength_bulk_fraction * bulk_modulus(E, sigma))
-    # Hertz collision time t_c = 2.87 (m_eff^2 / (R* E*^2 v))^(1/5) for d = 1, rho = 1, v = 1
+    # the helper's Hertz time 2.87 (m_eff^2 / (R* E*^2 v))^(1/5) for d = 1, rho = 1, v = 1, with the
+    # package's E* = 4/3 Y_eff (the true collision time takes Y_eff: this is 0.89 of it; docs/model.md 10.25)
     e_star = 4.0 / 3.0 * E / (2 * (1 - nu * nu))
     m_eff = 0.5 * math.pi / 6
     t_hertz = 2.87 * (m_eff**2 / (0.25 * e_star**2 * 1.0)) ** 0.2
     # the conduction time m c_p / (2 k_s R) of the packing's smallest grain (rho = 1), whose
-    # 0.05 is fix melt/layer's time-step warning (docs/model.md 10.28)
+    # 0.1 is fix melt/layer's time-step warning (docs/model.md 10.28)
     r_min = 0.5 * D_MIN
     t_conduction = (math.pi / 6 * D_MIN**3) * cp / (2 * ks * r_min)
     dt = min(dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction)

@@ -91,3 +91,16 @@ def test_dry_specialisation_is_the_general_path_to_the_bit(runs):
     np.testing.assert_array_equal(fast["id"], general["id"])
     for cols in (("x", "y", "z"), ("vx", "vy", "vz")):
         np.testing.assert_array_equal(fast.cols(*cols), general.cols(*cols))
+
+
+def test_one_rank_is_stock_to_the_bit(runs):
+    """On one rank the package does stock's Hertz and Mindlin arithmetic in stock's order
+    (docs/architecture.md): positions, velocities, spins and contact forces equal stock's
+    to the last bit (%.17g dumps), not only within the tolerance above."""
+    ref, ref_contacts = runs["hertz.1"]
+    got, got_contacts = runs["meltable.1"]
+    for cols in (("x", "y", "z"), ("vx", "vy", "vz"), ("omegax", "omegay", "omegaz")):
+        np.testing.assert_array_equal(ref.cols(*cols), got.cols(*cols))
+    ref_contacts, got_contacts = ref_contacts.sorted_by_pair(), got_contacts.sorted_by_pair()
+    for name in ("force_normal", "force_tangential"):
+        np.testing.assert_array_equal(ref_contacts.vector(name), got_contacts.vector(name))

@@ -14,6 +14,7 @@ import os
 import signal
 import subprocess
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -36,6 +37,37 @@ def logged_steps(log):
     return join_blocks(blocks).get("Step", np.empty(0))
 
 
+def session_processes(sid):
+    """PIDs of the live processes of session `sid` (from /proc: Open MPI's launcher puts each rank
+    in a process group of its own, so killing the launcher's group left the rank running, and it
+    could write the next restart file before the resumed run chose the newest)."""
+    pids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":   # after "pid (comm)": state ppid pgrp session ...
+            pids.append(int(stat.parent.name))
+    return pids
+
+
+def kill_session(sid, timeout=30.0):
+    """SIGKILL every process of session `sid` and wait until none is left."""
+    deadline = time.time() + timeout
+    while True:
+        left = session_processes(sid)
+        if not left:
+            return
+        assert time.time() < deadline, f"processes {left} of the killed run survive"
+        for pid in left:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.05)
+
+
 def test_killed_run_resumes_to_the_same_state():
     wd, _ = prepare("shear_cell_resume")
     # theta_m low enough that grains melt (and freeze, and bond) within the run
@@ -54,7 +86,7 @@ def test_killed_run_resumes_to_the_same_state():
     while not (restart_steps(wd, "B") and logged_steps(wd / "log.B")[-1:].tolist() > [RESTART]):
         assert b.poll() is None and time.time() < deadline, "run B ended before it could be killed"
         time.sleep(0.01)
-    os.killpg(b.pid, signal.SIGKILL)
+    kill_session(b.pid)                    # the launcher and its ranks (start_new_session: sid = b.pid)
     b.wait()
     killed_at = int(logged_steps(wd / "log.B")[-1])
     assert restart_steps(wd, "B") == [RESTART], "killed too late: a second restart file was begun"

@@ -3,7 +3,8 @@ points of the paper preset (cyclic G = 1, M = 0.8; fully melting G = 30, M = 0.3
 yes; the non-melting point differs from the cyclic one only in its thermal constants, which do not
 act on the grains before melting) for 20,000 steps each instead of 10^6, with the same checks:
 every thermo value finite, no lost grain, the run complete, melt thickness in [0, f R], no grain
-below theta_0, no negative heat power at any step, and the whole energy ledger (tests/decks/
+below theta_0, the heat content never rising by more than the heat generated, no negative heat power at
+any thermo row, and the whole energy ledger (tests/decks/
 shear_cell.py cell_ledger) closed within 10 % of the driver work.  The ledger's mismatch is first
 order in dt (tests/decks/test_shear_cell_ledger.py); at the preset's dt, about 2.5 times the
 ledger test's, the soak measured -5.7 % to -6.4 % (docs/reliability.md).
@@ -25,7 +26,7 @@ STEPS = 20000
 def test_short_soak(name):
     r = run_point(workdir(f"soak.{name}"), name, STEPS, 1, lmp_executable())
     assert r["complete"] and r["finite"] and not r["lost"], r
-    assert r["melt_in_range"] and r["dump_finite"], r
+    assert r["melt_in_range"] and r["dump_finite"] and r["heat_bounded"], r
     assert r["temp_min_minus_theta0"] >= -1e-12, r
     g = r["ledger"]
     assert g["power_min"] >= 0.0 and g["temp_min"] >= g["theta0"] - 1e-12, g
