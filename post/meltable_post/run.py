@@ -191,8 +191,7 @@ def watch(proc, progress: Progress, every: float, label: str = "", timeout: floa
             time.sleep(min(0.2, every) if every > 0 else 0.2)
             now = time.monotonic()
             if timeout is not None and now - t0 > timeout:
-                proc.kill()
-                proc.wait()
+                stop(proc)
                 raise subprocess.TimeoutExpired(proc.args, timeout)
             if every > 0 and now - last >= every:
                 last = now
@@ -202,9 +201,20 @@ def watch(proc, progress: Progress, every: float, label: str = "", timeout: floa
                     print(f"  {label}{line}", flush=True)
     except BaseException:
         if proc.poll() is None:
-            proc.terminate()
-            proc.wait()
+            stop(proc)
         raise
+
+
+def stop(proc, grace: float = 10.0):
+    """Stop a launched run: SIGTERM, which mpirun passes on to its ranks (a SIGKILL of the
+    launcher would leave them running: Open MPI puts each rank in a process group of its own),
+    then SIGKILL after `grace` seconds."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=grace)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 def main(argv=None):

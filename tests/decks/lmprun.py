@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
+import time
 from pathlib import Path
 
 from meltable_post.run import REPO, run_deck
@@ -91,3 +93,34 @@ def table_catalogue(command: str, base: str, good: dict, cases: dict):
         changes, expected = cases[name]
         yield dict(command=command, case=name, deck=base.format(**dict(good, **changes)), good=good_deck,
                    expected=expected, variables=None, setup=None)
+
+
+def session_processes(sid):
+    """PIDs of the live processes of session `sid` (from /proc: Open MPI's launcher puts each rank
+    in a process group of its own, so killing the launcher's group left the rank running, and it
+    could write the next restart file before the resumed run chose the newest)."""
+    pids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":   # after "pid (comm)": state ppid pgrp session ...
+            pids.append(int(stat.parent.name))
+    return pids
+
+
+def kill_session(sid, timeout=30.0):
+    """SIGKILL every process of session `sid` and wait until none is left."""
+    deadline = time.time() + timeout
+    while True:
+        left = session_processes(sid)
+        if not left:
+            return
+        assert time.time() < deadline, f"processes {left} of the killed run survive"
+        for pid in left:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.05)

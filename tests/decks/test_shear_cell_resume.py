@@ -10,17 +10,15 @@ B.grains.  The oracle is run A: the final grains (positions, velocities,
 temperature, melt thickness, read by column name) must be equal bit for bit,
 and so must every thermo column of B's joined logs (`time`, summed again
 from the restart's step by reset_timestep, to rounding)."""
-import os
-import signal
 import subprocess
 import time
-from pathlib import Path
 
 import numpy as np
 
 from meltable_post.dump import read_dump
 from meltable_post.logfile import join_blocks, read_thermo
 from meltable_post.run import launcher, lmp_executable, mpi_env
+from lmprun import kill_session
 from shear_cell import DECK, HEAT, prepare, run_cell, write_params
 
 NSTEPS, THERMO = 16000, 100
@@ -35,37 +33,6 @@ def restart_steps(wd, out):
 def logged_steps(log):
     blocks = read_thermo(str(log)) if log.exists() else []
     return join_blocks(blocks).get("Step", np.empty(0))
-
-
-def session_processes(sid):
-    """PIDs of the live processes of session `sid` (from /proc: Open MPI's launcher puts each rank
-    in a process group of its own, so killing the launcher's group left the rank running, and it
-    could write the next restart file before the resumed run chose the newest)."""
-    pids = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[3]) == sid and fields[0] != "Z":   # after "pid (comm)": state ppid pgrp session ...
-            pids.append(int(stat.parent.name))
-    return pids
-
-
-def kill_session(sid, timeout=30.0):
-    """SIGKILL every process of session `sid` and wait until none is left."""
-    deadline = time.time() + timeout
-    while True:
-        left = session_processes(sid)
-        if not left:
-            return
-        assert time.time() < deadline, f"processes {left} of the killed run survive"
-        for pid in left:
-            try:
-                os.kill(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-        time.sleep(0.05)
 
 
 def test_killed_run_resumes_to_the_same_state():

@@ -5,14 +5,13 @@ for row, as the uninterrupted one (restart continuity of the sweep's
 continuation deck, examples/shear_cell/in.shear_cell + read_restart)."""
 import json
 import os
-import signal
 import subprocess
 import sys
 import time
 
 import numpy as np
 
-from lmprun import workdir
+from lmprun import kill_session, workdir
 from meltable_post.run import REPO, lmp_executable, mpi_env
 from meltable_post.regime import COLUMNS, read_series
 
@@ -49,7 +48,7 @@ def test_sweep_point_runs_and_continues_after_a_kill():
     while not (point / f"cell.restart.{2 * RESTART_EVERY}").exists():    # then the one before it is complete
         assert b.poll() is None and time.time() < deadline, "the run ended before it could be killed"
         time.sleep(0.005)
-    os.killpg(b.pid, signal.SIGKILL)
+    kill_session(b.pid)          # the sweep, the launcher and the rank (start_new_session: sid = b.pid)
     b.wait()
     assert not (point / "summary.json").exists()
 
