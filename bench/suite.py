@@ -102,9 +102,9 @@ def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
 
 def slip_restarts(wd: Path, nranks: int, lmp: str) -> dict:
     """Restart files of the small cell during its first melting slip (the run to it made once per
-    work folder, by the executable of that first invocation): {"cell slip": the first written
-    with more than 1 % of melt (the slip's onset), "cell slip, peak melt": the one of the largest
-    melt fraction}."""
+    work folder, by the executable of that first invocation): {"cell slip": the first restart at
+    or after the first thermo step with more than 1 % melt (the slip's onset), "cell slip, peak
+    melt": the restart of that run with the largest melt fraction}."""
     onset_file, peak_file = wd / "slip_restart.txt", wd / "slip_peak_restart.txt"
     if not (wd / "log.slip").exists() or not onset_file.exists():
         params = cell_params(wd, SLIP_SEARCH_STEPS, 1000)
