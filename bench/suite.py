@@ -101,27 +101,22 @@ def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
 
 
 def slip_restarts(wd: Path, nranks: int, lmp: str) -> dict:
-    """Restart files of the small cell during its first melting slip (the run to it made once per
-    work folder, by the executable of that first invocation): {"cell slip": the first restart at
-    or after the first thermo step with more than 1 % melt (the slip's onset), "cell slip, peak
-    melt": the restart of that run with the largest melt fraction}."""
-    onset_file, peak_file = wd / "slip_restart.txt", wd / "slip_peak_restart.txt"
-    if not (wd / "log.slip").exists() or not onset_file.exists():
+    """Restart files of the small cell during its first melting slip, read off the run to it
+    (log.slip: made once per work folder, by the executable of that first invocation):
+    {"cell slip": the first restart at or after the first thermo step with more than 1 % melt
+    (the slip's onset), "cell slip, peak melt": the restart of that run with the largest melt
+    fraction}."""
+    if not (wd / "log.slip").exists():
         params = cell_params(wd, SLIP_SEARCH_STEPS, 1000)
         run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": params, "out": "slip",
                                     "restart_every": SLIP_RESTART_EVERY}, log="log.slip", lmp=lmp)
-    if not onset_file.exists() or not peak_file.exists():
-        rows = [(int(s), f) for b in read_thermo(str(wd / "log.slip"))
-                for s, f in zip(b["Step"], b[HEAT("melt_fraction")])]
-        melting = [s for s, f in rows if f > 0.01]
-        if not melting:
-            raise RuntimeError(f"no melting slip within {SLIP_SEARCH_STEPS} steps ({wd / 'log.slip'})")
-        onset = int(-(-melting[0] // SLIP_RESTART_EVERY) * SLIP_RESTART_EVERY)
-        written = [(f, s) for s, f in rows if s % SLIP_RESTART_EVERY == 0 and (wd / f"slip.restart.{s}").exists()]
-        peak = max(written)[1]
-        onset_file.write_text(f"slip.restart.{onset}\n")
-        peak_file.write_text(f"slip.restart.{peak}\n")
-    return {"cell slip": onset_file.read_text().strip(), "cell slip, peak melt": peak_file.read_text().strip()}
+    rows = [(int(s), f) for b in read_thermo(str(wd / "log.slip")) for s, f in zip(b["Step"], b[HEAT("melt_fraction")])]
+    melting = [s for s, f in rows if f > 0.01]
+    if not melting:
+        raise RuntimeError(f"no melting slip within {SLIP_SEARCH_STEPS} steps ({wd / 'log.slip'})")
+    onset = int(-(-melting[0] // SLIP_RESTART_EVERY) * SLIP_RESTART_EVERY)
+    peak = max((f, s) for s, f in rows if s % SLIP_RESTART_EVERY == 0 and (wd / f"slip.restart.{s}").exists())[1]
+    return {"cell slip": f"slip.restart.{onset}", "cell slip, peak melt": f"slip.restart.{peak}"}
 
 
 def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restarts: dict,

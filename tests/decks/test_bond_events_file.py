@@ -10,7 +10,10 @@ import pytest
 
 from lmprun import TWO_GRAINS, workdir
 from meltable_post.h5 import read_bond_events
+from meltable_post.outputs import MELT_LAYER
 from meltable_post.run import run_deck
+
+FORMED = MELT_LAYER.of("heat")("bonds_formed")
 
 DECK = TWO_GRAINS.format(newton="newton off") + """
 fix m1 all property/global youngsModulus peratomtype 1.0e4
@@ -30,6 +33,8 @@ set group all property/atom meltThickness 0.04
 set group all property/atom Temp 1.0
 set group all property/atom heatSource -0.01
 timestep 1e-4
+thermo_style custom step f_heat[10]
+thermo 100
 run 100
 fix heat all melt/layer theta0 0.0 bond_events ${second}
 set group all property/atom heatSource 0.01
@@ -50,7 +55,7 @@ def events(path):
 def test_events_go_to_the_file_of_the_fix_of_each_run(second):
     wd = workdir(f"bond_events_file/{second}")
     (wd / "in.deck").write_text(DECK)
-    run_deck(wd / "in.deck", 1, wd, {"second": second}, timeout=120)
+    blocks, _, _ = run_deck(wd / "in.deck", 1, wd, {"second": second}, timeout=120)
     first = events(wd / "ev_first.txt")
     if second == "ev_second.txt":
         # the first file keeps the formation of the first run, the second gets the melting
@@ -59,5 +64,8 @@ def test_events_go_to_the_file_of_the_fix_of_each_run(second):
     else:
         # the same file: not truncated by the redefinition, both events in it
         assert first == [(1, "formed"), (201, "melted")]
-    # the last run forms the bond again (freezing from step 401) but asked for no file
+    # the last run forms the bond again (freezing from step 401: its bonds-formed count rises)
+    # but asked for no file
+    last = blocks[-1][FORMED]
+    assert last[-1] > last[0], last
     assert not any(step > 400 for step, _ in first)

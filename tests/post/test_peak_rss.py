@@ -8,12 +8,13 @@ from pathlib import Path
 import pytest
 
 PEAK_RSS = Path(__file__).resolve().parents[2] / "bench" / "peak_rss.py"
+sys.path.insert(0, str(PEAK_RSS.parent))
+from peak_rss import RANK_VARIABLES  # noqa: E402
 MIB = 1024  # KiB
 
 
 def run(tmp_path, child_code, env_extra=None):
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "SLURM_PROCID")}
+    env = {k: v for k, v in os.environ.items() if k not in RANK_VARIABLES}
     env.update(env_extra or {})
     out = tmp_path / "peak"
     proc = subprocess.run([sys.executable, str(PEAK_RSS), str(out), sys.executable, "-c", child_code],
