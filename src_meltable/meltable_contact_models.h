@@ -326,6 +326,21 @@ MELTABLE_CONTACT_INLINE void tangential_force(double *s, const contact::ContactG
   for (int d = 0; d < 3; d++) load.Ft[d] = Ft[d];
 }
 
+/* A pair that does not touch but is "close" (within contact_distance_factor
+ * (R_i + R_j), neigh_modify, when that factor is > 1): stock's history model
+ * clears its tangential spring each step (surfacesClose), so that a contact
+ * closing again starts from zero; the same here.  shear: the spring xi
+ * (SHEAR_*), kt: its stiffness k_t of the last step (TANGENTIAL_STIFFNESS).
+ * Returns the energy the spring held, 1/2 k_t |xi|^2 (as tangential_force
+ * takes it; heat, as that of a spring melt clears). */
+inline double clear_close_pair_spring(double *shear, double &kt)
+{
+  const double energy = 0.5 * kt * dot3(shear, shear);
+  shear[0] = shear[1] = shear[2] = 0.;
+  kt = 0.;
+  return energy;
+}
+
 /* 4. Bond loads: the shear spring's force and the bending / twisting
  * springs' moments, parallel to the contact forces, with their dashpots
  * (bond::damping with the effective mass and moment of inertia). */

@@ -446,6 +446,8 @@ struct GranularMeltable::StepData {
   double dt;
   bool update_history;   /* a real step (not compute pair/gran/local re-evaluating forces) */
   double cdf_sq;         /* contact_distance_factor^2 (compute pair/gran/local's reach) */
+  bool close_reach;      /* contact_distance_factor > 1: pairs apart within it are "close" (release_close_pairs) */
+  double close_sq;       /* contact_distance_factor^2 as stock's pair loop takes it */
   double stretch_limit;  /* a bond stretched beyond this gap breaks in tension: half the skin */
   const double *melt;    /* meltThickness, ghosts included */
   double *power_atom;    /* dissipatedPower (local grains) */
@@ -536,6 +538,8 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.dt = update->dt;
   s.update_history = pg->computeflag() && pg->shearupdate();
   s.cdf_sq = (neighbor->contactDistanceFactor + 1e-16) * (neighbor->contactDistanceFactor + 1e-16);
+  s.close_reach = neighbor->contactDistanceFactor > 1.;
+  s.close_sq = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
   s.stretch_limit = 0.5 * neighbor->skin;
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
   s.apply_forces = pg->computeflag();
@@ -602,6 +606,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
    * kBondFlag caches MeltableBonds::record_holds_bond_state; kRecordFlag:
    * the pair has a bond record).  As stock, the history of an opened
    * contact is kept until the next rebuild drops it. */
+  if (s.close_reach) release_close_pairs(pg, s);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *const flags = first_contact_flag ? first_contact_flag[i] : NULL;
@@ -683,6 +688,67 @@ inline void GranularMeltable::apply_load(const StepData &s, int i, int j, const 
   t_j[0] += torque_j[0];
   t_j[1] += torque_j[1];
   t_j[2] += torque_j[2];
+}
+
+/* With neigh_modify contact_distance_factor > 1, before the pair loop: the
+ * neighbour pairs the loop passes over (apart, without bond state: its two
+ * tests) that are "close", r^2 < factor^2 (R_i + R_j)^2 in stock's order of
+ * the products, have their tangential spring cleared (release_close_pair).
+ * A pass of its own, so that the default factor 1 costs the loop nothing. */
+void GranularMeltable::release_close_pairs(PairGran *pg, const StepData &s)
+{
+  NeighList *const list = pg->list;
+  if (!pg->listgranhistory) return;
+  int **first_contact_flag = pg->listgranhistory->firstneigh;
+  double **first_contact_hist = pg->listgranhistory->firstdouble;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *const flags = first_contact_flag[i];
+    const int *jlist = list->firstneigh[i];
+    const double *const x_i = s.x + 3 * i;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double *const x_j = s.x + 3 * j;
+      const double del[3] = {x_i[0] - x_j[0], x_i[1] - x_j[1], x_i[2] - x_j[2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double radsum = s.radius[i] + s.radius[j];
+      if (rsq < radsum * radsum || !(rsq < s.close_sq * radsum * radsum)) continue;
+      int *const flag = &flags[jj];
+      if (*flag & MeltableBonds::kBondFlag) {
+        const double *const rec = bonds_.record(i, j, flag);
+        if (rec && MeltableBonds::record_holds_bond_state(rec)) continue;   /* the loop evaluates it */
+      }
+      release_close_pair(s, i, j, flag, &first_contact_hist[i][s.dnum * jj]);
+    }
+  }
+}
+
+/* A close pair (release_close_pairs): its tangential spring cleared as
+ * stock's surfacesClose clears it (and, as stock's Hertz and history
+ * models, the flag keeps the normal model's bit and loses the tangential
+ * one: the zeroed history is carried over rebuilds while the pair stays
+ * close).  The spring's energy is heat of this step, split as a contact's
+ * (heat_share_of_i).  Stock clears also on the setup of a run, where
+ * nothing is tallied (the last step of the run before left no spring on a
+ * close pair: it cleared it already). */
+void GranularMeltable::release_close_pair(const StepData &s, int i, int j, int *flag, double *hist) const
+{
+  *flag = (*flag | ContactModels::CONTACT_NORMAL_MODEL) & ~ContactModels::CONTACT_TANGENTIAL_MODEL;
+  /* SHEAR_* are the first slots in both layouts; k_t is the last stored one
+   * or, with contact_output, at its place in the table */
+  static_assert(hs::SHEAR_X == 0 && hs::kContactStored[0] == hs::SHEAR_X &&
+                    hs::kContactStored[hs::CONTACT_STORED - 1] == hs::TANGENTIAL_STIFFNESS,
+                "the stored history starts with the spring and ends with k_t");
+  double *const stored = hist + history_offset_;
+  double &kt = stored[history_slots_ == hs::COUNT ? int(hs::TANGENTIAL_STIFFNESS) : hs::CONTACT_STORED - 1];
+  const double energy = mm::clear_close_pair_spring(stored + hs::SHEAR_X, kt);
+  if (!(s.update_history && energy != 0.)) return;
+  const double power = energy / s.dt;
+  const bool i_in = edge_heat_inside_ && (s.mask[i] & heat_group_bit_);
+  const bool j_in = edge_heat_inside_ && (s.mask[j] & heat_group_bit_);
+  const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
+  s.power_atom[i] += share_i * power;
+  if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * power;
 }
 
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a

@@ -162,6 +162,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
   void conduct(const StepData &s, int i, int j, double a, double k_s) const;
+  void release_close_pairs(LAMMPS_NS::PairGran *pg, const StepData &s);
+  void release_close_pair(const StepData &s, int i, int j, int *flag, double *hist) const;
   void apply_load(const StepData &s, int i, int j, const double *force,
                   const double *torque_i, const double *torque_j);
 

@@ -244,6 +244,21 @@ TEST(TangentialForce, StickSlipAndMelt)
   EXPECT_REL(l3.power * dt, 0.5 * kt * 1e-12, 1e-14);
 }
 
+TEST(ClosePair, SpringClearedItsEnergyReturned)
+{
+  /* a close pair's spring (xi = (3, -4, 12) 1e-5, |xi| = 13e-5) and k_t = 40 */
+  double s[hs::COUNT] = {};
+  s[hs::SHEAR_X] = 3e-5;
+  s[hs::SHEAR_Y] = -4e-5;
+  s[hs::SHEAR_Z] = 12e-5;
+  s[hs::TANGENTIAL_STIFFNESS] = 40.;
+  const double energy = mm::clear_close_pair_spring(&s[hs::SHEAR], s[hs::TANGENTIAL_STIFFNESS]);
+  EXPECT_REL(energy, 0.5 * 40. * 169e-10, 1e-14);
+  for (int k : {hs::SHEAR_X, hs::SHEAR_Y, hs::SHEAR_Z, hs::TANGENTIAL_STIFFNESS}) EXPECT_EQ(s[k], 0.);
+  /* cleared again: nothing left */
+  EXPECT_EQ(mm::clear_close_pair_spring(&s[hs::SHEAR], s[hs::TANGENTIAL_STIFFNESS]), 0.);
+}
+
 TEST(TangentialForce, StiffnessChangeIsALedgerItemNotHeat)
 {
   /* a sticking contact at rest whose overlap grew since the last step: k_t
