@@ -36,6 +36,16 @@ DIR/phase_diagram.png (points by observed regime over the C1-C3 lines of each
 h/Delta, one-order bands; the paper's Fig. 3a) and DIR/typical_runs.png
 (tau/sigma and theta_hat against t/t_gamma, one run per observed regime; Fig. 3b).
 
+`--replicas N` runs each point N times, replica k with the time step
+changed by one part in a million per step of REPLICA_OFFSETS (0, +1, -1,
++2, -2, ...: replica 0 is the point itself, in its usual folder; replica k
+> 0 in DIR/G<g>_M<m>_r<h/Delta>_rep<k>/).  The runs are chaotic: such a
+change gives other slips from the first one on (docs/phase-diagram.md).
+`collect` then also writes DIR/points_by_majority.csv, one row per point:
+the regimes of its replicas and the majority (more than half of them; else
+"split"), which phase_diagram.png then shows, with the count of agreeing
+replicas beside each point.
+
 Model options go to meltable_post.params.shear_cell_params with
 `--set NAME=VALUE` (e.g. --set bond_springs=on --set max_melt_depth=0.9);
 single deck variables can be overridden after it with `--var NAME=VALUE`.
@@ -86,8 +96,21 @@ class SweepError(RuntimeError):
     pass
 
 
-def point_name(G: float, M: float, r: float) -> str:
-    return f"G{G:g}_M{M:g}_r{r:g}"
+def point_name(G: float, M: float, r: float, replica: int = 0) -> str:
+    return f"G{G:g}_M{M:g}_r{r:g}" + (f"_rep{replica}" if replica else "")
+
+
+# the time step of replica k: dt (1 + REPLICA_OFFSETS[k] REPLICA_DT_STEP)
+REPLICA_DT_STEP = 1e-6
+
+
+def replica_offset(k: int) -> int:
+    """0, +1, -1, +2, -2, ... for k = 0, 1, 2, 3, 4, ..."""
+    return (k + 1) // 2 * (1 if k % 2 else -1)
+
+
+def replica_dt_factor(k: int) -> float:
+    return 1 + replica_offset(k) * REPLICA_DT_STEP
 
 
 def _value(text: str):
@@ -247,8 +270,9 @@ def prepare_packing(sweep_dir: Path, size: str, cfg: dict) -> Path:
     return prepared
 
 
-def make_point(sweep_dir: Path, G, M, r, a, overrides, variables) -> Path:
-    """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it."""
+def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0) -> Path:
+    """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it.
+    replica > 0: its time step times replica_dt_factor(replica), in a folder of its own."""
     size = SIZES[a.size]
     nsteps = a.nsteps or size["nsteps"]
     restart_every = a.restart_every or max(a.thermo_every, (nsteps // 20) // a.thermo_every * a.thermo_every)
@@ -267,7 +291,11 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables) -> Path:
     c = conditions(G, M, r, a.v_ratio)
     settings = {"G": G, "M": M, "h_over_delta": r, "size": a.size, "nsteps": nsteps, "thermo_every": a.thermo_every,
                 "restart_every": restart_every, "set": overrides, "var": variables, "v_ratio": a.v_ratio}
-    pdir = sweep_dir / point_name(G, M, r)
+    if replica:
+        # (replica 0 keeps the settings of a sweep without replicas: such a sweep goes on)
+        p["dt"] = p["dt"] * replica_dt_factor(replica)
+        settings.update(replica=replica, dt_factor=replica_dt_factor(replica))
+    pdir = sweep_dir / point_name(G, M, r, replica)
     pj = pdir / "params.json"
     if pj.exists():
         old = json.loads(pj.read_text())
@@ -420,9 +448,12 @@ exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str
 
 TABLE_FIELDS = ["point", "G", "M", "h_over_delta", "regime", "predicted_regime", "predicted_regime_measured_v",
                 "agrees", "line_distance", "events", "melting_events", "recurrence_t_gamma", "v_star_over_v_D",
-                "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s"]
+                "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s", "replica",
+                "dt_factor"]
+MAJORITY_FIELDS = ["G", "M", "h_over_delta", "replicas", "regimes", "majority", "majority_count", "predicted_regime",
+                   "agrees", "line_distance"]
 MARKERS = {"cyclic": ("o", "tab:green"), "fully_melting": ("s", "tab:red"), "non_melting": ("^", "tab:blue"),
-           "intermediate": ("D", "tab:orange"), "undetermined": ("x", "0.4"), "None": ("x", "0.4")}
+           "intermediate": ("D", "tab:orange"), "undetermined": ("x", "0.4"), "None": ("x", "0.4"), "split": ("*", "k")}
 
 
 def table(sweep_dir: Path) -> list[dict]:
@@ -434,8 +465,42 @@ def table(sweep_dir: Path) -> list[dict]:
         row["point"] = sj.parent.name
         row["line_distance"] = c.get("line_distance")
         row["agrees"] = s.get("regime") == s.get("predicted_regime")
+        settings = json.loads((sj.parent / "params.json").read_text())["settings"] \
+            if (sj.parent / "params.json").exists() else {}
+        row["replica"] = settings.get("replica", 0)
+        row["dt_factor"] = settings.get("dt_factor", 1.0)
         rows.append(row)
-    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0))
+    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0, r["replica"]))
+
+
+def by_majority(rows) -> list[dict]:
+    """One row per point (G, M, h/Delta) over its replicas: their regimes in replica order,
+    the majority regime (held by more than half of them; else "split") and its count."""
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["h_over_delta"], r["G"], r["M"]), []).append(r)
+    out = []
+    for (hd, G, M), reps in sorted(groups.items(), key=lambda kv: tuple(v or 0 for v in kv[0])):
+        reps = sorted(reps, key=lambda r: r["replica"])
+        regimes = [str(r["regime"]) for r in reps]
+        top = max(sorted(set(regimes)), key=regimes.count)
+        count = regimes.count(top)
+        majority = top if 2 * count > len(regimes) else "split"
+        predicted = reps[0]["predicted_regime"]
+        out.append({"G": G, "M": M, "h_over_delta": hd, "replicas": len(reps), "regimes": " ".join(regimes),
+                    "majority": majority, "majority_count": count if majority != "split" else None,
+                    "predicted_regime": predicted, "agrees": majority == predicted,
+                    "line_distance": reps[0]["line_distance"]})
+    return out
+
+
+def write_majority_table(rows, sweep_dir: Path):
+    import csv
+    with open(sweep_dir / "points_by_majority.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=MAJORITY_FIELDS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r[k] is None else r[k]) for k in MAJORITY_FIELDS})
 
 
 def write_table(rows, sweep_dir: Path):
@@ -465,6 +530,8 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
     import matplotlib.pyplot as plt
     import numpy as np
     ratios = sorted({r["h_over_delta"] for r in rows})
+    if any(r["replica"] for r in rows):      # one marker per point: its replicas' majority
+        rows = [dict(m, regime=m["majority"]) for m in by_majority(rows)]
     fig, axes = plt.subplots(1, len(ratios), figsize=(5.5 * len(ratios), 4.8), squeeze=False)
     for ax, hd in zip(axes[0], ratios):
         pts = [r for r in rows if r["h_over_delta"] == hd]
@@ -490,6 +557,9 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
             mk, col = MARKERS.get(key, MARKERS["None"])
             ax.scatter(r["G"], r["M"], marker=mk, color=col, s=55, zorder=3,
                        edgecolor="k" if r["agrees"] else col, label=None if key in seen else key)
+            if r.get("replicas", 1) > 1:
+                ax.annotate(f"{r['majority_count'] or '-'}/{r['replicas']}", (r["G"], r["M"]), fontsize=7,
+                            xytext=(5, 4), textcoords="offset points")
             seen.add(key)
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -590,6 +660,9 @@ def main(argv=None):
     r.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                    help="override one deck variable after the parameter helper")
     r.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the predicted C2")
+    r.add_argument("--replicas", type=int, default=1,
+                   help="runs per point, the time step of replica k changed by 1e-6 times 0, +1, -1, +2, ... "
+                        "(default 1)")
     r.add_argument("--prepared", help="use this prepared packing (data file) instead of preparing one")
     r.add_argument("--deck", default=str(DECK), help="shear-cell deck (default examples/shear_cell/in.shear_cell)")
     r.add_argument("--slurm", action="store_true", help="write DIR/sweep.slurm (job array) and submit nothing")
@@ -620,8 +693,15 @@ def main(argv=None):
             plot_phase_diagram(rows, d / "phase_diagram.png", a.v_ratio)
             plot_typical_runs(rows, d, d / "typical_runs.png")
             ok = sum(1 for r in rows if r["agrees"])
-            print(f"{len(rows)} points, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
+            print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
                   "typical_runs.png")
+            if any(r["replica"] for r in rows):
+                majority = by_majority(rows)
+                write_majority_table(majority, d)
+                ok = sum(1 for r in majority if r["agrees"])
+                split = sum(1 for r in majority if r["majority"] == "split")
+                print(f"{len(majority)} points by majority of their replicas, {ok} as predicted, {split} split; "
+                      f"wrote {d}/points_by_majority.csv")
             return
         if a.cmd == "status":
             print("\n".join(status_lines(Path(a.dir))) or "no points")
@@ -635,6 +715,8 @@ def main(argv=None):
             sys.exit(0 if res["status"] in ("done", "skipped") else 1)
         if a.jobs < 1:
             raise SweepError(f"sweep run: --jobs must be >= 1 (got {a.jobs})")
+        if not 1 <= a.replicas <= 1000:
+            raise SweepError(f"sweep run: --replicas must be 1 to 1000 (got {a.replicas})")
         for name in ("G", "M", "h_over_delta"):
             if any(not v > 0 for v in getattr(a, name)):
                 raise SweepError(f"sweep run: --{name.replace('_', '-')} values must be > 0")
@@ -649,8 +731,8 @@ def main(argv=None):
         overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
         out = Path(a.out).resolve()
         out.mkdir(parents=True, exist_ok=True)
-        points = [make_point(out, G, M, hd, a, overrides, variables)
-                  for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M)]
+        points = [make_point(out, G, M, hd, a, overrides, variables, k)
+                  for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M) for k in range(a.replicas)]
         todo = [p for p in points if not (p / "summary.json").exists()]
         if a.slurm:
             if not todo:

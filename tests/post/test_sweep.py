@@ -18,7 +18,8 @@ import pytest
 
 import synthetic
 from meltable_post.regime import read_series
-from meltable_post.sweep import DECK, DECK_RUN_MARK, resume_deck, restart_deck
+from meltable_post.params import shear_cell_params
+from meltable_post.sweep import DECK, DECK_RUN_MARK, by_majority, resume_deck, restart_deck
 
 HERE = Path(__file__).resolve().parent
 POST = HERE.parents[1] / "post"
@@ -125,6 +126,7 @@ def test_other_settings_in_the_same_folder_are_refused(tmp_path):
     (["--var", "no_such_var=1"], ["--var no_such_var", "not a deck variable"]),
     (["--jobs", "0"], ["--jobs must be >= 1"]),
     (["--np", "2"], ["--mpirun none runs one process"]),
+    (["--replicas", "0"], ["--replicas must be 1 to 1000", "got 0"]),
 ])
 def test_bad_input_one_line(tmp_path, args, words):
     p = sweep(tmp_path / "sw", *args, M=("0.5",))
@@ -222,3 +224,45 @@ def test_resume_deck_of_the_shear_cell():
     tail = lines[words.index("read_data") + 1:]
     rtail = [l for l in resume[k + 1:] if l[0] not in ("newton", "communicate", "reset_timestep")]
     assert rtail == tail
+
+
+def test_replicas_change_the_time_step_only_and_extend_a_sweep(tmp_path):
+    """--replicas 3 after a sweep without: the point itself is kept (not run again), replicas 1
+    and 2 run with dt x (1 + 1e-6) and dt x (1 - 1e-6) (the parameter helper's dt, computed
+    here), every other deck variable the same; collect classifies the point by majority."""
+    out = tmp_path / "sw"
+    assert sweep(out, M=("0.5",)).returncode == 0
+    assert len(calls(tmp_path)) == 2                      # packing + the point
+    p = sweep(out, "--replicas", "3", M=("0.5",))
+    assert p.returncode == 0, p.stderr
+    ran = [line.split()[0] for line in calls(tmp_path)[2:]]
+    assert sorted(ran) == ["G1_M0.5_r0.1_rep1", "G1_M0.5_r0.1_rep2"]
+    dt = shear_cell_params(1.0, 0.5, 0.1, h=6.6)["dt"]
+    base = json.loads((out / "G1_M0.5_r0.1" / "params.json").read_text())["deck_variables"]
+    assert base["dt"] == dt
+    for name, want in (("G1_M0.5_r0.1_rep1", dt * (1 + 1e-6)), ("G1_M0.5_r0.1_rep2", dt * (1 - 1e-6))):
+        v = json.loads((out / name / "params.json").read_text())["deck_variables"]
+        assert v["dt"] == want and v["dt"] != dt
+        assert {k: x for k, x in v.items() if k != "dt"} == {k: x for k, x in base.items() if k != "dt"}
+        assert re.search(rf"variable dt +index {re.escape(repr(want))}\n", (out / name / "params.in").read_text())
+    env = dict(os.environ, PYTHONPATH=str(POST))
+    q = subprocess.run([sys.executable, "-m", "meltable_post.sweep", "collect", str(out)], capture_output=True,
+                       text=True, env=env, timeout=120)
+    assert q.returncode == 0, q.stderr
+    assert "1 points by majority of their replicas, 1 as predicted, 0 split" in q.stdout
+    lines = (out / "points_by_majority.csv").read_text().splitlines()
+    assert lines[0].startswith("G,M,h_over_delta,replicas,regimes,majority,majority_count")
+    assert lines[1].startswith("1.0,0.5,0.1,3,cyclic cyclic cyclic,cyclic,3,cyclic,True")
+    assert len((out / "points.csv").read_text().splitlines()) == 4
+
+
+def test_majority_of_replicas():
+    def rows(*regimes, G=1.0):
+        return [{"G": G, "M": 0.5, "h_over_delta": 0.1, "replica": k, "regime": r, "predicted_regime": "cyclic",
+                 "line_distance": 2.0} for k, r in enumerate(regimes)]
+    got = by_majority(rows("cyclic", "fully_melting", "cyclic") + rows("fully_melting", "cyclic", G=2.0)
+                      + rows("cyclic", "fully_melting", "non_melting", G=3.0) + rows("non_melting", G=4.0))
+    assert [(r["G"], r["majority"], r["majority_count"], r["agrees"]) for r in got] == [
+        (1.0, "cyclic", 2, True), (2.0, "split", None, False), (3.0, "split", None, False),
+        (4.0, "non_melting", 1, False)]
+    assert got[0]["regimes"] == "cyclic fully_melting cyclic" and got[0]["replicas"] == 3
