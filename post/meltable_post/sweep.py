@@ -37,7 +37,7 @@ h/Delta, one-order bands; the paper's Fig. 3a) and DIR/typical_runs.png
 (tau/sigma and theta_hat against t/t_gamma, one run per observed regime; Fig. 3b).
 
 `--replicas N` runs each point N times, replica k with the time step
-changed by one part in a million per step of REPLICA_OFFSETS (0, +1, -1,
+changed by one part in a million times replica_offset(k) (0, +1, -1,
 +2, -2, ...: replica 0 is the point itself, in its usual folder; replica k
 > 0 in DIR/G<g>_M<m>_r<h/Delta>_rep<k>/).  The runs are chaotic: such a
 change gives other slips from the first one on (docs/phase-diagram.md).
@@ -100,7 +100,7 @@ def point_name(G: float, M: float, r: float, replica: int = 0) -> str:
     return f"G{G:g}_M{M:g}_r{r:g}" + (f"_rep{replica}" if replica else "")
 
 
-# the time step of replica k: dt (1 + REPLICA_OFFSETS[k] REPLICA_DT_STEP)
+# the time step of replica k: dt (1 + replica_offset(k) REPLICA_DT_STEP)
 REPLICA_DT_STEP = 1e-6
 
 
