@@ -264,9 +264,8 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       const double heat = pair.break_copy(i, j, slots);
       store_record(i, j, flag, rec, slots, copies_this_step_);
       if (history_output) first_hist[i][dnum * jj + history_offset + hs::DISSIPATED_POWER] += heat / dt;
-      const double share_i = pair.heat_share_of_i(i, j);
-      power_atom[i] += share_i * heat / dt;
-      if (j < nlocal) power_atom[j] += (1. - share_i) * heat / dt;
+      /* (share_i is 0, 1/2 or 1: share_i (heat / dt) is (share_i heat) / dt to the bit) */
+      GranularMeltable::tally_contact_heat(power_atom, i, j, nlocal, pair.heat_share_of_i(i, j), heat / dt);
     }
   }
 }

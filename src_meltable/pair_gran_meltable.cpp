@@ -446,8 +446,8 @@ struct GranularMeltable::StepData {
   double dt;
   bool update_history;   /* a real step (not compute pair/gran/local re-evaluating forces) */
   double cdf_sq;         /* contact_distance_factor^2 (compute pair/gran/local's reach) */
-  bool close_reach;      /* contact_distance_factor > 1: pairs apart within it are "close" (release_close_pairs) */
-  double close_sq;       /* contact_distance_factor^2 as stock's pair loop takes it */
+  double close_sq;       /* contact_distance_factor^2 as stock's pair loop takes it (> 1: pairs apart
+                          * within the factor are "close", release_close_pairs) */
   double stretch_limit;  /* a bond stretched beyond this gap breaks in tension: half the skin */
   const double *melt;    /* meltThickness, ghosts included */
   double *power_atom;    /* dissipatedPower (local grains) */
@@ -538,7 +538,6 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.dt = update->dt;
   s.update_history = pg->computeflag() && pg->shearupdate();
   s.cdf_sq = (neighbor->contactDistanceFactor + 1e-16) * (neighbor->contactDistanceFactor + 1e-16);
-  s.close_reach = neighbor->contactDistanceFactor > 1.;
   s.close_sq = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
   s.stretch_limit = 0.5 * neighbor->skin;
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
@@ -606,7 +605,7 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
    * kBondFlag caches MeltableBonds::record_holds_bond_state; kRecordFlag:
    * the pair has a bond record).  As stock, the history of an opened
    * contact is kept until the next rebuild drops it. */
-  if (s.close_reach) release_close_pairs(pg, s);
+  if (s.close_sq > 1.) release_close_pairs(pg, s);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *const flags = first_contact_flag ? first_contact_flag[i] : NULL;
@@ -743,12 +742,7 @@ void GranularMeltable::release_close_pair(const StepData &s, int i, int j, int *
   double &kt = stored[history_slots_ == hs::COUNT ? int(hs::TANGENTIAL_STIFFNESS) : hs::CONTACT_STORED - 1];
   const double energy = mm::clear_close_pair_spring(stored + hs::SHEAR_X, kt);
   if (!(s.update_history && energy != 0.)) return;
-  const double power = energy / s.dt;
-  const bool i_in = edge_heat_inside_ && (s.mask[i] & heat_group_bit_);
-  const bool j_in = edge_heat_inside_ && (s.mask[j] & heat_group_bit_);
-  const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
-  s.power_atom[i] += share_i * power;
-  if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * power;
+  tally_contact_heat(s.power_atom, i, j, s.nlocal, heat_share_of_i(i, j), energy / s.dt);
 }
 
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
@@ -847,8 +841,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     const bool i_in = s.heat_group_read && (s.mask[i] & heat_group_bit_);
     const bool j_in = s.heat_group_read && (s.mask[j] & heat_group_bit_);
     const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
-    s.power_atom[i] += share_i * load.power;
-    if (j < s.nlocal) s.power_atom[j] += (1. - share_i) * load.power;
+    tally_contact_heat(s.power_atom, i, j, s.nlocal, share_i, load.power);
     /* a wet pair without bond has no spring whose stiffness changes: its
      * +0 left out (the tallies start at +0, so adding +0 changes no bit) */
     if (!kWet) {

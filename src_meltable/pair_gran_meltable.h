@@ -102,6 +102,14 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     keep_contacts_step_ = -1;
   }
   double heat_share_of_i(int i, int j) const;
+  /* a contact's dissipated power into the per-grain heat tally
+   * (dissipatedPower): share_i of it to grain i, the rest to j if j is
+   * local (a ghost's share is tallied by its own rank's copy of the pair) */
+  static void tally_contact_heat(double *power_atom, int i, int j, int nlocal, double share_i, double power)
+  {
+    power_atom[i] += share_i * power;
+    if (j < nlocal) power_atom[j] += (1. - share_i) * power;
+  }
   /* melt viscosity of a grain of this type at temperature theta (the
    * type's meltViscosity, or its Arrhenius value under viscosity
    * arrhenius), and the factor c_vis of zeta = c_vis 6 pi eta R* */

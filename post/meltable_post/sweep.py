@@ -494,24 +494,24 @@ def by_majority(rows) -> list[dict]:
     return out
 
 
-def write_majority_table(rows, sweep_dir: Path):
+def write_csv(path: Path, fields: list[str], rows):
+    """rows (dicts) as a CSV file with the columns `fields`; None as an empty cell."""
     import csv
-    with open(sweep_dir / "points_by_majority.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=MAJORITY_FIELDS)
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=fields)
         w.writeheader()
         for r in rows:
-            w.writerow({k: ("" if r[k] is None else r[k]) for k in MAJORITY_FIELDS})
+            w.writerow({k: ("" if r[k] is None else r[k]) for k in fields})
+
+
+def write_majority_table(rows, sweep_dir: Path):
+    write_csv(sweep_dir / "points_by_majority.csv", MAJORITY_FIELDS, rows)
 
 
 def write_table(rows, sweep_dir: Path):
-    import csv
     import h5py
     import numpy as np
-    with open(sweep_dir / "points.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=TABLE_FIELDS)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if r[k] is None else r[k]) for k in TABLE_FIELDS})
+    write_csv(sweep_dir / "points.csv", TABLE_FIELDS, rows)
     with h5py.File(sweep_dir / "points.h5", "w") as h5:
         g = h5.create_group("points")
         for k in TABLE_FIELDS:
