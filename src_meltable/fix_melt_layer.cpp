@@ -34,7 +34,7 @@ using LIGGGHTS::PairStyles::MeltableBonds;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), every_(1), pair_(NULL),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), every_(1), ledger_(true), pair_(NULL),
     meltable_(NULL),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_conduction_(NULL),
     fix_dD_(NULL), fix_pending_(NULL), fix_sink_pending_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
@@ -44,7 +44,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
 {
   count_and_volume_[0] = count_and_volume_[1] = 0.;
   bool have_theta0 = false;
-  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events, edge_contact_heat, every");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "theta0, max_melt_depth, bond_events, edge_contact_heat, every, ledger");
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "theta0") {
@@ -63,6 +63,8 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
       if (!(n >= 1. && n <= 1e9 && n == std::floor(n)))
         kw.fail("every '" + kw.value() + "' (allowed: an integer, 1 <= N <= 1e9, the steps between heat updates)");
       every_ = static_cast<int>(n);
+    } else if (key == "ledger") {
+      ledger_ = kw.flag("yes", "no");
     } else {
       kw.unknown();
     }
@@ -190,6 +192,7 @@ void FixMeltLayer::init()
   connect_properties();
   /* the pair loop tallies conduction between group grains for this fix */
   meltable_->set_heat_model(groupbit, edge_heat_inside_, conductivity_, fix_temp_, fix_conduction_);
+  meltable_->set_stiffness_ledger(ledger_);
   check_time_step();
 
   /* collective; the bonds' owner writes the events */
@@ -314,7 +317,8 @@ bool FixMeltLayer::reports_pair(int i, int j) const
  * group grains of which a melt layer changed this step follows it
  * (MeltableBonds::follow_melt), and the elastic energy the change frees
  * without work is tallied for the contacts with a group grain (output 16,
- * an item of the energy ledger; half counted for each local grain).  Pairs
+ * an item of the energy ledger; half counted for each local grain; not
+ * with ledger no).  Pairs
  * whose two layers did not change are passed over before their distance is
  * taken, those without record and without solid overlap before and after
  * the change (melt_change_is_inert_without_bond) after it.  The counts and
@@ -328,8 +332,13 @@ void FixMeltLayer::follow_melt_pass()
   const int bit = groupbit, nlocal = atom->nlocal;
   MeltableBonds &bonds = meltable_->bonds();
   double formed = bonds_formed_, melted = bonds_melted_, release = melt_elastic_release_;
+  const bool ledger = ledger_;
+  /* Eq. 5 needs both grains in the group, the ledger one */
   for_each_contact(
-      [&](int i, int j) { return (dD[i] != 0. || dD[j] != 0.) && ((mask[i] & bit) || (mask[j] & bit)); },
+      [&](int i, int j) {
+        return (dD[i] != 0. || dD[j] != 0.) &&
+               (ledger ? ((mask[i] & bit) || (mask[j] & bit)) : ((mask[i] & bit) && (mask[j] & bit)));
+      },
       [&](int i, int j, int *flag, bool, double delta) {
         const mc::MeltChange c = mc::melt_change_at_contact(radius[i], radius[j], D[i], D[j], dD[i], dD[j], delta);
         /* most contacts of a melting gouge: only the melt layers touch, no
@@ -349,6 +358,7 @@ void FixMeltLayer::follow_melt_pass()
           const double *rec = bonds.record(i, j, flag);
           old = now = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
         }
+        if (!ledger) return;
         const double half =
             0.5 * mc::melt_change_elastic_release(meltable_->effective_modulus(type[i], type[j]), c, old, now);
         release += j < nlocal ? 2. * half : half;
@@ -571,6 +581,12 @@ void FixMeltLayer::local_sums()
 double FixMeltLayer::compute_vector(int k)
 {
   if (k < 0 || k >= OUT_COUNT) return 0.;
+  if (!ledger_ && (k == OUT_MELT_ELASTIC_RELEASE || k == OUT_STIFFNESS_ELASTIC_RELEASE))
+    error->all(FLERR, k == OUT_MELT_ELASTIC_RELEASE
+                          ? "fix melt/layer: output 16 (melt_elastic_release) is not computed with 'ledger no' "
+                            "(allowed: ledger yes, the default)"
+                          : "fix melt/layer: output 18 (stiffness_elastic_release) is not computed with 'ledger no' "
+                            "(allowed: ledger yes, the default)");
   if (reduced_step_ != update->ntimestep) {
     if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
     if (!sums_fresh_) {

@@ -97,6 +97,9 @@ class FixMeltLayer : public Fix {
    * default) or half to each (split: the outside half is output 13) */
   bool edge_heat_inside_;
   int every_;               /* heat integrated on steps that are multiples of every (keyword every) */
+  /* keyword ledger: outputs 16 and 18 (the elastic energies melt changes
+   * and stiffness changes free, energy-ledger items) are computed */
+  bool ledger_;
   /* per-type (1-based) */
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 

@@ -49,6 +49,10 @@ struct PairParams {
   /* k_s of the conduction (docs/model.md 4.1): the harmonic mean of the two
    * types' thermal conductivities, fix melt/layer's (0 without it) */
   double mean_conductivity;
+  /* the springs' stiffness-change power (the energy ledger's item of
+   * docs/model.md 10.7, not heat) is computed; false: left at 0 (fix
+   * melt/layer ledger no), every other result the same to the bit */
+  bool stiffness_ledger;
 };
 
 /* Masses and radii of the pair (frozen: in the fix freeze group). */
@@ -204,14 +208,22 @@ inline BondSpringStep bond_springs(double *s, contact::ContactGeometry &g, const
     }
     return out;
   }
-  out.w = relative_rotation(w_i, w_j, k.en);
+  /* the rotation in scalars, stored into out member by member: a struct
+   * built on the stack and copied had its vector loads wait on the
+   * narrower stores just made (store forwarding) */
+  const RelativeRotation w = relative_rotation(w_i, w_j, k.en);
+  out.w.wn = w.wn;
+  for (int d = 0; d < 3; d++) out.w.wb[d] = w.wb[d];
   if (p.bond_springs) out.k = bond::stiffness(p.e_star, g.a_b, p.bond_shear_ratio);
   if (update) {
-    const double sq_prev = dot3(bshear, bshear), rq_prev = dot3(broll, broll);
-    out.stiffness_power = (s[history::BOND_ENERGY] - bond::spring_energy(out.k, sq_prev, rq_prev, btwist * btwist)) / dt;
+    if (p.stiffness_ledger) {
+      const double sq_prev = dot3(bshear, bshear), rq_prev = dot3(broll, broll);
+      out.stiffness_power =
+          (s[history::BOND_ENERGY] - bond::spring_energy(out.k, sq_prev, rq_prev, btwist * btwist)) / dt;
+    }
     advance_in_plane(bshear, k.vt, dt, k.en);
-    advance_in_plane(broll, out.w.wb, dt, k.en);
-    btwist += out.w.wn * dt;
+    advance_in_plane(broll, w.wb, dt, k.en);
+    btwist += w.wn * dt;
   }
   if (!(update && g.a_b > 0.)) return out;
   const double sq = dot3(bshear, bshear), rq = dot3(broll, broll);
@@ -305,7 +317,8 @@ MELTABLE_CONTACT_INLINE void tangential_force(double *s, const contact::ContactG
   const double shrmag = std::sqrt(dot3(shear, shear));
   const double kt = contact::hertz_tangential_stiffness(p.geff, g.a_s);
   if (update) {
-    load.stiffness_power += contact::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
+    if (p.stiffness_ledger)
+      load.stiffness_power += contact::spring_stiffening_power(spring_energy_prev, kt, xi_sq_prev, dt);
     s[history::TANGENTIAL_STIFFNESS] = kt;
   }
   for (int d = 0; d < 3; d++) Ft[d] = -(kt * shear[d]);

@@ -84,7 +84,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     bonds_(lmp), pair_params_stride_(0), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
     melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
-    viscous_factor_(1.0), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
+    viscous_factor_(1.0), stiffness_ledger_(true), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
     fix_heat_temp_(NULL), fix_conduction_(NULL), keep_contacts_step_(-1),
     kept_contacts_step_(-1), kept_contacts_build_(-1)
 {
@@ -477,6 +477,7 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_springs = bond_springs_;
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
+  p.stiffness_ledger = stiffness_ledger_;
   p.melt_viscosity = 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);   /* docs: "mixing" */
   const int n_k = int(heat_conductivity_.size());
   p.mean_conductivity =
@@ -634,7 +635,14 @@ void GranularMeltable::compute_force(PairGran *pg, int eflag, int vflag, int add
         *flag &= ~MeltableBonds::kBondFlag;
         continue;
       }
-      if (keep_contacts) kept_contacts_.push_back({i, j, flag});
+      if (keep_contacts) {
+        /* member by member in place: an entry built on the stack and copied
+         * had its 16-byte load wait on the narrower stores (store forwarding) */
+        EvaluatedContact &kept = kept_contacts_.emplace_back();
+        kept.i = i;
+        kept.j = j;
+        kept.flag = flag;
+      }
       /* on a plain step, the sub-models specialised at compile time for a
        * pair with a record, a melt-involved or a dry pair without one (the
        * same arithmetic as the general path takes for it) */
@@ -842,9 +850,10 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     const bool j_in = s.heat_group_read && (s.mask[j] & heat_group_bit_);
     const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
     tally_contact_heat(s.power_atom, i, j, s.nlocal, share_i, load.power);
-    /* a wet pair without bond has no spring whose stiffness changes: its
-     * +0 left out (the tallies start at +0, so adding +0 changes no bit) */
-    if (!kWet) {
+    /* a wet pair without bond has no spring whose stiffness changes, and
+     * without the ledger nothing is computed: their +0 left out (the
+     * tallies start at +0, so adding +0 changes no bit) */
+    if (!kWet && p.stiffness_ledger) {
       s.stiffness_atom[i] += 0.5 * load.stiffness_power;
       if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
     }

@@ -91,13 +91,25 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     fix_heat_temp_ = temp;
     fix_conduction_ = conduction;
   }
+  /* whether the pair loop computes the springs' stiffness-change power
+   * (stiffnessPower, fix melt/layer's output 18): fix melt/layer's keyword
+   * ledger; nothing else the loop computes depends on it */
+  void set_stiffness_ledger(bool on)
+  {
+    stiffness_ledger_ = on;
+    tabulate_pair_params();
+  }
   void clear_heat_model()
   {
+    stiffness_ledger_ = true;
     heat_group_bit_ = 0;
     edge_heat_inside_ = false;
     heat_conductivity_.clear();
     /* the table as pair_params gives it without conductivities */
-    for (meltable::model::PairParams &p : pair_params_) p.mean_conductivity = 0.;
+    for (meltable::model::PairParams &p : pair_params_) {
+      p.mean_conductivity = 0.;
+      p.stiffness_ledger = true;
+    }
     fix_heat_temp_ = fix_conduction_ = NULL;
     keep_contacts_step_ = -1;
   }
@@ -203,6 +215,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   const double *activation_temp_;       /* meltViscosityActivationTemperature (arrhenius) */
   const double *reference_temp_;        /* meltViscosityReferenceTemperature (arrhenius) */
   double viscous_factor_;         /* meltViscousFactor scalar, default 1 */
+  /* stiffnessPower computed (set_stiffness_ledger: fix melt/layer's ledger
+   * keyword; true without the fix) */
+  bool stiffness_ledger_;
 
   /* per-atom fixes */
   LAMMPS_NS::FixPropertyAtom *fix_melt_;

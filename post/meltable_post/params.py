@@ -65,7 +65,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       bond_strength_bulk_fraction: float = BOND_STRENGTH_BULK_FRACTION,
                       bond_strength_fraction: float | None = None, bond_springs: str = "on",
                       broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
-                      edge_contact_heat: str = "inside", wall_contain: str = "no", heat_every: int = 1) -> dict:
+                      edge_contact_heat: str = "inside", wall_contain: str = "no", heat_every: int = 1,
+                      ledger: str = "no") -> dict:
     """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
 
     eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
@@ -86,12 +87,15 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     the solid cores of molten grains, docs/model.md 10.21).
     heat_every: fix melt/layer keyword every (heat integrated every N steps; 1 = every step,
     docs/fix_melt_layer.md "Heat every N steps").
+    ledger: fix melt/layer keyword ledger (no: its outputs 16 and 18, the energy ledger's elastic
+    items, are not computed, which changes no other result; yes computes them).
     """
     for name, value, allowed in (("bond_springs", bond_springs, ("on", "off")),
                                  ("broken_bond", broken_bond, ("frozen_reference", "hertz")),
                                  ("heat_loss_temperature", heat_loss_temperature, ("mean", "face", "layer")),
                                  ("edge_contact_heat", edge_contact_heat, ("inside", "split")),
-                                 ("wall_contain", wall_contain, ("no", "yes"))):
+                                 ("wall_contain", wall_contain, ("no", "yes")),
+                                 ("ledger", ledger, ("no", "yes"))):
         if value not in allowed:
             raise ValueError(f"{name} must be one of {', '.join(allowed)} (got {value!r})")
     if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
@@ -134,7 +138,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
         "sigma_u": sigma_u, "bond_springs": bond_springs, "broken_bond": broken_bond,
         "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
-        "wall_contain": wall_contain, "heat_every": heat_every,
+        "wall_contain": wall_contain, "heat_every": heat_every, "ledger": ledger,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
         "dt": dt,
         # for information
@@ -145,7 +149,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
 
 # deck variables that are words (index style), with the default a parameter file without them gets
 WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_temperature": "mean",
-                  "edge_contact_heat": "inside", "wall_contain": "no", "heat_every": 1}
+                  "edge_contact_heat": "inside", "wall_contain": "no", "heat_every": 1, "ledger": "no"}
 
 
 def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
@@ -219,6 +223,9 @@ def main(argv=None):
     ap.add_argument("--heat-every", type=int, default=1,
                     help="integrate heat and melt every N steps (fix melt/layer every; default 1; "
                          "docs/fix_melt_layer.md)")
+    ap.add_argument("--ledger", choices=("no", "yes"), default="no",
+                    help="fix melt/layer ledger: yes also computes its outputs 16 and 18 (the energy ledger's "
+                         "elastic items; no other result changes; default no)")
     ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,
                     help="time step as a fraction of the Hertz collision time of two unit grains at unit "
                          "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
@@ -236,7 +243,7 @@ def main(argv=None):
                               broken_bond=a.broken_bond, viscous_number=a.viscous_number, eta=a.eta,
                               tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
                               edge_contact_heat=a.edge_contact_heat, wall_contain=a.wall_contain,
-                              dt_fraction=a.dt_fraction, heat_every=a.heat_every)
+                              dt_fraction=a.dt_fraction, heat_every=a.heat_every, ledger=a.ledger)
     except ValueError as err:
         ap.error(str(err))
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")

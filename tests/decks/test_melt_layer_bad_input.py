@@ -69,6 +69,13 @@ CASES = {
                                       "allowed: every x timestep <= 0.5 x"]),
     "timestep_beyond_viscous_time": (dict(visc="fix m5 all property/global meltViscosity peratomtype 1.0e4"),
                                      ["fix melt/layer", "timestep 0.0001", "viscous time", "allowed: timestep <= 1 x"]),
+    "bad_ledger": (dict(fixargs="theta0 1.0 ledger maybe"), ["fix melt/layer", "ledger 'maybe'", "allowed: yes, no"]),
+    # outputs 16 and 18 are not computed with ledger no: reading one stops the run, naming it and the keyword
+    "ledger_no_output_16": (dict(fixargs="theta0 1.0 ledger no\nthermo_style custom step f_heat[16]"),
+                            ["fix melt/layer", "output 16 (melt_elastic_release)", "'ledger no'",
+                             "allowed: ledger yes"]),
+    "ledger_no_output_18": (dict(fixargs="theta0 1.0 ledger no\nthermo_style custom step f_heat[18]"),
+                            ["fix melt/layer", "output 18 (stiffness_elastic_release)", "'ledger no'"]),
 }
 
 

@@ -107,7 +107,8 @@ def runs():
     head, body = split_deck(DECK.read_text())
     (wd / "in.A").write_text(head + "read_data ${data}\n" + body + thermo_all() + f"run {N1}\n"
                              "write_restart cell.restart\n" + f"run {N2}\n" + FINAL.format(state="state.A"))
-    variables = {"params": "params.in", "restart_every": 0}
+    # ledger yes: every output of fix melt/layer, the ledger's items too
+    variables = {"params": "params.in", "restart_every": 0, "ledger": "yes"}
     a, _, _ = run_deck(wd / "in.A", WRITER, wd, dict(variables, data="prepared.data", out="A"), log="log.A")
     out = {"A": (a, read_last(wd / "state.A"))}
     for n in READERS:

@@ -72,3 +72,14 @@ def test_heat_every_is_written_and_bounded_by_the_conduction_time():
     for bad in (0, 2.5, -1):
         with pytest.raises(ValueError, match="heat_every"):
             shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, heat_every=bad)
+
+
+def test_ledger_is_written_and_checked():
+    from meltable_post.params import deck_variables
+    """ledger goes to the deck as the fix melt/layer keyword (default no); only no or yes."""
+    assert "variable ledger                index no\n" in deck_variables(
+        shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6), 100)
+    assert "variable ledger                index yes\n" in deck_variables(
+        shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, ledger="yes"), 100)
+    with pytest.raises(ValueError, match="ledger must be one of no, yes"):
+        shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, ledger="on")

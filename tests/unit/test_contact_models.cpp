@@ -43,6 +43,7 @@ mm::PairParams params()
   p.bond_springs = true;
   p.bond_damping = true;
   p.broken_bond_frozen = false;
+  p.stiffness_ledger = true;
   return p;
 }
 
@@ -301,6 +302,55 @@ TEST(BondSprings, StiffnessChangeIsALedgerItemNotHeat)
   ASSERT_TRUE(b.bonded);
   EXPECT_EQ(power, 0.);
   EXPECT_REL(b.stiffness_power * dt, e_prev - 0.5 * Ks * xi * xi, 1e-12);
+}
+
+/* Without the ledger (fix melt/layer ledger no) the stiffness-change power
+ * is left at 0 and nothing else changes: springs, forces and heat the same
+ * to the bit, for the Mindlin spring (sticking with a changed k_t, and
+ * slipping) and a bond whose a_b changed under loaded springs. */
+TEST(StiffnessLedger, OffLeavesOnlyTheLedgerItemAtZero)
+{
+  mm::PairParams on = params(), off = params();
+  off.stiffness_ledger = false;
+  const mc::ContactGeometry g = mc::contact_geometry(0.5, 0.5, 0., 0., 0.99, 0.);
+  const double kt = 8. * on.geff * std::sqrt(0.25 * 0.01), dt = 1e-4;
+  const mm::ContactKinematics k = {{0., 0., 1.}, -0.01, {0.02, -0.01, 0.}};
+  for (double xi : {1e-6, 2. * on.mu * 100. / kt}) {   /* sticking, slipping */
+    double s_on[hs::COUNT] = {}, s_off[hs::COUNT] = {};
+    s_on[hs::SHEAR_X] = s_off[hs::SHEAR_X] = xi;
+    s_on[hs::TANGENTIAL_STIFFNESS] = s_off[hs::TANGENTIAL_STIFFNESS] = 0.9 * kt;
+    mm::ContactLoad l_on = {}, l_off = {};
+    l_on.Fn = l_off.Fn = 100.;
+    mm::tangential_force(s_on, g, on, 0.3, k, dt, true, l_on);
+    mm::tangential_force(s_off, g, off, 0.3, k, dt, true, l_off);
+    EXPECT_NE(l_on.stiffness_power, 0.);
+    EXPECT_EQ(l_off.stiffness_power, 0.);
+    EXPECT_EQ(l_on.power, l_off.power);
+    for (int d = 0; d < 3; d++) EXPECT_EQ(l_on.Ft[d], l_off.Ft[d]);
+    for (int m = 0; m < hs::COUNT; m++) EXPECT_EQ(s_on[m], s_off[m]);
+  }
+  const double R = 0.5, db = 1e-3, xi_b = 1e-5;
+  const mm::ContactKinematics kb = {{1., 0., 0.}, 0., {0., 3e-3, -1e-3}};
+  const double w_i[3] = {0.1, 0.2, -0.3}, w_j[3] = {0., -0.1, 0.05};
+  double s_on[hs::COUNT] = {}, s_off[hs::COUNT] = {};
+  for (double *s : {s_on, s_off}) {
+    s[hs::DELTA_B] = db;
+    s[hs::BOND_SHEAR_Y] = xi_b;
+    s[hs::BOND_ROLL_Z] = 1e-4;
+    s[hs::BOND_TWIST] = -2e-4;
+    s[hs::BOND_ENERGY] = 1e-9;
+  }
+  mc::ContactGeometry g_on = mc::contact_geometry(R, R, 0., 0., 2. * R - db, db), g_off = g_on;
+  double p_on = 0., p_off = 0.;
+  const mm::BondSpringStep b_on = mm::bond_springs(s_on, g_on, on, kb, w_i, w_j, dt, true, 1., true, p_on);
+  const mm::BondSpringStep b_off = mm::bond_springs(s_off, g_off, off, kb, w_i, w_j, dt, true, 1., true, p_off);
+  ASSERT_TRUE(b_on.bonded);
+  ASSERT_TRUE(b_off.bonded);
+  EXPECT_NE(b_on.stiffness_power, 0.);
+  EXPECT_EQ(b_off.stiffness_power, 0.);
+  EXPECT_EQ(p_on, p_off);
+  EXPECT_EQ(b_on.mode, b_off.mode);
+  for (int m = 0; m < hs::COUNT; m++) EXPECT_EQ(s_on[m], s_off[m]);
 }
 
 TEST(BondSprings, TensionBreakAtTheStrength)
