@@ -57,10 +57,11 @@ def ledger_deck(text, every="${nsteps}"):
                       "stiffness_elastic_release")
     pair = "pair_style      gran model meltable tangential history"
     assert text.count(pair) == 1, "the shear deck's pair_style changed"
-    ledger = "variable ledger index no"
-    assert text.count(ledger) == 1, "the shear deck's ledger default changed"
+    # fix melt/layer's ledger on whatever the parameter file or the deck's default says
+    ledger = "ledger ${ledger}"
+    assert text.count(ledger) == 1, "the shear deck's fix melt/layer line changed"
     out = (text.replace(pair, pair + " contact_output yes")
-           .replace(ledger, "variable ledger index yes")
+           .replace(ledger, "ledger yes")
            .replace("compute ke_gouge gouge ke", extra)
            .replace(f"c_ke_gouge {WALL.ref('driver_work')}",
                     f"c_ke_gouge c_erot {WALL.refs('dashpot_heat', 'load_work', 'wall_vy')} {items} "
