@@ -58,9 +58,10 @@ target_compile_options(lmp_meltable PRIVATE -Wall -Wno-unused-parameter)
 # contact loop gains complete unrolling of its 3-vector loops and loop
 # unswitching (docs/performance.md, "Compiler flags").  No fast-math: the
 # IEEE operations and their order are the source's, so results are bit for
-# bit those of -O2 (bench/bit_identity.py).  -fno-math-errno only drops the
-# errno test around each square root (nothing reads errno; the root itself
-# is the same IEEE operation).
+# bit those of -O2 (bench/bit_identity.py).  -fno-math-errno: the math
+# functions need not set errno (nothing here reads it), so a square root is
+# the bare IEEE instruction without a test and a call for negative
+# arguments; the results are the same.
 set(MELTABLE_PACKAGE_OPT_FLAGS "-O3 -fno-math-errno" CACHE STRING
     "Optimisation flags of the package's sources in Release builds (stock LIGGGHTS: -O2)")
 separate_arguments(_meltable_opt_flags UNIX_COMMAND "${MELTABLE_PACKAGE_OPT_FLAGS}")

@@ -191,8 +191,7 @@ void FixMeltLayer::init()
   }
   connect_properties();
   /* the pair loop tallies conduction between group grains for this fix */
-  meltable_->set_heat_model(groupbit, edge_heat_inside_, conductivity_, fix_temp_, fix_conduction_);
-  meltable_->set_stiffness_ledger(ledger_);
+  meltable_->set_heat_model(groupbit, edge_heat_inside_, conductivity_, fix_temp_, fix_conduction_, ledger_);
   check_time_step();
 
   /* collective; the bonds' owner writes the events */
@@ -333,7 +332,7 @@ void FixMeltLayer::follow_melt_pass()
   MeltableBonds &bonds = meltable_->bonds();
   double formed = bonds_formed_, melted = bonds_melted_, release = melt_elastic_release_;
   const bool ledger = ledger_;
-  /* Eq. 5 needs both grains in the group, the ledger one */
+  /* Eq. 5 needs both grains in the group; output 16 one of them */
   for_each_contact(
       [&](int i, int j) {
         return (dD[i] != 0. || dD[j] != 0.) &&
@@ -584,9 +583,9 @@ double FixMeltLayer::compute_vector(int k)
   if (!ledger_ && (k == OUT_MELT_ELASTIC_RELEASE || k == OUT_STIFFNESS_ELASTIC_RELEASE))
     error->all(FLERR, k == OUT_MELT_ELASTIC_RELEASE
                           ? "fix melt/layer: output 16 (melt_elastic_release) is not computed with 'ledger no' "
-                            "(allowed: ledger yes, the default)"
+                            "(allowed: ledger yes)"
                           : "fix melt/layer: output 18 (stiffness_elastic_release) is not computed with 'ledger no' "
-                            "(allowed: ledger yes, the default)");
+                            "(allowed: ledger yes)");
   if (reduced_step_ != update->ntimestep) {
     if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
     if (!sums_fresh_) {

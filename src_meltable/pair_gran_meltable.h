@@ -80,24 +80,21 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * (model::heat_share_of_i; group bit 0: half to each grain), and the
    * conduction between two group grains the pair loop evaluates for it
    * (docs/model.md 4.1: per-type conductivity, temperatures, the per-atom
-   * conductionPower it fills each step; one pass over the neighbours) */
+   * conductionPower it fills each step; one pass over the neighbours), and
+   * its keyword ledger: whether the pair loop computes the springs'
+   * stiffness-change power (stiffnessPower, its output 18; nothing else the
+   * loop computes depends on it) */
   void set_heat_model(int heat_group_bit, bool edge_heat_inside, const std::vector<double> &conductivity,
-                      LAMMPS_NS::FixPropertyAtom *temp, LAMMPS_NS::FixPropertyAtom *conduction)
+                      LAMMPS_NS::FixPropertyAtom *temp, LAMMPS_NS::FixPropertyAtom *conduction,
+                      bool stiffness_ledger)
   {
     heat_group_bit_ = heat_group_bit;
     edge_heat_inside_ = edge_heat_inside;
     heat_conductivity_ = conductivity;
+    stiffness_ledger_ = stiffness_ledger;
     tabulate_pair_params();
     fix_heat_temp_ = temp;
     fix_conduction_ = conduction;
-  }
-  /* whether the pair loop computes the springs' stiffness-change power
-   * (stiffnessPower, fix melt/layer's output 18): fix melt/layer's keyword
-   * ledger; nothing else the loop computes depends on it */
-  void set_stiffness_ledger(bool on)
-  {
-    stiffness_ledger_ = on;
-    tabulate_pair_params();
   }
   void clear_heat_model()
   {
@@ -215,7 +212,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   const double *activation_temp_;       /* meltViscosityActivationTemperature (arrhenius) */
   const double *reference_temp_;        /* meltViscosityReferenceTemperature (arrhenius) */
   double viscous_factor_;         /* meltViscousFactor scalar, default 1 */
-  /* stiffnessPower computed (set_stiffness_ledger: fix melt/layer's ledger
+  /* stiffnessPower computed (set_heat_model: fix melt/layer's ledger
    * keyword; true without the fix) */
   bool stiffness_ledger_;
 

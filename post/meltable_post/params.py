@@ -38,6 +38,8 @@ MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell
                              # paper's cell has no walls; docs/model.md section 10)
 BROKEN_BOND = "hertz"        # a broken bond returns to Hertz (the paper's literal rule); the option
                              # frozen_reference locks in the melt compaction (measured: docs/model.md 10.10)
+LEDGER = "no"                # fix melt/layer ledger: its outputs 16 and 18 (diagnostics) left out; the
+                             # deck's own default too (examples/shear_cell/in.shear_cell)
 DT_FRACTION = 0.02           # dt = 0.02 of the Hertz collision time of two unit grains at unit speed (a
                              # numerical choice, docs/model.md 10.25; the quick example takes 0.05)
 CONDUCTION_DT_FRACTION = 0.1  # dt <= 0.1 of the conduction time of a grain of diameter D_MIN (fix melt/layer warns above)
@@ -66,7 +68,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       bond_strength_fraction: float | None = None, bond_springs: str = "on",
                       broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
                       edge_contact_heat: str = "inside", wall_contain: str = "no", heat_every: int = 1,
-                      ledger: str = "no") -> dict:
+                      ledger: str = LEDGER) -> dict:
     """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
 
     eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
@@ -149,7 +151,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
 
 # deck variables that are words (index style), with the default a parameter file without them gets
 WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_temperature": "mean",
-                  "edge_contact_heat": "inside", "wall_contain": "no", "heat_every": 1, "ledger": "no"}
+                  "edge_contact_heat": "inside", "wall_contain": "no", "heat_every": 1, "ledger": LEDGER}
 
 
 def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
@@ -223,7 +225,7 @@ def main(argv=None):
     ap.add_argument("--heat-every", type=int, default=1,
                     help="integrate heat and melt every N steps (fix melt/layer every; default 1; "
                          "docs/fix_melt_layer.md)")
-    ap.add_argument("--ledger", choices=("no", "yes"), default="no",
+    ap.add_argument("--ledger", choices=("no", "yes"), default=LEDGER,
                     help="fix melt/layer ledger: yes also computes its outputs 16 and 18 (the energy ledger's "
                          "elastic items; no other result changes; default no)")
     ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,

@@ -20,12 +20,16 @@ THERMO = "thermo_style    custom step time"
 STIFFNESS = "compute smax all reduce max f_stiffnessPower\ncompute smin all reduce min f_stiffnessPower\n"
 
 
+FORMAT = "thermo_modify   format float %.15g"
+
+
 def deck_with_outputs(text, names):
     """The deck with every named fix melt/layer output and the range of stiffnessPower in its
-    thermo (at full precision, as the deck writes it)."""
-    assert text.count(THERMO) == 1, "the shear deck's thermo_style changed"
+    thermo, written to the last bit (%.17g)."""
+    assert text.count(THERMO) == 1 and text.count(FORMAT) == 1, "the shear deck's thermo changed"
     cols = HEAT.refs(*names)
-    return text.replace(THERMO, STIFFNESS + THERMO + f" c_smax c_smin {cols}")
+    return (text.replace(THERMO, STIFFNESS + THERMO + f" c_smax c_smin {cols}")
+            .replace(FORMAT, "thermo_modify   format float %.17g"))
 
 
 @pytest.fixture(scope="module")

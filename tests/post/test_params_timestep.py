@@ -75,8 +75,8 @@ def test_heat_every_is_written_and_bounded_by_the_conduction_time():
 
 
 def test_ledger_is_written_and_checked():
-    from meltable_post.params import deck_variables
     """ledger goes to the deck as the fix melt/layer keyword (default no); only no or yes."""
+    from meltable_post.params import deck_variables
     assert "variable ledger                index no\n" in deck_variables(
         shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6), 100)
     assert "variable ledger                index yes\n" in deck_variables(
