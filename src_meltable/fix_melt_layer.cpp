@@ -580,12 +580,12 @@ void FixMeltLayer::local_sums()
 double FixMeltLayer::compute_vector(int k)
 {
   if (k < 0 || k >= OUT_COUNT) return 0.;
-  if (!ledger_ && (k == OUT_MELT_ELASTIC_RELEASE || k == OUT_STIFFNESS_ELASTIC_RELEASE))
-    error->all(FLERR, k == OUT_MELT_ELASTIC_RELEASE
-                          ? "fix melt/layer: output 16 (melt_elastic_release) is not computed with 'ledger no' "
-                            "(allowed: ledger yes)"
-                          : "fix melt/layer: output 18 (stiffness_elastic_release) is not computed with 'ledger no' "
-                            "(allowed: ledger yes)");
+  if (!ledger_ && (k == OUT_MELT_ELASTIC_RELEASE || k == OUT_STIFFNESS_ELASTIC_RELEASE)) {
+    char buf[160];
+    snprintf(buf, sizeof(buf), "%s: output %d (%s) is not computed with 'ledger no' (allowed: ledger yes)", kStyle,
+             k + 1, k == OUT_MELT_ELASTIC_RELEASE ? "melt_elastic_release" : "stiffness_elastic_release");
+    error->all(FLERR, buf);
+  }
   if (reduced_step_ != update->ntimestep) {
     if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
     if (!sums_fresh_) {
