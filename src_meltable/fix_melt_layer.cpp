@@ -34,7 +34,8 @@ using LIGGGHTS::PairStyles::MeltableBonds;
 static const char *const kStyle = "fix melt/layer";
 
 FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), every_(1), ledger_(true), pair_(NULL),
+  : Fix(lmp, narg, arg), theta0_(0.), max_melt_depth_(1.), edge_heat_inside_(true), every_(1), ledger_(true), ledger_sums_complete_(true),
+    pair_(NULL),
     meltable_(NULL),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_conduction_(NULL),
     fix_dD_(NULL), fix_pending_(NULL), fix_sink_pending_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
@@ -415,6 +416,7 @@ void FixMeltLayer::end_of_step()
   double stiffness_release = stiffness_release_, heat_outside = heat_outside_;
   double heat_generated = heat_generated_, heat_added = heat_added_, heat_removed = heat_removed_;
   const GrainHeatArrays grains = grain_heat_arrays();
+  if (!ledger_) ledger_sums_complete_ = false;
   for (int i = 0; i < nlocal; i++) {
     dD[i] = 0.;
     /* the springs' stiffness-change energy: a ledger item of every grain (output 18) */
@@ -577,15 +579,30 @@ void FixMeltLayer::local_sums()
   reduced_step_ = -1;
 }
 
+/* Outputs 16 and 18 are read only where they hold every step: not with
+ * ledger no, nor where the restart file this run continues was written
+ * after steps with ledger no (ledger_sums_complete_, the same on every
+ * rank). */
+void FixMeltLayer::check_ledger_output(int k) const
+{
+  if (ledger_ && ledger_sums_complete_) return;
+  const char *name = k == OUT_MELT_ELASTIC_RELEASE ? "melt_elastic_release" : "stiffness_elastic_release";
+  char buf[320];
+  if (!ledger_)
+    snprintf(buf, sizeof(buf), "%s: output %d (%s) is not computed with 'ledger no' (allowed: ledger yes)", kStyle,
+             k + 1, name);
+  else
+    snprintf(buf, sizeof(buf),
+             "%s: output %d (%s) leaves out the steps run with 'ledger no' before the restart file this run "
+             "continues (allowed: ledger yes in every run since the data file)",
+             kStyle, k + 1, name);
+  error->all(FLERR, buf);
+}
+
 double FixMeltLayer::compute_vector(int k)
 {
   if (k < 0 || k >= OUT_COUNT) return 0.;
-  if (!ledger_ && (k == OUT_MELT_ELASTIC_RELEASE || k == OUT_STIFFNESS_ELASTIC_RELEASE)) {
-    char buf[160];
-    snprintf(buf, sizeof(buf), "%s: output %d (%s) is not computed with 'ledger no' (allowed: ledger yes)", kStyle,
-             k + 1, k == OUT_MELT_ELASTIC_RELEASE ? "melt_elastic_release" : "stiffness_elastic_release");
-    error->all(FLERR, buf);
-  }
+  if (k == OUT_MELT_ELASTIC_RELEASE || k == OUT_STIFFNESS_ELASTIC_RELEASE) check_ledger_output(k);
   if (reduced_step_ != update->ntimestep) {
     if (!sums_valid_) error->all(FLERR, "fix melt/layer: output requested before the first run");
     if (!sums_fresh_) {
@@ -609,20 +626,26 @@ double FixMeltLayer::compute_vector(int k)
 }
 
 /* restart: the cumulative counters (summed over ranks; rank 0 keeps them
- * after reading), after a version and a count (checked on reading) */
-/* 1: the count alone (sessions 1-3); 2: without the stiffness release (session 4); both refused */
-static const double kRestartVersion = 3.;
-static const int kRestartValues = 11;
+ * after reading) and whether outputs 16 and 18 hold every step
+ * (ledger_sums_complete_, 1 or 0), after a version and a count (checked on
+ * reading) */
+/* 1: the count alone (sessions 1-3); 2: without the stiffness release (session 4); both refused.
+ * 3: without the ledger flag: read as complete (a file that 72818a3 to 12bdd41 wrote with ledger no is
+ *    not; docs/fix_melt_layer.md) */
+static const double kRestartVersion = 4.;
+static const int kRestartSums = 11;
+static const int kRestartValues = kRestartSums + 1;
 
 void FixMeltLayer::write_restart(FILE *fp)
 {
-  double mine[kRestartValues] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
-                                 heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
-                                 break_elastic_release_, stiffness_release_};
+  double mine[kRestartSums] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
+                               heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
+                               break_elastic_release_, stiffness_release_};
   double all[kRestartValues + 2];
-  MPI_Allreduce(mine, all + 2, kRestartValues, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine, all + 2, kRestartSums, MPI_DOUBLE, MPI_SUM, world);
   all[0] = kRestartVersion;
   all[1] = kRestartValues;
+  all[2 + kRestartSums] = ledger_sums_complete_ ? 1. : 0.;
   if (comm->me == 0) {
     int size = (kRestartValues + 2) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -633,10 +656,13 @@ void FixMeltLayer::write_restart(FILE *fp)
 void FixMeltLayer::restart(char *buf)
 {
   const double *v = reinterpret_cast<const double *>(buf);
-  if (v[0] != kRestartVersion || v[1] != kRestartValues)
+  const bool without_flag = v[0] == 3. && v[1] == kRestartSums;
+  if (!without_flag && (v[0] != kRestartVersion || v[1] != kRestartValues))
     error->all(FLERR, "fix melt/layer: the restart file holds another version of this fix's state "
                       "(written by another meltable version; rerun from the data file)");
   v += 2;
+  /* every rank: compute_vector's check of outputs 16 and 18 is collective */
+  ledger_sums_complete_ = without_flag || v[kRestartSums] != 0.;
   const bool keep = comm->me == 0;
   heat_generated_ = keep ? v[0] : 0.;
   heat_removed_ = keep ? v[1] : 0.;

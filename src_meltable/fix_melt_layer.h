@@ -88,6 +88,7 @@ class FixMeltLayer : public Fix {
   double apply_pending_heat(int i, const GrainHeatArrays &a) const;
   void local_sums();
   bool melt_changed_here() const;
+  void check_ledger_output(int k) const;
   void bond_events_of_step();
 
   double theta0_;
@@ -100,6 +101,9 @@ class FixMeltLayer : public Fix {
   /* keyword ledger: outputs 16 and 18 (the elastic energies melt changes
    * and stiffness changes free, energy-ledger items) are computed */
   bool ledger_;
+  /* outputs 16 and 18 hold every step of the run and of those its restart
+   * file continues: false once a step ran with ledger no (restart state) */
+  bool ledger_sums_complete_;
   /* per-type (1-based) */
   std::vector<double> conductivity_, capacity_, theta_m_, latent_;
 

@@ -78,17 +78,60 @@ CASES = {
                             ["fix melt/layer", "output 18 (stiffness_elastic_release)", "'ledger no'"]),
 }
 
+# A run with `ledger {first}`, its restart file, and a run from it with ledger yes that reads
+# output 16 (or 18): the sums left out the first run's steps, which the restart file records.
+PROPERTIES = "\n".join(GOOD[k] for k in ("visc", "k", "cp", "tm")) + """
+fix m1 all property/global youngsModulus peratomtype 1.0e4
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model meltable tangential history
+pair_coeff * *
+timestep 1e-4
+fix integrate all nve/sphere
+"""
+RESTART_AFTER_LEDGER = TWO_GRAINS.format(newton="newton off") + PROPERTIES + """fix heat all melt/layer theta0 1.0 ledger {first}
+run 10
+write_restart ledger.restart
+clear
+atom_modify map array
+read_restart ledger.restart
+newton off
+communicate single vel yes
+""" + PROPERTIES + """fix heat all melt/layer theta0 1.0 ledger yes
+thermo_style custom step f_heat[{output}]
+run 10
+"""
+RESTART_AFTER_LEDGER_NO = ["fix melt/layer", "output 16 (melt_elastic_release)",
+                           "leaves out the steps run with 'ledger no' before the restart file",
+                           "allowed: ledger yes in every run since the data file"]
 
 
 def catalogue():
     """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
-    return table_catalogue("fix melt/layer", BASE, GOOD, CASES)
+    yield from table_catalogue("fix melt/layer", BASE, GOOD, CASES)
+    yield dict(command="fix melt/layer", case="ledger_yes_after_restart_of_ledger_no",
+               deck=RESTART_AFTER_LEDGER.format(first="no", output=16),
+               good=RESTART_AFTER_LEDGER.format(first="yes", output=16), expected=RESTART_AFTER_LEDGER_NO,
+               variables=None, setup=None)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_error(name):
     changes, expected = CASES[name]
     expect_error(f"melt_layer_bad_input/{name}", BASE.format(**dict(GOOD, **changes)), expected)
+
+
+@pytest.mark.parametrize("output", [16, 18])
+def test_ledger_yes_after_restart_of_ledger_no(output):
+    """The restart file records that outputs 16 and 18 left out steps (ledger no): a run from it
+    with ledger yes stops where it reads one; from a restart of ledger yes it reads them."""
+    expected = [w.replace("16 (melt_elastic_release)", f"{output} (stiffness_elastic_release)")
+                if output == 18 else w for w in RESTART_AFTER_LEDGER_NO]
+    expect_error(f"melt_layer_bad_input/restart_ledger_no_{output}",
+                 RESTART_AFTER_LEDGER.format(first="no", output=output), expected)
+    expect_good_deck_runs(f"melt_layer_bad_input/restart_ledger_yes_{output}",
+                          RESTART_AFTER_LEDGER.format(first="yes", output=output), 20)
 
 
 def test_good_deck_runs():

@@ -87,14 +87,38 @@ def test_restart_of_another_state_version_is_refused(prepared):
     run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": 10, "n2": 10,
                                                 "restart": "r.restart", "state": "stateA"}, log="log.A")
     blob = (wd / "r.restart").read_bytes()
-    header = struct.pack("dd", 3.0, 11.0)           # fix melt/layer: version 3, 11 values
+    header = struct.pack("dd", 4.0, 12.0)           # fix melt/layer: version 4, 12 values
     assert blob.count(header) == 1
-    (wd / "old.restart").write_bytes(blob.replace(header, struct.pack("dd", 2.0, 11.0)))
+    (wd / "old.restart").write_bytes(blob.replace(header, struct.pack("dd", 2.0, 12.0)))
     deck = (HERE / "in.restart_read").read_text()
     proc, error, text = first_error("restart.version.read", deck, {"deckdir": HERE, "n2": 10,
                                                                    "restart": wd / "old.restart", "state": "s"})
     assert proc.returncode != 0 and error, text[-2000:]
     assert "fix melt/layer: the restart file holds another version of this fix's state" in error
+
+
+def test_restart_of_state_version_3_is_read(prepared):
+    """A restart file of the fix's state version 3 (the 11 sums, without version 4's record of
+    steps run with ledger no) is read: the run from it is the run from the version-4 file, bit for
+    bit.  The version-3 file is the version-4 one with the record cut out (the block's size, the
+    header and the 12th value)."""
+    import struct
+    wd = workdir("restart.version3")
+    run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": 200, "n2": 200,
+                                                "restart": "r.restart", "state": "stateA"}, log="log.A")
+    blob = (wd / "r.restart").read_bytes()
+    header = struct.pack("dd", 4.0, 12.0)
+    at = blob.index(header)
+    assert blob.count(header) == 1 and struct.unpack("i", blob[at - 4:at])[0] == 14 * 8
+    sums = blob[at + 16:at + 16 + 11 * 8]
+    assert struct.unpack("d", blob[at + 16 + 11 * 8:at + 16 + 12 * 8])[0] == 1.0   # every step with ledger yes
+    old = blob[:at - 4] + struct.pack("i", 13 * 8) + struct.pack("dd", 3.0, 11.0) + sums + blob[at + 16 + 12 * 8:]
+    (wd / "v3.restart").write_bytes(old)
+    for name, restart in (("B4", "r.restart"), ("B3", "v3.restart")):
+        run_deck(HERE / "in.restart_read", 1, wd, {"deckdir": HERE, "n2": 200, "restart": restart,
+                                                   "state": f"state{name}"}, log=f"log.{name}")
+    np.testing.assert_array_equal(read_last(wd / "stateB3").data, read_last(wd / "stateB4").data)
+    np.testing.assert_array_equal(read_last(wd / "stateB4").data, read_last(wd / "stateA").data)
 
 
 def test_contact_output_changes_nothing_computed(prepared):
