@@ -26,27 +26,33 @@ endif()
 option(MELTABLE_BUILD_TESTS "Build the unit tests and register the deck tests with ctest" ON)
 
 # The instruction set: every source (stock LIGGGHTS, the package, the unit
-# tests) compiled for the build machine's processor by default, with
-# -ffp-contract=off so that no a*b+c becomes a fused multiply-add: the
-# results stay those of a generic build, bit for bit (docs/building.md,
-# docs/performance.md "The build machine's instruction set").  Empty: the
-# compiler's default; any other value goes to -march= (x86-64-v3, znver3, ...:
-# a cluster whose compute nodes differ from the machine that builds).
+# tests) compiled for the build machine's processor by default.  Always
+# (whatever the instruction set, where the compiler takes it)
+# -ffp-contract=off: no a*b+c becomes a fused multiply-add, so the results
+# do not depend on MELTABLE_ARCH, bit for bit (bench/bit_identity.py;
+# docs/building.md, docs/performance.md "The build machine's instruction
+# set").  MELTABLE_ARCH empty: the compiler's default; any other value goes
+# to -march= (x86-64-v3, znver3, ...: for a cluster whose compute nodes
+# differ from the machine that builds).
 set(MELTABLE_ARCH "native" CACHE STRING
     "-march= of every source (native: the build machine's processor; empty: the compiler's default)")
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-ffp-contract=off" MELTABLE_FP_CONTRACT_OFF_ACCEPTED)
+if(MELTABLE_FP_CONTRACT_OFF_ACCEPTED)
+  add_compile_options(-ffp-contract=off)
+endif()
 if(NOT MELTABLE_ARCH STREQUAL "")
-  include(CheckCXXCompilerFlag)
-  check_cxx_compiler_flag("-march=${MELTABLE_ARCH}" MELTABLE_ARCH_ACCEPTED_${MELTABLE_ARCH})
-  check_cxx_compiler_flag("-ffp-contract=off" MELTABLE_FP_CONTRACT_OFF_ACCEPTED)
-  if(MELTABLE_ARCH_ACCEPTED_${MELTABLE_ARCH} AND MELTABLE_FP_CONTRACT_OFF_ACCEPTED)
-    add_compile_options("-march=${MELTABLE_ARCH}" -ffp-contract=off)
-    message(STATUS "meltable: compiling for -march=${MELTABLE_ARCH} (-ffp-contract=off)")
+  string(MAKE_C_IDENTIFIER "${MELTABLE_ARCH}" _meltable_arch_id)
+  check_cxx_compiler_flag("-march=${MELTABLE_ARCH}" MELTABLE_ARCH_ACCEPTED_${_meltable_arch_id})
+  if(MELTABLE_ARCH_ACCEPTED_${_meltable_arch_id})
+    add_compile_options("-march=${MELTABLE_ARCH}")
+    message(STATUS "meltable: compiling for -march=${MELTABLE_ARCH}")
   elseif(MELTABLE_ARCH STREQUAL "native")
-    message(STATUS "meltable: the compiler does not take -march=native; the generic instruction set")
+    message(STATUS "meltable: the compiler does not take -march=native; its default instruction set")
   else()
     message(FATAL_ERROR "meltable: MELTABLE_ARCH '${MELTABLE_ARCH}': the compiler does not take "
-            "-march=${MELTABLE_ARCH} with -ffp-contract=off (allowed: native, a processor name the compiler "
-            "knows, or empty for its default)")
+            "-march=${MELTABLE_ARCH} (allowed: native, a processor name the compiler knows, or empty for "
+            "its default)")
   endif()
 endif()
 

@@ -663,6 +663,10 @@ void FixMeltLayer::restart(char *buf)
   v += 2;
   /* every rank: compute_vector's check of outputs 16 and 18 is collective */
   ledger_sums_complete_ = without_flag || v[kRestartSums] != 0.;
+  if (without_flag && comm->me == 0)
+    error->warning(FLERR, "fix melt/layer: the restart file holds this fix's state of version 3, without the "
+                          "record of steps run with 'ledger no': outputs 16 and 18 are read as complete "
+                          "(they are not if a run of commits 72818a3 to 12bdd41 wrote it with ledger no)");
   const bool keep = comm->me == 0;
   heat_generated_ = keep ? v[0] : 0.;
   heat_removed_ = keep ? v[1] : 0.;

@@ -90,7 +90,7 @@ pair_coeff * *
 timestep 1e-4
 fix integrate all nve/sphere
 """
-RESTART_AFTER_LEDGER = TWO_GRAINS.format(newton="newton off") + PROPERTIES + """fix heat all melt/layer theta0 1.0 ledger {first}
+RESTART_AFTER_LEDGER = TWO_GRAINS.format(newton="newton off") + PROPERTIES + """fix heat all melt/layer theta0 1.0 ledger {first}  # the run before write_restart
 run 10
 write_restart ledger.restart
 clear
@@ -122,14 +122,15 @@ def test_error(name):
     expect_error(f"melt_layer_bad_input/{name}", BASE.format(**dict(GOOD, **changes)), expected)
 
 
-@pytest.mark.parametrize("output", [16, 18])
-def test_ledger_yes_after_restart_of_ledger_no(output):
+@pytest.mark.parametrize("output,nranks", [(16, 1), (18, 1), (16, 2)])
+def test_ledger_yes_after_restart_of_ledger_no(output, nranks):
     """The restart file records that outputs 16 and 18 left out steps (ledger no): a run from it
-    with ledger yes stops where it reads one; from a restart of ledger yes it reads them."""
+    with ledger yes stops where it reads one (on 2 ranks too: every rank reads the record); from
+    a restart of ledger yes it reads them."""
     expected = [w.replace("16 (melt_elastic_release)", f"{output} (stiffness_elastic_release)")
                 if output == 18 else w for w in RESTART_AFTER_LEDGER_NO]
-    expect_error(f"melt_layer_bad_input/restart_ledger_no_{output}",
-                 RESTART_AFTER_LEDGER.format(first="no", output=output), expected)
+    expect_error(f"melt_layer_bad_input/restart_ledger_no_{output}_np{nranks}",
+                 RESTART_AFTER_LEDGER.format(first="no", output=output), expected, nranks=nranks)
     expect_good_deck_runs(f"melt_layer_bad_input/restart_ledger_yes_{output}",
                           RESTART_AFTER_LEDGER.format(first="yes", output=output), 20)
 

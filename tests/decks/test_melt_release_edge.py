@@ -77,7 +77,7 @@ def elastic_energy(d1, d2):
                          ids=["first_heated_other_outside", "second_heated_other_outside", "both_in_group"])
 def test_melt_release_is_the_closed_form(hot, group, nranks):
     wd = workdir(f"melt_release_edge/{hot}_{group.replace(' ', '_')}_np{nranks}")
-    outputs = HEAT.refs("melt_elastic_release", "melt_fraction")
+    outputs = HEAT.refs("melt_elastic_release")
     deck = wd / "in.deck"
     deck.write_text(DECK.format(grid="2 1 1" if nranks == 2 else "1 1 1", half=GAP / 2, hot=hot, group=group,
                                 E=E, nu=NU, outputs=outputs, steps=STEPS))

@@ -99,26 +99,38 @@ def test_restart_of_another_state_version_is_refused(prepared):
 
 def test_restart_of_state_version_3_is_read(prepared):
     """A restart file of the fix's state version 3 (the 11 sums, without version 4's record of
-    steps run with ledger no) is read: the run from it is the run from the version-4 file, bit for
-    bit.  The version-3 file is the version-4 one with the record cut out (the block's size, the
-    header and the 12th value)."""
+    steps run with ledger no) is read, as complete: the run from it is the run from the
+    version-4 file, bit for bit, in the grains' state and in the fix's cumulative sums, outputs 16
+    and 18 included (read there, so their check passes).  The version-3 file is the version-4
+    one with the record cut out (the block's size, the header and the 12th value)."""
     import struct
     wd = workdir("restart.version3")
-    run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": 200, "n2": 200,
-                                                "restart": "r.restart", "state": "stateA"}, log="log.A")
+    ba, _, _ = run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": N1, "n2": N2,
+                                                           "restart": "r.restart", "state": "stateA"}, log="log.A")
+    sums = ("heat_generated", "bonds_formed", "melt_elastic_release", "stiffness_elastic_release")
+    for name in sums:
+        assert ba[-2][HEAT(name)][-1] != 0, name       # at the restart: something to carry
     blob = (wd / "r.restart").read_bytes()
     header = struct.pack("dd", 4.0, 12.0)
     at = blob.index(header)
     assert blob.count(header) == 1 and struct.unpack("i", blob[at - 4:at])[0] == 14 * 8
-    sums = blob[at + 16:at + 16 + 11 * 8]
+    values = blob[at + 16:at + 16 + 11 * 8]
     assert struct.unpack("d", blob[at + 16 + 11 * 8:at + 16 + 12 * 8])[0] == 1.0   # every step with ledger yes
-    old = blob[:at - 4] + struct.pack("i", 13 * 8) + struct.pack("dd", 3.0, 11.0) + sums + blob[at + 16 + 12 * 8:]
+    old = blob[:at - 4] + struct.pack("i", 13 * 8) + struct.pack("dd", 3.0, 11.0) + values + blob[at + 16 + 12 * 8:]
     (wd / "v3.restart").write_bytes(old)
+    runs = {}
     for name, restart in (("B4", "r.restart"), ("B3", "v3.restart")):
-        run_deck(HERE / "in.restart_read", 1, wd, {"deckdir": HERE, "n2": 200, "restart": restart,
-                                                   "state": f"state{name}"}, log=f"log.{name}")
+        blocks, _, _ = run_deck(HERE / "in.restart_read", 1, wd, {"deckdir": HERE, "n2": N2, "restart": restart,
+                                                                  "state": f"state{name}"}, log=f"log.{name}")
+        runs[name] = blocks[-1]
+    # the version-3 file is read with a warning that says what it cannot tell
+    assert "state of version 3" in (wd / "log.B3").read_text()
+    assert "state of version 3" not in (wd / "log.B4").read_text()
     np.testing.assert_array_equal(read_last(wd / "stateB3").data, read_last(wd / "stateB4").data)
     np.testing.assert_array_equal(read_last(wd / "stateB4").data, read_last(wd / "stateA").data)
+    for name in sums:
+        np.testing.assert_array_equal(runs["B3"][HEAT(name)], runs["B4"][HEAT(name)])
+        np.testing.assert_array_equal(runs["B4"][HEAT(name)], ba[-1][HEAT(name)])
 
 
 def test_contact_output_changes_nothing_computed(prepared):
