@@ -477,12 +477,33 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_springs = bond_springs_;
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
-  p.stiffness_ledger = stiffness_ledger_;
   p.melt_viscosity = 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);   /* docs: "mixing" */
+  set_heat_fields(itype, jtype, p);
+  return p;
+}
+
+/* What fix melt/layer sets of a type pair's parameters (set_heat_model):
+ * the conduction's mean conductivity (0 without the fix) and the ledger
+ * switch; the one owner of those fields for pair_params and
+ * clear_heat_model. */
+void GranularMeltable::set_heat_fields(int itype, int jtype, mm::PairParams &p) const
+{
+  p.stiffness_ledger = stiffness_ledger_;
   const int n_k = int(heat_conductivity_.size());
   p.mean_conductivity =
       itype < n_k && jtype < n_k ? meltable::harmonic_mean(heat_conductivity_[itype], heat_conductivity_[jtype]) : 0.;
-  return p;
+}
+
+void GranularMeltable::clear_heat_model()
+{
+  stiffness_ledger_ = true;
+  heat_group_bit_ = 0;
+  edge_heat_inside_ = false;
+  heat_conductivity_.clear();
+  for (int i = 0; i < pair_params_stride_; i++)
+    for (int j = 0; j < pair_params_stride_; j++) set_heat_fields(i, j, pair_params_[i * pair_params_stride_ + j]);
+  fix_heat_temp_ = fix_conduction_ = NULL;
+  keep_contacts_step_ = -1;
 }
 
 /* The sub-models' parameters of every type pair, once per init (the

@@ -96,20 +96,10 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     fix_heat_temp_ = temp;
     fix_conduction_ = conduction;
   }
-  void clear_heat_model()
-  {
-    stiffness_ledger_ = true;
-    heat_group_bit_ = 0;
-    edge_heat_inside_ = false;
-    heat_conductivity_.clear();
-    /* the table as pair_params gives it without conductivities */
-    for (meltable::model::PairParams &p : pair_params_) {
-      p.mean_conductivity = 0.;
-      p.stiffness_ledger = true;
-    }
-    fix_heat_temp_ = fix_conduction_ = NULL;
-    keep_contacts_step_ = -1;
-  }
+  /* fix melt/layer gone (its destructor): no heat group, no conduction,
+   * the ledger computed; the table's heat fields follow (set_heat_fields:
+   * the registry that tabulate_pair_params reads may be gone at teardown) */
+  void clear_heat_model();
   double heat_share_of_i(int i, int j) const;
   /* a contact's dissipated power into the per-grain heat tally
    * (dissipatedPower): share_i of it to grain i, the rest to j if j is
@@ -162,6 +152,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   }
   double arrhenius_contact_viscosity(int i, int j, int itype, int jtype, const meltable::model::PairParams &p) const;
   meltable::model::PairParams pair_params(int itype, int jtype) const;
+  void set_heat_fields(int itype, int jtype, meltable::model::PairParams &p) const;
   void tabulate_pair_params();
   void prepare_step(LAMMPS_NS::PairGran *pg, StepData &s, int addflag);
   /* which pairs compute_pair was instantiated for (the caller checks) */

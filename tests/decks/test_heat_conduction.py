@@ -86,3 +86,28 @@ def test_harmonic_mean_of_two_conductivities(tmp_path):
                                          cp=CP, theta_m=10.0, theta0=0.0, dt=dt, nsteps=nsteps, every=nsteps))
     a = read_last(wd / "state")
     assert a["f_Temp"][0] - a["f_Temp"][1] == pytest.approx(math.exp(-a.step * dt / tau), rel=1e-7)
+
+
+def test_unfix_stops_conduction_and_the_pair_goes_on():
+    """`unfix` of fix melt/layer clears the pair style's heat model (GranularMeltable::
+    clear_heat_model) and the pair style runs on: the two grains conduct during the first run (the
+    closed form's decay), keep their temperatures to the bit through a second run without the fix
+    (nothing integrates heat), and a fix melt/layer defined again (set_heat_model after the clear)
+    conducts again at the same rate from there."""
+    grains = [Grain(1, 2 * R1, RHO, -(R1 - DELTA / 2), 0, 0), Grain(1, 2 * R2, RHO, R2 - DELTA / 2, 0, 0)]
+    m1, m2 = (4 / 3 * math.pi * R**3 * RHO for R in (R1, R2))
+    a = math.sqrt(R1 * R2 / (R1 + R2) * DELTA)
+    tau = 1 / (2 * a * K * (1 / (m1 * CP) + 1 / (m2 * CP)))
+    dt, nsteps = 2.5e-6 * tau, 8000
+    stage2 = ("thermo_style custom step\nunfix heat\nrun 8000\n"
+              "fix heat all melt/layer theta0 0.0\nrun 8000")
+    wd = workdir("conduction.unfix")
+    _, dumps = run_thermal(wd, grains, 1, ["set atom 1 property/atom Temp 1.0", "set atom 2 property/atom Temp 0.0"],
+                           box=((-1.5, 1.5), (-1.5, 1.5), (-1.5, 1.5)), stage2=stage2,
+                           k=K, cp=CP, theta_m=10.0, theta0=0.0, dt=dt, nsteps=nsteps, every=8000)
+    by_step = {d.step: d for d in dumps}
+    first, without, again = by_step[nsteps], by_step[2 * nsteps], by_step[3 * nsteps]
+    diff = lambda d: d["f_Temp"][0] - d["f_Temp"][1]
+    assert diff(first) == pytest.approx(math.exp(-nsteps * dt / tau), rel=1e-6)
+    assert list(without["f_Temp"]) == list(first["f_Temp"])
+    assert diff(again) == pytest.approx(diff(first) * math.exp(-nsteps * dt / tau), rel=1e-6)
