@@ -165,7 +165,14 @@ def commit() -> str:
     return head + ("+changes" if changed else "")
 
 
-def record(path: Path, table: list[str], notes: list[str]) -> None:
+def banner(log_text: str) -> str:
+    """The executable's version from a log's banner (with the build's instruction set:
+    "LIGGGHTS-PUBLIC 3.8.0 + meltable 0.1.0, -march=native"), or "unknown"."""
+    m = re.search(r"^LIGGGHTS \(Version (.+)\)\s*$", log_text, re.M)
+    return m.group(1) if m else "unknown"
+
+
+def record(path: Path, table: list[str], notes: list[str], version: str = "unknown") -> None:
     """Replace the suite-record block of `path` with the table and how it was made."""
     text = path.read_text()
     if RECORD_BEGIN not in text or RECORD_END not in text:
@@ -174,7 +181,7 @@ def record(path: Path, table: list[str], notes: list[str]) -> None:
     binding = os.environ.get("OMPI_MCA_hwloc_base_binding_policy", "none (meltable_post.run default)")
     block = [RECORD_BEGIN, "",
              f"Recorded by `bench/suite.py --record` on {datetime.date.today().isoformat()}, machine "
-             f"{machine()}, commit {commit()}, Open MPI binding {binding}:", "",
+             f"{machine()}, commit {commit()}, executable {version}, Open MPI binding {binding}:", "",
              "```sh", cmd, "```", "", *table, "", *notes, *([""] if notes else []), RECORD_END]
     head, rest = text.split(RECORD_BEGIN, 1)
     tail = rest.split(RECORD_END, 1)[1]
@@ -196,7 +203,7 @@ def main():
     ap.add_argument("--record", type=Path, help="also write the table into this file's suite-record block")
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
-    rows, notes = {}, []
+    rows, notes, version = {}, [], "unknown"
     for size in a.sizes:
         wd = Path(a.work) / size
         wd.mkdir(parents=True, exist_ok=True)
@@ -213,9 +220,12 @@ def main():
             for _ in range(a.repeats):
                 for name, exe, deck, variables in todo:
                     peak = run_measuring_peak_rss(deck, nranks, wd, variables, exe)
-                    f = dict(log_figures((wd / "log.bench").read_text()), peak_rss_mb=peak)
+                    text = (wd / "log.bench").read_text()
+                    if exe == lmp and version == "unknown":
+                        version = banner(text)
+                    f = dict(log_figures(text), peak_rss_mb=peak)
                     rows.setdefault((size, nranks, name), []).append(f)
-    print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp}")
+    print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp} ({version})")
     table = ["| size | atoms | ranks | case | ns / atom-step | / stock | speed-up vs 1 rank | MB / rank | "
              "peak RSS MB / rank | "
              + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (9 + len(SPLIT)) + "|"]
@@ -231,7 +241,7 @@ def main():
                      f"{fs[0]['memory_mb']:.1f} | {statistics.median(f['peak_rss_mb'] for f in fs):.1f} | {split} |")
     print("\n".join(table + notes))
     if a.record:
-        record(a.record, table, notes)
+        record(a.record, table, notes, version)
     return 0
 
 

@@ -75,13 +75,15 @@ foreach(f IN LISTS _staged)
 endforeach()
 
 # A version header without a build date (Make.sh stamps the date, which would
-# force a rebuild of every file that includes it on each reconfigure).
+# force a rebuild of every file that includes it on each reconfigure), naming
+# the instruction set the build compiled for (MELTABLE_ARCH_BUILT, CMakeLists),
+# so that a log's banner says which build ran.
 file(READ "${LIGGGHTS_PRISTINE_SRC}/version_liggghts.txt" _ver)
 file(READ "${LIGGGHTS_PRISTINE_SRC}/version_liggghts_branch.txt" _branch)
 string(STRIP "${_ver}" _ver)
 string(STRIP "${_branch}" _branch)
 meltable_write_if_different("${LIGGGHTS_STAGE_DIR}/version_liggghts.h"
-  "#define LIGGGHTS_VERSION \"${_branch} ${_ver} + meltable ${PROJECT_VERSION}\"\n")
+  "#define LIGGGHTS_VERSION \"${_branch} ${_ver} + meltable ${PROJECT_VERSION}, ${MELTABLE_ARCH_BUILT}\"\n")
 
 # --- 3. style headers ----------------------------------------------------------
 # Run LIGGGHTS's own Make.sh (style and models) in a scratch folder holding

@@ -33,7 +33,7 @@ set(MELTABLE_ONE_RANK_DECK_TESTS
     test_bad_input test_melt_layer_bad_input test_wall_bad_input test_errors_catalogue
     test_shear_cell_restart test_shear_cell_resume test_shear_cell_ledger test_soak_short
     test_dissipation_closure test_wall_contain test_heat_every test_bond_events_file test_close_pairs
-    test_ledger_switch)
+    test_ledger_switch test_banner)
 foreach(kind_dir deck:decks build:build post:post)
   string(REPLACE ":" ";" _kd "${kind_dir}")
   list(GET _kd 0 kind)
