@@ -24,7 +24,8 @@ the same size and rank count, the speed-up over 1 rank (a strong-scaling table w
 largest rank (bench/peak_rss.py: the whole process, executable and MPI included), and its Pair /
 Neigh / Comm / Outpt / Other split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
-With --record FILE the table, with the date, machine, commit and command, also replaces the
+With --record FILE the table, with the date, machine, commit, the executable's version (its banner,
+with the instruction set of its build) and command, also replaces the
 block between `<!-- suite-record begin -->` and `<!-- suite-record end -->` in FILE (for
 docs/performance.md).
 
