@@ -3,9 +3,9 @@
 log for its record (docs/performance.md), so that a figure says which build ran."""
 import re
 import sys
+from pathlib import Path
 
 from lmprun import workdir
-from pathlib import Path
 
 from meltable_post.run import REPO, lmp_executable, run_deck
 
@@ -24,8 +24,10 @@ def test_banner_names_the_instruction_set():
     arch = re.search(r"^MELTABLE_ARCH:STRING=(.*)$", cache.read_text(), re.M) if cache.exists() else None
     if arch:
         value = arch.group(1)
-        built = (f"-march={value}", "generic") if value == "native" else (f"-march={value}" if value else "generic",)
-        assert version.endswith(tuple(", " + b for b in built)), (version, value)
+        built = f"-march={value}" if value else "generic"
+        # native: "generic" where the compiler does not take it
+        allowed = {built, "generic"} if value == "native" else {built}
+        assert version.rsplit(", ", 1)[1] in allowed, (version, value)
 
 
 def test_banner_of_a_log_without_one():

@@ -80,28 +80,16 @@ CASES = {
 
 # A run with `ledger {first}`, its restart file, and a run from it with ledger yes that reads
 # output 16 (or 18): the sums left out the first run's steps, which the restart file records.
-PROPERTIES = "\n".join(GOOD[k] for k in ("visc", "k", "cp", "tm")) + """
-fix m1 all property/global youngsModulus peratomtype 1.0e4
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model meltable tangential history
-pair_coeff * *
-timestep 1e-4
-fix integrate all nve/sphere
-"""
-RESTART_AFTER_LEDGER = TWO_GRAINS.format(newton="newton off") + PROPERTIES + """fix heat all melt/layer theta0 1.0 ledger {first}  # the run before write_restart
-run 10
-write_restart ledger.restart
-clear
-atom_modify map array
-read_restart ledger.restart
-newton off
-communicate single vel yes
-""" + PROPERTIES + """fix heat all melt/layer theta0 1.0 ledger yes
-thermo_style custom step f_heat[{output}]
-run 10
-"""
+# Both runs are the good deck: the first as it is, the second after read_restart with its
+# properties, pair style and fix defined again.
+FIX_LINE = "fix heat all melt/layer "
+_first_run = BASE.format(**dict(GOOD, fixargs="theta0 1.0 ledger {first}  # the run before write_restart"))
+_grains = TWO_GRAINS.format(newton=GOOD["newton"])
+_properties, _after_fix = BASE.format(**GOOD)[len(_grains):].split(FIX_LINE)
+_tail = _after_fix.split("\n", 1)[1]            # timestep, integration, run
+RESTART_AFTER_LEDGER = (_first_run + "write_restart ledger.restart\nclear\natom_modify map array\n"
+                        "read_restart ledger.restart\nnewton off\ncommunicate single vel yes\n" + _properties
+                        + FIX_LINE + "theta0 1.0 ledger yes\nthermo_style custom step f_heat[{output}]\n" + _tail)
 RESTART_AFTER_LEDGER_NO = ["fix melt/layer", "output 16 (melt_elastic_release)",
                            "leaves out the steps run with 'ledger no' before the restart file",
                            "allowed: ledger yes in every run since the data file"]

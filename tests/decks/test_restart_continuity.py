@@ -110,13 +110,16 @@ def test_restart_of_state_version_3_is_read(prepared):
     sums = ("heat_generated", "bonds_formed", "melt_elastic_release", "stiffness_elastic_release")
     for name in sums:
         assert ba[-2][HEAT(name)][-1] != 0, name       # at the restart: something to carry
+    # the fix's block: an int (its size in bytes), then version, count and the values, doubles
+    n_sums, d = 11, 8
     blob = (wd / "r.restart").read_bytes()
-    header = struct.pack("dd", 4.0, 12.0)
+    header = struct.pack("dd", 4.0, n_sums + 1)
     at = blob.index(header)
-    assert blob.count(header) == 1 and struct.unpack("i", blob[at - 4:at])[0] == 14 * 8
-    values = blob[at + 16:at + 16 + 11 * 8]
-    assert struct.unpack("d", blob[at + 16 + 11 * 8:at + 16 + 12 * 8])[0] == 1.0   # every step with ledger yes
-    old = blob[:at - 4] + struct.pack("i", 13 * 8) + struct.pack("dd", 3.0, 11.0) + values + blob[at + 16 + 12 * 8:]
+    sums_at, end = at + 2 * d, at + 2 * d + (n_sums + 1) * d
+    assert blob.count(header) == 1 and struct.unpack("i", blob[at - 4:at])[0] == (n_sums + 3) * d
+    assert struct.unpack("d", blob[end - d:end])[0] == 1.0      # the record: every step with ledger yes
+    old = (blob[:at - 4] + struct.pack("i", (n_sums + 2) * d) + struct.pack("dd", 3.0, n_sums)
+           + blob[sums_at:end - d] + blob[end:])
     (wd / "v3.restart").write_bytes(old)
     runs = {}
     for name, restart in (("B4", "r.restart"), ("B3", "v3.restart")):
