@@ -19,7 +19,10 @@ each on the rank counts of --ranks (default 1 and 2).  With --heat-every N cell 
 two slip cases run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5
 every N steps; with the main executable only).  Prints, per case: the cost per atom-step of the
 whole loop in ns (loop time x ranks / (atoms x steps), median), the ratio to stock of
-the same size and rank count, the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
+the same size and rank count, the touching pairs per atom of the state the case starts from (the
+data file or the slip's restart, counted by meltable_post.contacts.touching_pairs) and the ratio
+to stock per contact (the cost per contact-step over stock's: a case with more contacts costs more
+per atom-step at the same price per contact), the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
 4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
 largest rank (bench/peak_rss.py: the whole process, executable and MPI included), and its Pair /
 Neigh / Comm / Outpt / Other split (Other: the fixes).
@@ -51,8 +54,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
+from meltable_post.contacts import touching_pairs  # noqa: E402
+from meltable_post.dump import read_steps  # noqa: E402
 from meltable_post.outputs import MELT_LAYER  # noqa: E402
+from meltable_post.packing import read_atoms, read_box  # noqa: E402
 from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
 from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, read_thermo, run_deck  # noqa: E402
 
@@ -64,6 +72,8 @@ SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers"
          "8k": {"seed": 1, "nx": 34, "nz": 17, "layers": 16}, "30k": {"seed": 1, "nx": 66, "nz": 33, "layers": 14}}
 SLIP_SEARCH_STEPS, SLIP_RESTART_EVERY = 700_000, 10_000
 SPLIT = ("Pair", "Neigh", "Comm", "Outpt", "Other")
+PERIODIC = (True, False, True)    # boundary p f p of both shear decks
+GOUGE_TYPE = 1                    # the decks exclude the pairs of two wall grains (types 2, 3) from their lists
 HEAT = MELT_LAYER.of("heat")      # fix melt/layer of the shear deck
 
 
@@ -93,6 +103,22 @@ def run_measuring_peak_rss(deck: Path, nranks: int, wd: Path, variables: dict, e
     if len(peaks) != nranks:
         raise RuntimeError(f"peak_rss: {len(peaks)} of {nranks} ranks wrote their peak memory ({out}.RANK)")
     return max(peaks) / 1024.
+
+
+def start_contacts(wd: Path, variables: dict) -> tuple[int, int]:
+    """(touching pairs, atoms) of the state a case starts from: its data file, or, for a case
+    resumed from a restart, the snapshot of the restart's step in the dump its run wrote
+    (OUT.grains, which a resumed run appends to; the latest snapshot of that step).  Pairs of two wall grains are not counted (the decks' lists exclude them)."""
+    if "data" in variables:
+        rows = np.array(list(read_atoms(str(wd / variables["data"])).values()))
+        types, radius, x, box = rows[:, 1], 0.5 * rows[:, 2], rows[:, 4:7], read_box(str(wd / variables["data"]))
+    else:
+        step = int(variables["restart_file"].rsplit(".", 1)[1])
+        first = read_steps(wd / f"{variables['out']}.grains").get(step)
+        if first is None:
+            raise RuntimeError(f"{wd / variables['out']}.grains has no snapshot of the restart's step {step}")
+        types, radius, x, box = first["type"], first["radius"], first.cols("x", "y", "z"), first.box
+    return touching_pairs(x, radius, box, PERIODIC, counted=types == GOUGE_TYPE), len(types)
 
 
 def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
@@ -204,7 +230,7 @@ def main():
     ap.add_argument("--record", type=Path, help="also write the table into this file's suite-record block")
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
-    rows, notes, version = {}, [], "unknown"
+    rows, notes, version, contacts = {}, [], "unknown", {}
     for size in a.sizes:
         wd = Path(a.work) / size
         wd.mkdir(parents=True, exist_ok=True)
@@ -225,11 +251,13 @@ def main():
                     if exe == lmp and version == "unknown":
                         version = banner(text)
                     f = dict(log_figures(text), peak_rss_mb=peak)
+                    if (size, name) not in contacts:
+                        contacts[(size, name)] = start_contacts(wd, variables)[0]
                     rows.setdefault((size, nranks, name), []).append(f)
     print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp} ({version})")
-    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | speed-up vs 1 rank | MB / rank | "
-             "peak RSS MB / rank | "
-             + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (9 + len(SPLIT)) + "|"]
+    table = ["| size | atoms | ranks | case | ns / atom-step | / stock | contacts / atom | / stock per contact | "
+             "speed-up vs 1 rank | MB / rank | peak RSS MB / rank | "
+             + " | ".join(f"{s} %" for s in SPLIT) + " |", "|---" * (11 + len(SPLIT)) + "|"]
     for (size, nranks, name), fs in rows.items():
         cost = statistics.median(f["loop"] * nranks / (f["atoms"] * f["steps"]) for f in fs)
         wall = {n: statistics.median(g["loop"] for g in rows[(size, n, name)]) for n in a.ranks
@@ -237,8 +265,10 @@ def main():
         stock = statistics.median(g["loop"] for g in rows[(size, nranks, "stock")])
         speedup = f"{wall[1] / wall[nranks]:.2f}" if nranks > 1 and 1 in wall else ""
         split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
-        table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | "
-                     f"{statistics.median(f['loop'] for f in fs) / stock:.3f} | {speedup} | "
+        to_stock = statistics.median(f["loop"] for f in fs) / stock
+        n_contacts, n_stock = contacts[(size, name)], contacts[(size, "stock")]
+        table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | {to_stock:.3f} | "
+                     f"{n_contacts / fs[0]['atoms']:.3f} | {to_stock * n_stock / n_contacts:.3f} | {speedup} | "
                      f"{fs[0]['memory_mb']:.1f} | {statistics.median(f['peak_rss_mb'] for f in fs):.1f} | {split} |")
     print("\n".join(table + notes))
     if a.record:

@@ -178,3 +178,39 @@ def read_last_contacts(path, keywords, compute_id: str = "contacts", history=HIS
     if not snaps:
         raise ValueError(f"{path}: no snapshot")
     return snaps[-1]
+
+
+def touching_pairs(x, radius, box, periodic=(True, False, True), counted=None) -> int:
+    """The number of touching pairs of a packing: i < j with |x_i - x_j| < R_i + R_j, squared as
+    the pair loops test it (r^2 < (R_i + R_j)^2), the minimum image along the `periodic` axes of
+    `box` ((3, 2): lo hi per axis).  `counted`: a boolean mask of the grains whose pairs count; a
+    pair of two grains outside it is left out (the shear decks' wall grains, whose own pairs
+    `neigh_modify exclude` keeps out of the neighbour lists).  numpy, independent of LIGGGHTS's
+    lists: the grains sorted by x, each block of them tested against every grain within
+    2 max(R) in x of the block (through the boundary where x is periodic), each pair once."""
+    order = np.argsort(np.asarray(x, dtype=float)[:, 0], kind="stable")
+    x = np.asarray(x, dtype=float)[order]
+    radius = np.asarray(radius, dtype=float)[order]
+    n = len(x)
+    counted = np.ones(n, dtype=bool) if counted is None else np.asarray(counted, dtype=bool)[order]
+    box = np.asarray(box, dtype=float)[:, :2]
+    length = box[:, 1] - box[:, 0]
+    wrap = np.array(periodic, dtype=bool)
+    reach = 2. * radius.max() if n else 0.
+    rows = 256
+    total = 0
+    for start in range(0, n, rows):
+        i = np.arange(start, min(start + rows, n))
+        near = (x[:, 0] >= x[i[0], 0] - reach) & (x[:, 0] <= x[i[-1], 0] + reach)
+        if wrap[0]:
+            near |= (x[:, 0] - length[0] >= x[i[0], 0] - reach) | (x[:, 0] + length[0] <= x[i[-1], 0] + reach)
+        j = np.flatnonzero(near)
+        j = j[j > i[0]]
+        d = x[i, None, :] - x[None, j, :]
+        d[..., wrap] -= length[wrap] * np.round(d[..., wrap] / length[wrap])
+        rsq = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]
+        radsum = radius[i, None] + radius[None, j]
+        touching = (rsq < radsum * radsum) & (j[None, :] > i[:, None])
+        touching &= counted[i, None] | counted[None, j]
+        total += int(np.count_nonzero(touching))
+    return total

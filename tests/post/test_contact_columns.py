@@ -74,3 +74,57 @@ def test_read_by_meaning(tmp_path):
         c["colour"]
     assert read_last_contacts(path, kw).step == 7
     assert contacts.read_contact_steps(path, kw)[7].step == 7
+
+
+def _lattice(n, spacing, diameters):
+    """A simple cubic lattice of n^3 sites, spacing `spacing`, in a box of n spacings per side."""
+    g = (np.arange(n) + 0.5) * spacing
+    x = np.array([(a, b, c) for a in g for b in g for c in g])
+    return x, np.full(len(x), 0.5 * diameters), np.array([[0., n * spacing]] * 3)
+
+
+def test_touching_pairs_of_a_lattice():
+    n = 8   # 512 grains: two blocks of rows, the second's window through the periodic x
+    # grains a little wider than the spacing touch their 6 face neighbours: 3 n^3 pairs periodic in
+    # x, y and z, one layer of pairs fewer along a fixed y (n^2 (n - 1) there)
+    x, r, box = _lattice(n, 1.0, 1.01)
+    assert contacts.touching_pairs(x, r, box, periodic=(True, True, True)) == 3 * n ** 3
+    assert contacts.touching_pairs(x, r, box) == 2 * n ** 3 + n ** 2 * (n - 1)
+    # wider than the face diagonal: the 12 edge neighbours too (6 more pairs per site), not the
+    # 8 corners (sqrt(3) > 1.5)
+    x, r, box = _lattice(n, 1.0, 1.5)
+    assert contacts.touching_pairs(x, r, box, periodic=(True, True, True)) == 9 * n ** 3
+    # exactly the spacing: r^2 = (R_i + R_j)^2 is not touching
+    x, r, box = _lattice(n, 1.0, 1.0)
+    assert contacts.touching_pairs(x, r, box, periodic=(True, True, True)) == 0
+    # the mask: pairs of two uncounted grains are left out (the y = 0.5 layer: its own pairs)
+    x, r, box = _lattice(n, 1.0, 1.01)
+    counted = x[:, 1] > 1.
+    assert contacts.touching_pairs(x, r, box, counted=counted) == 2 * n ** 3 + n ** 2 * (n - 1) - 2 * n ** 2
+
+
+def test_touching_pairs_across_the_periodic_boundary():
+    # two grains at the two ends of a periodic x: touching through the boundary only
+    x = np.array([[0.1, 1., 1.], [9.5, 1., 1.]])
+    r = np.array([0.5, 0.5])
+    box = np.array([[0., 10.], [0., 2.], [0., 2.]])
+    assert contacts.touching_pairs(x, r, box) == 1
+    assert contacts.touching_pairs(x, r, box, periodic=(False, False, True)) == 0
+
+
+def test_touching_pairs_against_every_pair():
+    # a random loose packing, periodic in x and z: the count against the test of all N^2 pairs
+    rng = np.random.default_rng(7)
+    n = 1500
+    box = np.array([[0., 12.], [-0.5, 9.], [0., 6.]])
+    x = box[:, 0] + rng.random((n, 3)) * (box[:, 1] - box[:, 0])
+    r = rng.uniform(0.4, 0.5, n)
+    counted = rng.random(n) < 0.8
+    length = box[:, 1] - box[:, 0]
+    d = x[:, None, :] - x[None, :, :]
+    for k in (0, 2):
+        d[..., k] -= length[k] * np.round(d[..., k] / length[k])
+    touch = (np.sum(d * d, axis=2) < (r[:, None] + r[None, :]) ** 2) & (counted[:, None] | counted[None, :])
+    expected = int(np.count_nonzero(np.triu(touch, k=1)))
+    assert expected > 1000
+    assert contacts.touching_pairs(x, r, box, counted=counted) == expected
