@@ -19,8 +19,9 @@ each on the rank counts of --ranks (default 1 and 2).  With --heat-every N cell 
 two slip cases run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5
 every N steps; with the main executable only).  Prints, per case: the cost per atom-step of the
 whole loop in ns (loop time x ranks / (atoms x steps), median), the ratio to stock of
-the same size and rank count, the touching pairs per atom of the state the case starts from (the
-data file or the slip's restart, counted by meltable_post.contacts.touching_pairs) and the ratio
+the same size and rank count, the touching pairs per atom (meltable_post.contacts.touching_pairs:
+for the shear cell the mean of its run's first and last step, from its dump; for the stock deck,
+which writes none, of its data file) and the ratio
 to stock per contact (the cost per contact-step over stock's: a case with more contacts costs more
 per atom-step at the same price per contact), the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
 4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
@@ -105,20 +106,25 @@ def run_measuring_peak_rss(deck: Path, nranks: int, wd: Path, variables: dict, e
     return max(peaks) / 1024.
 
 
-def start_contacts(wd: Path, variables: dict) -> tuple[int, int]:
-    """(touching pairs, atoms) of the state a case starts from: its data file, or, for a case
-    resumed from a restart, the snapshot of the restart's step in the dump its run wrote
-    (OUT.grains, which a resumed run appends to; the latest snapshot of that step).  Pairs of two wall grains are not counted (the decks' lists exclude them)."""
-    if "data" in variables:
+def case_contacts(wd: Path, variables: dict, steps: int) -> float:
+    """Touching pairs of a case: for the shear cell, whose run dumps its first and its last step
+    (OUT.grains; a resumed run appends to it, the latest snapshot of a step counts), the mean over
+    the two; for the stock deck, which writes no dump, those of its data file (the state it starts
+    from).  Pairs of two wall grains are not counted (the decks' lists exclude them)."""
+    if "out" not in variables:
         rows = np.array(list(read_atoms(str(wd / variables["data"])).values()))
-        types, radius, x, box = rows[:, 1], 0.5 * rows[:, 2], rows[:, 4:7], read_box(str(wd / variables["data"]))
-    else:
-        step = int(variables["restart_file"].rsplit(".", 1)[1])
-        first = read_steps(wd / f"{variables['out']}.grains").get(step)
-        if first is None:
-            raise RuntimeError(f"{wd / variables['out']}.grains has no snapshot of the restart's step {step}")
-        types, radius, x, box = first["type"], first["radius"], first.cols("x", "y", "z"), first.box
-    return touching_pairs(x, radius, box, PERIODIC, counted=types == GOUGE_TYPE), len(types)
+        return float(touching_pairs(rows[:, 4:7], 0.5 * rows[:, 2], read_box(str(wd / variables["data"])),
+                                    PERIODIC, counted=rows[:, 1] == GOUGE_TYPE))
+    first = int(variables["restart_file"].rsplit(".", 1)[1]) if variables.get("resume") else 0
+    snaps = read_steps(wd / f"{variables['out']}.grains")
+    counts = []
+    for step in (first, first + steps):
+        if step not in snaps:
+            raise RuntimeError(f"{wd / variables['out']}.grains has no snapshot of step {step}")
+        s = snaps[step]
+        counts.append(touching_pairs(s.cols("x", "y", "z"), s["radius"], s.box, PERIODIC,
+                                     counted=s["type"] == GOUGE_TYPE))
+    return sum(counts) / len(counts)
 
 
 def cell_params(wd: Path, nsteps: int, thermo_every: int) -> str:
@@ -252,7 +258,7 @@ def main():
                         version = banner(text)
                     f = dict(log_figures(text), peak_rss_mb=peak)
                     if (size, name) not in contacts:
-                        contacts[(size, name)] = start_contacts(wd, variables)[0]
+                        contacts[(size, name)] = case_contacts(wd, variables, a.steps)
                     rows.setdefault((size, nranks, name), []).append(f)
     print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp} ({version})")
     table = ["| size | atoms | ranks | case | ns / atom-step | / stock | contacts / atom | / stock per contact | "
