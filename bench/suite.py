@@ -19,12 +19,11 @@ each on the rank counts of --ranks (default 1 and 2).  With --heat-every N cell 
 two slip cases run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5
 every N steps; with the main executable only).  Prints, per case: the cost per atom-step of the
 whole loop in ns (loop time x ranks / (atoms x steps), median), the ratio to stock of
-the same size and rank count, the touching pairs per atom (meltable_post.contacts.touching_pairs:
-for the shear cell the mean of its run's first and last step, from its dump; for the stock deck,
-which writes none, of its data file) and the ratio
-to stock per contact (the cost per contact-step over stock's: a case with more contacts costs more
-per atom-step at the same price per contact), the speed-up over 1 rank (a strong-scaling table with --ranks 1 2
-4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
+the same size and rank count, the touching pairs per atom (meltable_post.contacts.touching_pairs,
+the mean of the run's first and last step, from its dump; of each rank count's first repeat) and
+the ratio to stock per contact (the cost per contact-step over stock's: a case with more contacts
+costs more per atom-step at the same price per contact), the speed-up over 1 rank (a
+strong-scaling table with --ranks 1 2 4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
 largest rank (bench/peak_rss.py: the whole process, executable and MPI included), and its Pair /
 Neigh / Comm / Outpt / Other split (Other: the fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
@@ -55,13 +54,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 from meltable_post.contacts import touching_pairs  # noqa: E402
 from meltable_post.dump import read_steps  # noqa: E402
 from meltable_post.outputs import MELT_LAYER  # noqa: E402
-from meltable_post.packing import read_atoms, read_box  # noqa: E402
 from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
 from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, read_thermo, run_deck  # noqa: E402
 
@@ -107,14 +103,10 @@ def run_measuring_peak_rss(deck: Path, nranks: int, wd: Path, variables: dict, e
 
 
 def case_contacts(wd: Path, variables: dict, steps: int) -> float:
-    """Touching pairs of a case: for the shear cell, whose run dumps its first and its last step
-    (OUT.grains; a resumed run appends to it, the latest snapshot of a step counts), the mean over
-    the two; for the stock deck, which writes no dump, those of its data file (the state it starts
-    from).  Pairs of two wall grains are not counted (the decks' lists exclude them)."""
-    if "out" not in variables:
-        rows = np.array(list(read_atoms(str(wd / variables["data"])).values()))
-        return float(touching_pairs(rows[:, 4:7], 0.5 * rows[:, 2], read_box(str(wd / variables["data"])),
-                                    PERIODIC, counted=rows[:, 1] == GOUGE_TYPE))
+    """Touching pairs of a case, the mean of its run's first and last step, from the dump the run
+    writes every `steps` steps (OUT.grains: the stock deck with dump_every, the shear cell with
+    its dump_every; a resumed run appends to it, so the latest snapshot of a step counts).  Pairs
+    of two wall grains are not counted (the decks' lists exclude them)."""
     first = int(variables["restart_file"].rsplit(".", 1)[1]) if variables.get("resume") else 0
     snaps = read_steps(wd / f"{variables['out']}.grains")
     counts = []
@@ -155,7 +147,7 @@ def slip_restarts(wd: Path, nranks: int, lmp: str) -> dict:
 def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, common: dict, restarts: dict,
           heat_every: int | None = None):
     """(name, executable, deck, variables) of one size."""
-    stock = dict(common, data="prepared.data", nshear=steps, thermo_every=steps)
+    stock = dict(common, data="prepared.data", nshear=steps, thermo_every=steps, dump_every=steps, out="stock")
     out = [("stock", lmp, STOCK_SHEAR / "in.shear", dict(stock, model="hertz"))]
     builds = [("", lmp)] + ([(" (baseline)", baseline)] if baseline else [])
     params = cell_params(wd, steps, steps)
@@ -245,6 +237,10 @@ def main():
             (wd / "geometry.json").write_text(json.dumps({"area": geo["area"], "ntop": geo["n_wall"]}))
         common = dict(json.loads((wd / "geometry.json").read_text()), deckdir=STOCK_SHEAR)
         restarts = {} if (a.no_slip or size != "small") else slip_restarts(wd, max(a.ranks), lmp)
+        if restarts and SLIP_RESTART_EVERY % a.steps:
+            raise SystemExit(f"--steps {a.steps}: with the slip cases it must divide {SLIP_RESTART_EVERY} (their "
+                             "contacts are counted from the dumps of their first and last step, written every "
+                             "--steps steps from step 0)")
         if restarts:
             notes.append("Slip cases from " + ", ".join(f"`{r}` ({n})" for n, r in restarts.items())
                          + f" of {wd / 'log.slip'}.")
@@ -257,8 +253,8 @@ def main():
                     if exe == lmp and version == "unknown":
                         version = banner(text)
                     f = dict(log_figures(text), peak_rss_mb=peak)
-                    if (size, name) not in contacts:
-                        contacts[(size, name)] = case_contacts(wd, variables, a.steps)
+                    if (size, nranks, name) not in contacts:
+                        contacts[(size, nranks, name)] = case_contacts(wd, variables, a.steps)
                     rows.setdefault((size, nranks, name), []).append(f)
     print(f"# bench/suite.py: {a.steps} steps per case, median of {a.repeats}, {lmp} ({version})")
     table = ["| size | atoms | ranks | case | ns / atom-step | / stock | contacts / atom | / stock per contact | "
@@ -272,7 +268,7 @@ def main():
         speedup = f"{wall[1] / wall[nranks]:.2f}" if nranks > 1 and 1 in wall else ""
         split = " | ".join(f"{statistics.median(f[s] for f in fs):.1f}" for s in SPLIT)
         to_stock = statistics.median(f["loop"] for f in fs) / stock
-        n_contacts, n_stock = contacts[(size, name)], contacts[(size, "stock")]
+        n_contacts, n_stock = contacts[(size, nranks, name)], contacts[(size, nranks, "stock")]
         table.append(f"| {size} | {fs[0]['atoms']} | {nranks} | {name} | {cost * 1e9:.1f} | {to_stock:.3f} | "
                      f"{n_contacts / fs[0]['atoms']:.3f} | {to_stock * n_stock / n_contacts:.3f} | {speedup} | "
                      f"{fs[0]['memory_mb']:.1f} | {statistics.median(f['peak_rss_mb'] for f in fs):.1f} | {split} |")

@@ -186,10 +186,12 @@ def touching_pairs(x, radius, box, periodic=(True, False, True), counted=None) -
     `box` ((3, 2): lo hi per axis).  `counted`: a boolean mask of the grains whose pairs count; a
     pair of two grains outside it is left out (the shear decks' wall grains, whose own pairs
     `neigh_modify exclude` keeps out of the neighbour lists).  numpy, independent of LIGGGHTS's
-    lists: the grains sorted by x, each block of them tested against every grain within
-    2 max(R) in x of the block (through the boundary where x is periodic), each pair once."""
-    order = np.argsort(np.asarray(x, dtype=float)[:, 0], kind="stable")
-    x = np.asarray(x, dtype=float)[order]
+    lists: the grains sorted by x, each block of them tested against the grains after it within
+    2 max(R) in x of the block, each pair once (a pair through a periodic x from the block of the
+    grain near lo, whose window reaches round to the grains near hi)."""
+    x = np.asarray(x, dtype=float).reshape(-1, 3)
+    order = np.argsort(x[:, 0], kind="stable")
+    x = x[order]
     radius = np.asarray(radius, dtype=float)[order]
     n = len(x)
     counted = np.ones(n, dtype=bool) if counted is None else np.asarray(counted, dtype=bool)[order]
@@ -203,7 +205,7 @@ def touching_pairs(x, radius, box, periodic=(True, False, True), counted=None) -
         i = np.arange(start, min(start + rows, n))
         near = (x[:, 0] >= x[i[0], 0] - reach) & (x[:, 0] <= x[i[-1], 0] + reach)
         if wrap[0]:
-            near |= (x[:, 0] - length[0] >= x[i[0], 0] - reach) | (x[:, 0] + length[0] <= x[i[-1], 0] + reach)
+            near |= x[:, 0] - length[0] >= x[i[0], 0] - reach
         j = np.flatnonzero(near)
         j = j[j > i[0]]
         d = x[i, None, :] - x[None, j, :]

@@ -48,18 +48,6 @@ def write_data(path: str, grains: list[Grain], box: tuple[tuple[float, float], .
                 fh.write(f"{k} " + " ".join(repr(float(v)) for v in row) + "\n")
 
 
-def read_box(path: str) -> np.ndarray:
-    """The box of a data file, (3, 2): lo hi of x, y and z."""
-    box = {}
-    for line in open(path):
-        words = line.split()
-        if len(words) == 4 and words[2:] in (["xlo", "xhi"], ["ylo", "yhi"], ["zlo", "zhi"]):
-            box[words[2][0]] = (float(words[0]), float(words[1]))
-    if len(box) != 3:
-        raise ValueError(f"{path}: no xlo xhi / ylo yhi / zlo zhi lines")
-    return np.array([box["x"], box["y"], box["z"]])
-
-
 def read_atoms(path: str) -> dict:
     """The Atoms section of a data file (as write_data writes it, or
     LIGGGHTS's write_data): {id: row of id type diameter density x y z}."""

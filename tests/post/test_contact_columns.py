@@ -84,7 +84,7 @@ def _lattice(n, spacing, diameters):
 
 
 def test_touching_pairs_of_a_lattice():
-    n = 8   # 512 grains: two blocks of rows, the second's window through the periodic x
+    n = 8   # 512 grains in two blocks of rows: the first one's window reaches round the periodic x
     # grains a little wider than the spacing touch their 6 face neighbours: 3 n^3 pairs periodic in
     # x, y and z, one layer of pairs fewer along a fixed y (n^2 (n - 1) there)
     x, r, box = _lattice(n, 1.0, 1.01)
@@ -110,13 +110,14 @@ def test_touching_pairs_across_the_periodic_boundary():
     box = np.array([[0., 10.], [0., 2.], [0., 2.]])
     assert contacts.touching_pairs(x, r, box) == 1
     assert contacts.touching_pairs(x, r, box, periodic=(False, False, True)) == 0
+    assert contacts.touching_pairs([], [], box) == 0
 
 
 def test_touching_pairs_against_every_pair():
     # a random loose packing, periodic in x and z: the count against the test of all N^2 pairs
     rng = np.random.default_rng(7)
     n = 1500
-    box = np.array([[0., 12.], [-0.5, 9.], [0., 6.]])
+    box = np.array([[-3.7, 8.3], [-0.5, 9.], [2., 8.]])
     x = box[:, 0] + rng.random((n, 3)) * (box[:, 1] - box[:, 0])
     r = rng.uniform(0.4, 0.5, n)
     counted = rng.random(n) < 0.8
@@ -128,3 +129,4 @@ def test_touching_pairs_against_every_pair():
     expected = int(np.count_nonzero(np.triu(touch, k=1)))
     assert expected > 1000
     assert contacts.touching_pairs(x, r, box, counted=counted) == expected
+
