@@ -227,6 +227,10 @@ def main():
     ap.add_argument("--lmp", default=None)
     ap.add_argument("--record", type=Path, help="also write the table into this file's suite-record block")
     a = ap.parse_args()
+    if not a.no_slip and "small" in a.sizes and (a.steps <= 0 or SLIP_RESTART_EVERY % a.steps):
+        raise SystemExit(f"bench/suite.py: --steps {a.steps} must divide {SLIP_RESTART_EVERY} with the slip cases "
+                         "(their contacts are counted from the dumps of their first and last step, written every "
+                         "--steps steps from step 0; or --no-slip)")
     lmp = a.lmp or lmp_executable()
     rows, notes, version, contacts = {}, [], "unknown", {}
     for size in a.sizes:
@@ -237,10 +241,6 @@ def main():
             (wd / "geometry.json").write_text(json.dumps({"area": geo["area"], "ntop": geo["n_wall"]}))
         common = dict(json.loads((wd / "geometry.json").read_text()), deckdir=STOCK_SHEAR)
         restarts = {} if (a.no_slip or size != "small") else slip_restarts(wd, max(a.ranks), lmp)
-        if restarts and SLIP_RESTART_EVERY % a.steps:
-            raise SystemExit(f"--steps {a.steps}: with the slip cases it must divide {SLIP_RESTART_EVERY} (their "
-                             "contacts are counted from the dumps of their first and last step, written every "
-                             "--steps steps from step 0)")
         if restarts:
             notes.append("Slip cases from " + ", ".join(f"`{r}` ({n})" for n, r in restarts.items())
                          + f" of {wd / 'log.slip'}.")
