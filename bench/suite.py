@@ -69,7 +69,6 @@ SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers"
          "8k": {"seed": 1, "nx": 34, "nz": 17, "layers": 16}, "30k": {"seed": 1, "nx": 66, "nz": 33, "layers": 14}}
 SLIP_SEARCH_STEPS, SLIP_RESTART_EVERY = 700_000, 10_000
 SPLIT = ("Pair", "Neigh", "Comm", "Outpt", "Other")
-PERIODIC = (True, False, True)    # boundary p f p of both shear decks
 GOUGE_TYPE = 1                    # the decks exclude the pairs of two wall grains (types 2, 3) from their lists
 HEAT = MELT_LAYER.of("heat")      # fix melt/layer of the shear deck
 
@@ -102,19 +101,24 @@ def run_measuring_peak_rss(deck: Path, nranks: int, wd: Path, variables: dict, e
     return max(peaks) / 1024.
 
 
+def restart_step(restart_file: str) -> int:
+    """The step of a restart file named PREFIX.restart.STEP (the shear deck's write_restart)."""
+    return int(restart_file.rsplit(".", 1)[1])
+
+
 def case_contacts(wd: Path, variables: dict, steps: int) -> float:
     """Touching pairs of a case, the mean of its run's first and last step, from the dump the run
     writes every `steps` steps (OUT.grains: the stock deck with dump_every, the shear cell with
     its dump_every; a resumed run appends to it, so the latest snapshot of a step counts).  Pairs
     of two wall grains are not counted (the decks' lists exclude them)."""
-    first = int(variables["restart_file"].rsplit(".", 1)[1]) if variables.get("resume") else 0
+    first = restart_step(variables["restart_file"]) if variables.get("resume") else 0
     snaps = read_steps(wd / f"{variables['out']}.grains")
     counts = []
     for step in (first, first + steps):
         if step not in snaps:
             raise RuntimeError(f"{wd / variables['out']}.grains has no snapshot of step {step}")
         s = snaps[step]
-        counts.append(touching_pairs(s.cols("x", "y", "z"), s["radius"], s.box, PERIODIC,
+        counts.append(touching_pairs(s.cols("x", "y", "z"), s["radius"], s.box, s.periodic,
                                      counted=s["type"] == GOUGE_TYPE))
     return sum(counts) / len(counts)
 
@@ -158,7 +162,7 @@ def cases(size: str, wd: Path, steps: int, lmp: str, baseline: str | None, commo
         for name, restart in restarts.items():
             out.append((f"{name}{tag}", exe, CELL, {"params": params, "out": "b", "restart_every": 0,
                                                      "resume": 1, "restart_file": restart,
-                                                     "nsteps": steps + int(restart.rsplit(".", 1)[1])}))
+                                                     "nsteps": steps + restart_step(restart)}))
     if heat_every:
         for name, exe, deck, variables in [c for c in out if c[0] == "cell loading" or c[0] in restarts]:
             out.append((f"{name}, heat every {heat_every}", exe, deck, dict(variables, heat_every=heat_every)))

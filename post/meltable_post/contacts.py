@@ -153,7 +153,7 @@ class Contacts:
     def rows(self, index) -> "Contacts":
         """The contacts of rows `index` (an index array or a boolean mask), in that order."""
         s = self.snapshot
-        return Contacts(Snapshot(s.step, s.box, s.columns, s.data[index], s.kind), self.layout)
+        return Contacts(Snapshot(s.step, s.box, s.columns, s.data[index], s.kind, s.periodic), self.layout)
 
     def sorted_by_pair(self) -> "Contacts":
         """The same contacts ordered by (id_i, id_j)."""
@@ -180,15 +180,18 @@ def read_last_contacts(path, keywords, compute_id: str = "contacts", history=HIS
     return snaps[-1]
 
 
-def touching_pairs(x, radius, box, periodic=(True, False, True), counted=None) -> int:
+def touching_pairs(x, radius, box, periodic, counted=None) -> int:
     """The number of touching pairs of a packing: i < j with |x_i - x_j| < R_i + R_j, squared as
     the pair loops test it (r^2 < (R_i + R_j)^2), the minimum image along the `periodic` axes of
-    `box` ((3, 2): lo hi per axis).  `counted`: a boolean mask of the grains whose pairs count; a
+    `box` ((3, 2): lo hi per axis; a dump's Snapshot.box and Snapshot.periodic).  `counted`: a boolean mask of the grains whose pairs count; a
     pair of two grains outside it is left out (the shear decks' wall grains, whose own pairs
     `neigh_modify exclude` keeps out of the neighbour lists).  numpy, independent of LIGGGHTS's
     lists: the grains sorted by x, each block of them tested against the grains after it within
     2 max(R) in x of the block, each pair once (a pair through a periodic x from the block of the
     grain near lo, whose window reaches round to the grains near hi)."""
+    if len(periodic) != 3:
+        raise ValueError(f"touching_pairs: periodic needs a flag per axis (got {periodic!r}; a dump without "
+                         "boundary flags in its BOX BOUNDS line gives none)")
     x = np.asarray(x, dtype=float).reshape(-1, 3)
     order = np.argsort(x[:, 0], kind="stable")
     x = x[order]

@@ -31,6 +31,7 @@ class Snapshot:
     columns: tuple[str, ...]
     data: np.ndarray                 # (rows, len(columns)), float
     kind: str = "ATOMS"              # ATOMS (dump custom) or ENTRIES (dump local)
+    periodic: tuple[bool, ...] = ()  # per axis, from the BOX BOUNDS flags (pp: periodic); () if none
 
     def __len__(self) -> int:
         return len(self.data)
@@ -56,7 +57,7 @@ class Snapshot:
     def sorted_by(self, name: str = "id") -> "Snapshot":
         """The same snapshot with its rows in increasing order of column `name`."""
         order = np.argsort(self[name], kind="stable")
-        return Snapshot(self.step, self.box, self.columns, self.data[order], self.kind)
+        return Snapshot(self.step, self.box, self.columns, self.data[order], self.kind, self.periodic)
 
 
 def _open_text(path):
@@ -77,7 +78,7 @@ def parse_dump(text: str) -> list[Snapshot]:
             continue
         if lines[k].strip() != "ITEM: TIMESTEP":
             raise ValueError(f"dump line {k + 1}: expected 'ITEM: TIMESTEP', got {lines[k]!r}")
-        step, count, box, k = int(lines[k + 1]), None, None, k + 2
+        step, count, box, periodic, k = int(lines[k + 1]), None, None, (), k + 2
         while True:
             item = lines[k].strip()
             if not item.startswith("ITEM:"):
@@ -89,6 +90,8 @@ def parse_dump(text: str) -> list[Snapshot]:
                 count, k = int(lines[k + 1]), k + 2
             elif words[:2] == ["BOX", "BOUNDS"]:
                 box = np.array([[float(w) for w in l.split()] for l in lines[k + 1:k + 4]])
+                flags = [w for w in words[2:] if w not in ("xy", "xz", "yz")]
+                periodic = tuple(f == "pp" for f in flags) if len(flags) == 3 else ()
                 k += 4
             else:                    # ITEM: ATOMS <names> / ITEM: ENTRIES <names>
                 if count is None:
@@ -101,7 +104,7 @@ def parse_dump(text: str) -> list[Snapshot]:
                 if data.size != count * len(columns):
                     raise ValueError(f"dump snapshot at step {step}: {data.size} values for {count} rows "
                                      f"of {len(columns)} columns")
-                snaps.append(Snapshot(step, box, columns, data.reshape(count, len(columns)), kind))
+                snaps.append(Snapshot(step, box, columns, data.reshape(count, len(columns)), kind, periodic))
                 k += 1 + count
                 break
     return snaps

@@ -89,7 +89,7 @@ def test_touching_pairs_of_a_lattice():
     # x, y and z, one layer of pairs fewer along a fixed y (n^2 (n - 1) there)
     x, r, box = _lattice(n, 1.0, 1.01)
     assert contacts.touching_pairs(x, r, box, periodic=(True, True, True)) == 3 * n ** 3
-    assert contacts.touching_pairs(x, r, box) == 2 * n ** 3 + n ** 2 * (n - 1)
+    assert contacts.touching_pairs(x, r, box, periodic=(True, False, True)) == 2 * n ** 3 + n ** 2 * (n - 1)
     # wider than the face diagonal: the 12 edge neighbours too (6 more pairs per site), not the
     # 8 corners (sqrt(3) > 1.5)
     x, r, box = _lattice(n, 1.0, 1.5)
@@ -100,7 +100,8 @@ def test_touching_pairs_of_a_lattice():
     # the mask: pairs of two uncounted grains are left out (the y = 0.5 layer: its own pairs)
     x, r, box = _lattice(n, 1.0, 1.01)
     counted = x[:, 1] > 1.
-    assert contacts.touching_pairs(x, r, box, counted=counted) == 2 * n ** 3 + n ** 2 * (n - 1) - 2 * n ** 2
+    within_walls = 2 * n ** 3 + n ** 2 * (n - 1) - 2 * n ** 2
+    assert contacts.touching_pairs(x, r, box, periodic=(True, False, True), counted=counted) == within_walls
 
 
 def test_touching_pairs_across_the_periodic_boundary():
@@ -108,9 +109,11 @@ def test_touching_pairs_across_the_periodic_boundary():
     x = np.array([[0.1, 1., 1.], [9.5, 1., 1.]])
     r = np.array([0.5, 0.5])
     box = np.array([[0., 10.], [0., 2.], [0., 2.]])
-    assert contacts.touching_pairs(x, r, box) == 1
+    assert contacts.touching_pairs(x, r, box, periodic=(True, False, True)) == 1
     assert contacts.touching_pairs(x, r, box, periodic=(False, False, True)) == 0
-    assert contacts.touching_pairs([], [], box) == 0
+    assert contacts.touching_pairs([], [], box, periodic=(True, False, True)) == 0
+    with pytest.raises(ValueError, match="a flag per axis"):
+        contacts.touching_pairs(x, r, box, periodic=())
 
 
 def test_touching_pairs_against_every_pair():
@@ -128,5 +131,4 @@ def test_touching_pairs_against_every_pair():
     touch = (np.sum(d * d, axis=2) < (r[:, None] + r[None, :]) ** 2) & (counted[:, None] | counted[None, :])
     expected = int(np.count_nonzero(np.triu(touch, k=1)))
     assert expected > 1000
-    assert contacts.touching_pairs(x, r, box, counted=counted) == expected
-
+    assert contacts.touching_pairs(x, r, box, periodic=(True, False, True), counted=counted) == expected

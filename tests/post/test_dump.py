@@ -72,7 +72,10 @@ def test_custom_by_name():
     np.testing.assert_array_equal(a.cols("x", "id"), [[0.25, 2], [0.125, 1], [-3e-17, 3]])
     np.testing.assert_array_equal(a.box, [[0, 10], [-0.5, 9.5], [0, 5]])
     assert b.box.shape == (3, 3) and b.box[0, 2] == 0.5
+    # the boundary flags, orthogonal and triclinic (pp periodic, ff fixed)
+    assert a.periodic == (True, False, True) and b.periodic == (True, False, True)
     s = a.sorted_by("id")
+    assert s.periodic == a.periodic
     np.testing.assert_array_equal(s["f_Temp"], [0.75, 1.5, 2.0])
     assert "f_Temp" in a and "vx" not in a
     with pytest.raises(KeyError, match="no column 'vx'"):
@@ -81,6 +84,7 @@ def test_custom_by_name():
 
 def test_local_by_name_with_an_empty_snapshot():
     a, b = parse_dump(LOCAL)
+    assert a.periodic == (False, False, False)
     assert a.kind == "ENTRIES" and a.columns == ("c_contacts[1]", "c_contacts[2]", "c_contacts[13]")
     np.testing.assert_array_equal(a["c_contacts[13]"], [0.01, 0.0])
     assert len(b) == 0 and b.data.shape == (0, 3) and b["c_contacts[1]"].shape == (0,)
