@@ -184,11 +184,12 @@ def touching_pairs(x, radius, box, periodic, counted=None) -> int:
     """The number of touching pairs of a packing: i < j with |x_i - x_j| < R_i + R_j, squared as
     the pair loops test it (r^2 < (R_i + R_j)^2), the minimum image along the `periodic` axes of
     `box` ((3, 2): lo hi per axis; a dump's Snapshot.box and Snapshot.periodic).  `counted`: a
-    boolean mask of the grains whose pairs count; a pair of two grains outside it is left out (the shear decks' wall grains, whose own pairs
-    `neigh_modify exclude` keeps out of the neighbour lists).  numpy, independent of LIGGGHTS's
-    lists: the grains sorted by x, each block of them tested against the grains after it within
-    2 max(R) in x of the block, each pair once (a pair through a periodic x from the block of the
-    grain near lo, whose window reaches round to the grains near hi)."""
+    boolean mask of the grains whose pairs count; a pair of two grains outside it is left out
+    (the shear decks' wall grains, whose own pairs `neigh_modify exclude` keeps out of the
+    neighbour lists).  numpy, independent of LIGGGHTS's lists: the grains sorted by x, each block
+    of them tested against the grains after it within 2 max(R) in x of the block, each pair once
+    (a pair through a periodic x from the block of the grain near lo, whose window reaches round
+    to the grains near hi)."""
     if len(periodic) != 3:
         raise ValueError(f"touching_pairs: periodic needs a flag per axis (got {periodic!r}; a dump without "
                          "boundary flags in its BOX BOUNDS line gives none)")
