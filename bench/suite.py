@@ -23,9 +23,10 @@ the same size and rank count, the touching pairs per atom (meltable_post.contact
 the mean of the run's first and last step, from its dump; of each rank count's first repeat) and
 the ratio to stock per contact (the cost per contact-step over stock's: a case with more contacts
 costs more per atom-step at the same price per contact), the speed-up over 1 rank (a
-strong-scaling table with --ranks 1 2 4 8 ...), LIGGGHTS's memory estimate per rank (its arrays), the peak resident memory of the
-largest rank (bench/peak_rss.py: the whole process, executable and MPI included), and its Pair /
-Neigh / Comm / Outpt / Other split (Other: the fixes).
+strong-scaling table with --ranks 1 2 4 8 ...), LIGGGHTS's memory estimate per rank (its
+arrays), the peak resident memory of the largest rank (bench/peak_rss.py: the whole process,
+executable and MPI included), and its Pair / Neigh / Comm / Outpt / Other split (Other: the
+fixes).
 With --baseline LMP the meltable cases run with that executable too (before/after of a change).
 With --record FILE the table, with the date, machine, commit, the executable's version (its banner,
 with the instruction set of its build) and command, also replaces the
