@@ -1,5 +1,5 @@
 # Stage a buildable copy of LIGGGHTS 3.8.0 src/ in the build tree:
-#   1. write the files the package's gcc-12 fixes change (cmake/gcc12-fixes.cmake),
+#   1. write the files the package's anchored fixes change (cmake/liggghts-fixes.cmake),
 #   2. copy the other pristine sources (minus files a non-VTK build cannot compile),
 #   3. generate the style_*.h registration headers over the stock headers plus
 #      the package's own headers in src_meltable/.
@@ -35,21 +35,21 @@ function(meltable_fix file name anchor replacement)
   string(FIND "${_text}" "${anchor}" _pos)
   if(_pos EQUAL -1)
     message(FATAL_ERROR
-      "meltable: gcc-12 fix '${name}' cannot find its anchor text in ${_src}:\n${anchor}\n"
-      "This LIGGGHTS tree differs from 3.8.0; check cmake/gcc12-fixes.cmake against it.")
+      "meltable: fix '${name}' cannot find its anchor text in ${_src}:\n${anchor}\n"
+      "This LIGGGHTS tree differs from 3.8.0; check cmake/liggghts-fixes.cmake against it.")
   endif()
   string(REPLACE "${anchor}" "@@MELTABLE_ANCHOR@@" _probe "${_text}")
   string(REGEX MATCHALL "@@MELTABLE_ANCHOR@@" _hits "${_probe}")
   list(LENGTH _hits _n)
   if(NOT _n EQUAL 1)
-    message(FATAL_ERROR "meltable: gcc-12 fix '${name}': anchor occurs ${_n} times in ${_src}, expected once.")
+    message(FATAL_ERROR "meltable: fix '${name}': anchor occurs ${_n} times in ${_src}, expected once.")
   endif()
   string(REPLACE "${anchor}" "${replacement}" _text "${_text}")
   meltable_write_if_different("${LIGGGHTS_STAGE_DIR}/${file}" "${_text}")
   set_property(GLOBAL APPEND PROPERTY MELTABLE_PATCHED_FILES "${file}")
   message(STATUS "meltable: applied fix '${name}' to ${file}")
 endfunction()
-include("${CMAKE_CURRENT_LIST_DIR}/gcc12-fixes.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/liggghts-fixes.cmake")
 
 # --- 2. copy the rest -------------------------------------------------------
 file(GLOB _pristine RELATIVE "${LIGGGHTS_PRISTINE_SRC}"
