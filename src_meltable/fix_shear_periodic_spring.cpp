@@ -1,0 +1,251 @@
+/* meltable: fix shear/periodic/spring (see fix_shear_periodic_spring.h,
+ * docs/fix_shear_periodic_spring.md). */
+#include "fix_shear_periodic_spring.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "irregular.h"
+#include "meltable_args.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace md = meltable::drive;
+
+static const char *const kStyle = "fix shear/periodic/spring";
+
+static void fail(Error *error, const std::string &what)
+{
+  const std::string msg = std::string(kStyle) + ": " + what;
+  error->all(FLERR, msg.c_str());
+}
+
+FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg)
+  : Fix(lmp, narg, arg), pressure_(NULL), irregular_(NULL), x_(0.), y_(0.), xd_(0.), driver_work_(0.),
+    dashpot_heat_(0.), flips_(0.), response_(0.), modulus_(0.), tau_(0.), sigma_yy_(0.), drive_force_(0.), u_prev_(0.), flip_(0)
+{
+  v_[0] = v_[1] = f_prev_ = 0.;
+  top_ = md::Top{0., 0., 0., 0., -1., 0.};
+  bool have_kd = false, have_vd = false, have_sigma = false, have_mass = false, have_response = false,
+       have_modulus = false;
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, mass, response, modulus, etad");
+  for (; kw.more(); kw.next()) {
+    const std::string key = kw.key();
+    if (key == "sigma") { top_.sigma = kw.number(); have_sigma = true; }
+    else if (key == "kd") { top_.kd = kw.number(); have_kd = true; }
+    else if (key == "vd") { top_.vd = kw.number(); have_vd = true; }
+    else if (key == "mass") { top_.mass = kw.number(); have_mass = true; }
+    else if (key == "response") { response_ = kw.number(); have_response = true; }
+    else if (key == "modulus") { modulus_ = kw.number(); have_modulus = true; }
+    else if (key == "etad") top_.etad = kw.number();
+    else kw.unknown();
+  }
+  if (!have_sigma || !have_kd || !have_vd || !have_mass || !have_response || !have_modulus)
+    fail(error, "needs sigma, kd, vd, mass, response and modulus "
+                "(fix ID all shear/periodic/spring sigma s kd K vd v mass M response t_r modulus B)");
+  if (!(top_.kd > 0.)) fail(error, "kd " + std::to_string(top_.kd) + " (allowed: > 0)");
+  if (top_.sigma < 0.) fail(error, "sigma " + std::to_string(top_.sigma) + " (allowed: >= 0)");
+  if (top_.etad < 0.) fail(error, "etad " + std::to_string(top_.etad) + " (allowed: >= 0)");
+  if (!(top_.mass > 0.)) fail(error, "mass " + std::to_string(top_.mass) + " (allowed: > 0)");
+  if (!(response_ > 0.)) fail(error, "response " + std::to_string(response_) + " (allowed: > 0)");
+  if (!(modulus_ > 0.)) fail(error, "modulus " + std::to_string(modulus_) + " (allowed: > 0)");
+  if (!domain->triclinic || !domain->xperiodic || !domain->yperiodic || !domain->zperiodic)
+    fail(error, "needs a triclinic box periodic in x, y and z (allowed: boundary p p p, a region prism box)");
+  if (domain->xz != 0. || domain->yz != 0.)
+    fail(error, "the box tilts xz and yz must be 0 (allowed: a tilt in xy only, the shear)");
+  if (strcmp(group->names[igroup], "all") != 0)
+    fail(error, std::string("group '") + group->names[igroup] + "' (allowed: all: every grain crosses the "
+                "sheared face with the top's velocity)");
+
+  /* the grains' stresses: the virial, without the kinetic part */
+  id_press_ = std::string(id) + "_virial";
+  {
+    const char *newarg[5] = {id_press_.c_str(), "all", "pressure", "thermo_temp", "virial"};
+    modify->add_compute(5, const_cast<char **>(newarg));
+  }
+
+  vector_flag = 1;
+  size_vector = OUT_COUNT;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  box_change_size = 1;
+  box_change_shape = 1;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  irregular_ = new Irregular(lmp);
+}
+
+FixShearPeriodicSpring::~FixShearPeriodicSpring()
+{
+  if (modify && modify->find_compute(id_press_.c_str()) >= 0) modify->delete_compute(id_press_.c_str());
+  delete irregular_;
+  /* the box is still after this fix: no velocity remap across its faces */
+  for (int k = 0; k < 6; k++) domain->h_rate[k] = 0.;
+  for (int k = 0; k < 3; k++) domain->h_ratelo[k] = 0.;
+}
+
+int FixShearPeriodicSpring::setmask()
+{
+  return INITIAL_INTEGRATE | PRE_EXCHANGE | FINAL_INTEGRATE;
+}
+
+void FixShearPeriodicSpring::init()
+{
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, "deform") == 0)
+      fail(error, std::string("fix deform '") + modify->fix[i]->id + "' changes the box too (allowed: one of them)");
+  const int ic = modify->find_compute(id_press_.c_str());
+  if (ic < 0) fail(error, "its compute '" + id_press_ + "' was deleted");
+  pressure_ = modify->compute[ic];
+  top_.area = domain->xprd * domain->zprd;
+  /* Lees-Edwards: a grain crossing the top face, and each ghost image across
+   * it, takes the top's velocity (Domain::pbc, AtomVec::pack_border_vel);
+   * Domain::init switched this on only for fix deform, and atom->init has
+   * copied the switch into the atom style already */
+  domain->deform_flag = 1;
+  domain->deform_vremap = 1;
+  domain->deform_groupbit = groupbit;
+  atom->avec->init();
+  domain->h_rate[5] = v_[0];
+  domain->h_rate[1] = v_[1];
+  domain->h_ratelo[1] = 0.;
+}
+
+/* the grains' stresses on the top, from the virial of this step's forces */
+void FixShearPeriodicSpring::measure_stress()
+{
+  pressure_->compute_vector();
+  tau_ = -pressure_->vector[3];
+  sigma_yy_ = pressure_->vector[1];
+  pressure_->addstep(update->ntimestep + 1);
+}
+
+void FixShearPeriodicSpring::setup(int)
+{
+  measure_stress();
+  drive_force_ = md::drive_force(top_, xd_, x_, v_[0]);
+  f_prev_ = drive_force_ - tau_ * top_.area;
+  u_prev_ = v_[0] - top_.vd;
+}
+
+/* the top moves: the box tilt by dt V_x, its height by dt times the servo's
+ * rate (the lower face stays), and the driver by dt v_D; a tilt beyond half the box length
+ * flips at this step's neighbour rebuild (pre_exchange) */
+void FixShearPeriodicSpring::move_box(double dt)
+{
+  x_ += dt * v_[0];
+  y_ += dt * v_[1];
+  xd_ += dt * top_.vd;
+  domain->xy += dt * v_[0];
+  domain->boxhi[1] += dt * v_[1];
+  domain->h_rate[5] = v_[0];
+  domain->h_rate[1] = v_[1];
+  domain->h_ratelo[1] = 0.;
+  domain->set_global_box();
+  domain->set_local_box();
+  flip_ = md::flip_of(domain->xy, domain->xprd);
+  if (flip_) next_reneighbor = update->ntimestep;
+}
+
+void FixShearPeriodicSpring::initial_integrate(int)
+{
+  const double dtf = 0.5 * update->dt;
+  v_[0] += dtf * f_prev_ / top_.mass;
+  v_[1] = md::height_rate(domain->yprd, sigma_yy_, top_.sigma, modulus_, response_);
+  move_box(update->dt);
+}
+
+/* the flip, as fix deform makes it: the tilt by one box length, the image
+ * flags after it, then every grain back into the box and to its rank */
+void FixShearPeriodicSpring::pre_exchange()
+{
+  if (!flip_) return;
+  domain->xy += flip_ * domain->xprd;
+  domain->set_global_box();
+  domain->set_local_box();
+  domain->image_flip(flip_, 0, 0);
+  double **x = atom->x;
+  tagint *image = atom->image;
+  for (int i = 0; i < atom->nlocal; i++) domain->remap(x[i], image[i]);
+  domain->x2lamda(atom->nlocal);
+  irregular_->migrate_atoms();
+  domain->lamda2x(atom->nlocal);
+  flips_ += 1.;
+  flip_ = 0;
+}
+
+void FixShearPeriodicSpring::final_integrate()
+{
+  const double dt = update->dt, dtf = 0.5 * dt;
+  measure_stress();
+  v_[0] = md::half_kick_x_implicit(top_, dtf, v_[0], xd_, x_, tau_);
+  drive_force_ = md::drive_force(top_, xd_, x_, v_[0]);
+  f_prev_ = drive_force_ - tau_ * top_.area;
+  driver_work_ += drive_force_ * top_.vd * dt;
+  /* dashpot dissipation, trapezoid over the step (second order) */
+  const double u = v_[0] - top_.vd;
+  dashpot_heat_ += top_.etad * top_.area * 0.5 * (u_prev_ * u_prev_ + u * u) * dt;
+  u_prev_ = u;
+}
+
+double FixShearPeriodicSpring::compute_vector(int k)
+{
+  switch (k) {
+    case OUT_DRIVER_X: return xd_;
+    case OUT_WALL_X: return x_;
+    case OUT_WALL_VX: return v_[0];
+    case OUT_DRIVE_FORCE: return drive_force_;
+    case OUT_TAU: return tau_;
+    case OUT_TAU_OVER_SIGMA: return top_.sigma > 0. ? tau_ / top_.sigma : 0.;
+    case OUT_SIGMA_YY: return sigma_yy_;
+    case OUT_GAP: return domain->yprd;
+    case OUT_DRIVER_WORK: return driver_work_;
+    case OUT_WALL_VY: return v_[1];
+    case OUT_WALL_Y: return y_;
+    case OUT_LOAD_WORK: return -top_.sigma * top_.area * y_;
+    case OUT_HEAT_LOST: return 0.;
+    case OUT_DASHPOT_HEAT: return dashpot_heat_;
+    case OUT_CONTAINED: return 0.;
+    case OUT_CONTAIN_ENERGY: return 0.;
+    case OUT_TILT: return domain->xy;
+    case OUT_FLIPS: return flips_;
+    default: return 0.;
+  }
+}
+
+/* restart: the top and driver state and the cumulative work, after a
+ * version and a count (checked on reading) */
+static const double kRestartVersion = 1.;
+static const int kRestartValues = 8;
+
+void FixShearPeriodicSpring::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double s[kRestartValues + 2] = {kRestartVersion, double(kRestartValues), x_, y_, xd_, v_[0], v_[1],
+                                  driver_work_, dashpot_heat_, flips_};
+  int size = sizeof(s);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(s, sizeof(double), kRestartValues + 2, fp);
+}
+
+void FixShearPeriodicSpring::restart(char *buf)
+{
+  const double *s = reinterpret_cast<const double *>(buf);
+  if (s[0] != kRestartVersion || s[1] != kRestartValues)
+    fail(error, "the restart file holds another version of this fix's state (written by another meltable "
+                "version; rerun from the data file)");
+  s += 2;
+  x_ = s[0]; y_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
+  driver_work_ = s[5]; dashpot_heat_ = s[6]; flips_ = s[7];
+}

@@ -1,0 +1,75 @@
+/* meltable: fix shear/periodic/spring -- the fully periodic shear cell of the
+ * paper (Fig. 1b): Lees-Edwards shear through a triclinic box whose top (the
+ * upper y face and the images beyond it) is a rigid body of mass M, pulled
+ * in x by the spring K_D from a driver at v_D (with the dashpot eta_D), over
+ * a cell whose height holds the normal stress sigma by a servo of response
+ * time t_r for a compression modulus B (docs/model.md section 7).
+ * docs/fix_shear_periodic_spring.md.
+ *
+ *   fix ID all shear/periodic/spring sigma s kd K vd v mass M response t_r modulus B
+ *       [etad eta]
+ *
+ * The box tilt xy is the top's x displacement; the fix moves them itself each step (no fix deform), flips
+ * the box when the tilt passes half its length, and remaps the velocity of
+ * a grain crossing the y face by the top's velocity.  The grains' stresses
+ * on the top are the virial's (compute pressure ... virial, made by the
+ * fix): tau = -P_xy, sigma_yy = P_yy. */
+#ifdef FIX_CLASS
+FixStyle(shear/periodic/spring,FixShearPeriodicSpring)
+#else
+
+#ifndef LMP_FIX_SHEAR_PERIODIC_SPRING_H
+#define LMP_FIX_SHEAR_PERIODIC_SPRING_H
+
+#include <string>
+
+#include "fix.h"
+#include "meltable_drive.h"
+
+namespace LAMMPS_NS {
+
+class FixShearPeriodicSpring : public Fix {
+ public:
+  FixShearPeriodicSpring(class LAMMPS *, int, char **);
+  ~FixShearPeriodicSpring();
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void pre_exchange() override;
+  void final_integrate() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  /* the first 16 as fix wall/shear/spring's (meltable_post.outputs) */
+  enum Output {
+    OUT_DRIVER_X = 0, OUT_WALL_X, OUT_WALL_VX, OUT_DRIVE_FORCE, OUT_TAU, OUT_TAU_OVER_SIGMA,
+    OUT_SIGMA_YY, OUT_GAP, OUT_DRIVER_WORK, OUT_WALL_VY, OUT_WALL_Y, OUT_LOAD_WORK,
+    OUT_HEAT_LOST, OUT_DASHPOT_HEAT, OUT_CONTAINED, OUT_CONTAIN_ENERGY, OUT_TILT, OUT_FLIPS, OUT_COUNT
+  };
+
+ private:
+  void measure_stress();
+  void move_box(double dt);
+
+  meltable::drive::Top top_;
+  std::string id_press_;
+  class Compute *pressure_;
+  class Irregular *irregular_;
+
+  /* state (restart) */
+  double x_, y_, xd_;         /* top and driver displacements since the fix was defined */
+  double v_[2];               /* the top's velocity (x) and the height's rate (y) */
+  double driver_work_, dashpot_heat_, flips_;
+
+  /* this step */
+  double response_, modulus_;
+  double tau_, sigma_yy_, f_prev_, drive_force_, u_prev_;
+  int flip_;                  /* pending flip of the tilt (meltable::drive::flip_of) */
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,61 @@
+"""Bad input to fix shear/periodic/spring stops with an ERROR naming the
+command, the keyword and what is allowed (1 and 2 ranks)."""
+import pytest
+
+from lmprun import expect_error, expect_good_deck_runs
+from meltable_post.run import REPO
+
+DECK = (REPO / "tests" / "decks" / "in.periodic_lattice").read_text()
+GOOD = "sigma 1 kd 1 vd 0.1 mass 1 response 1 modulus 100"
+STYLE = "fix shear/periodic/spring"
+
+CASES = {
+    "zero_kd": (GOOD.replace("kd 1", "kd 0"), [STYLE, "kd", "allowed: > 0"]),
+    "negative_sigma": (GOOD.replace("sigma 1", "sigma -1"), ["sigma", "allowed: >= 0"]),
+    "zero_mass": (GOOD.replace("mass 1", "mass 0"), ["mass", "allowed: > 0"]),
+    "zero_response": (GOOD.replace("response 1", "response 0"), ["response", "allowed: > 0"]),
+    "negative_modulus": (GOOD.replace("modulus 100", "modulus -5"), ["modulus", "allowed: > 0"]),
+    "negative_etad": (GOOD + " etad -1", ["etad", "allowed: >= 0"]),
+    "missing_response": (GOOD.replace(" response 1", ""), ["needs sigma, kd, vd, mass, response and modulus"]),
+    "unknown_keyword": (GOOD + " colour red", ["unknown keyword 'colour'", "allowed"]),
+    "bad_number": (GOOD.replace("vd 0.1", "vd fast"), ["vd 'fast' is not a number"]),
+}
+
+
+def deck(args, box="prism 0 ${L} 0 ${L} 0 ${L} 0 0 0", group="all", extra=""):
+    text = DECK.replace("region          box prism 0 ${L} 0 ${L} 0 ${L} 0 0 0 units box",
+                        f"region          box {box} units box")
+    text = text.replace('else "fix drive all shear/periodic/spring ${drive_args}"',
+                        f'else "{extra}fix drive {group} shear/periodic/spring {args}"')
+    return text
+
+
+VARS = dict(n=4, spring=1, nsteps=10, thermo_every=10)
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_bad_keyword(name, nranks):
+    args, expected = CASES[name]
+    expect_error(f"periodic_bad_input/{name}.{nranks}", deck(args), expected, VARS, nranks=nranks)
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+def test_orthogonal_box_refused(nranks):
+    expect_error(f"periodic_bad_input/orthogonal.{nranks}", deck(GOOD, box="block 0 ${L} 0 ${L} 0 ${L}"),
+                 [STYLE, "needs a triclinic box periodic in x, y and z"], VARS, nranks=nranks)
+
+
+def test_group_other_than_all_refused():
+    expect_error("periodic_bad_input/group", deck(GOOD, group="few", extra='group few id 1:10" "'),
+                 [STYLE, "group 'few'", "allowed: all"], VARS)
+
+
+def test_with_fix_deform_refused():
+    expect_error("periodic_bad_input/deform", deck(GOOD, extra='fix other all deform 1 xy erate 0.1" "'),
+                 [STYLE, "fix deform 'other' changes the box too"], VARS)
+
+
+def test_good_deck_runs():
+    text = deck(GOOD).replace("${spring}", "1").replace("${nsteps}", "10").replace("${thermo_every}", "10")
+    expect_good_deck_runs("periodic_bad_input/good", text.replace("variable n index 8", "variable n index 4"), 10)
