@@ -17,6 +17,7 @@
 #include "meltable_contact_kernel.h"
 #include "meltable_heat_kernel.h"
 #include "meltable_history.h"
+#include "meltable_restart.h"
 #include "meltable_timestep_check.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -641,16 +642,10 @@ void FixMeltLayer::write_restart(FILE *fp)
   double mine[kRestartSums] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
                                heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
                                break_elastic_release_, stiffness_release_};
-  double all[kRestartValues + 2];
-  MPI_Allreduce(mine, all + 2, kRestartSums, MPI_DOUBLE, MPI_SUM, world);
-  all[0] = kRestartVersion;
-  all[1] = kRestartValues;
-  all[2 + kRestartSums] = ledger_sums_complete_ ? 1. : 0.;
-  if (comm->me == 0) {
-    int size = (kRestartValues + 2) * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), kRestartValues + 2, fp);
-  }
+  double all[kRestartValues];
+  MPI_Allreduce(mine, all, kRestartSums, MPI_DOUBLE, MPI_SUM, world);
+  all[kRestartSums] = ledger_sums_complete_ ? 1. : 0.;
+  if (comm->me == 0) meltable::restart::write_record(fp, kRestartVersion, all, kRestartValues);
 }
 
 void FixMeltLayer::restart(char *buf)

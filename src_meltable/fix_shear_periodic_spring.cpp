@@ -15,12 +15,14 @@
 #include "group.h"
 #include "irregular.h"
 #include "meltable_args.h"
+#include "meltable_restart.h"
 #include "modify.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace md = meltable::drive;
+using namespace meltable::drive;   /* the outputs, OUT_... */
 
 static const char *const kStyle = "fix shear/periodic/spring";
 
@@ -189,13 +191,12 @@ void FixShearPeriodicSpring::final_integrate()
 {
   const double dt = update->dt, dtf = 0.5 * dt;
   measure_stress();
-  v_[0] = md::half_kick_x_implicit(top_, dtf, v_[0], xd_, x_, tau_);
+  v_[0] = md::half_kick_x_implicit(top_, dtf, v_[0], xd_, x_, -tau_ * top_.area);
   drive_force_ = md::drive_force(top_, xd_, x_, v_[0]);
   f_prev_ = drive_force_ - tau_ * top_.area;
   driver_work_ += drive_force_ * top_.vd * dt;
-  /* dashpot dissipation, trapezoid over the step (second order) */
   const double u = v_[0] - top_.vd;
-  dashpot_heat_ += top_.etad * top_.area * 0.5 * (u_prev_ * u_prev_ + u * u) * dt;
+  dashpot_heat_ += md::dashpot_heat(top_, u_prev_, u, dt);
   u_prev_ = u;
 }
 
@@ -232,20 +233,16 @@ static const int kRestartValues = 8;
 void FixShearPeriodicSpring::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double s[kRestartValues + 2] = {kRestartVersion, double(kRestartValues), x_, y_, xd_, v_[0], v_[1],
-                                  driver_work_, dashpot_heat_, flips_};
-  int size = sizeof(s);
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(s, sizeof(double), kRestartValues + 2, fp);
+  const double s[kRestartValues] = {x_, y_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, flips_};
+  meltable::restart::write_record(fp, kRestartVersion, s, kRestartValues);
 }
 
 void FixShearPeriodicSpring::restart(char *buf)
 {
-  const double *s = reinterpret_cast<const double *>(buf);
-  if (s[0] != kRestartVersion || s[1] != kRestartValues)
+  const double *s = meltable::restart::read_record(buf, kRestartVersion, kRestartValues);
+  if (!s)
     fail(error, "the restart file holds another version of this fix's state (written by another meltable "
                 "version; rerun from the data file)");
-  s += 2;
   x_ = s[0]; y_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
   driver_work_ = s[5]; dashpot_heat_ = s[6]; flips_ = s[7];
 }

@@ -42,13 +42,6 @@ class FixShearPeriodicSpring : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  /* the first 16 as fix wall/shear/spring's (meltable_post.outputs) */
-  enum Output {
-    OUT_DRIVER_X = 0, OUT_WALL_X, OUT_WALL_VX, OUT_DRIVE_FORCE, OUT_TAU, OUT_TAU_OVER_SIGMA,
-    OUT_SIGMA_YY, OUT_GAP, OUT_DRIVER_WORK, OUT_WALL_VY, OUT_WALL_Y, OUT_LOAD_WORK,
-    OUT_HEAT_LOST, OUT_DASHPOT_HEAT, OUT_CONTAINED, OUT_CONTAIN_ENERGY, OUT_TILT, OUT_FLIPS, OUT_COUNT
-  };
-
  private:
   void measure_stress();
   void move_box(double dt);

@@ -20,6 +20,7 @@
 #include "meltable_args.h"
 #include "meltable_contact_kernel.h"
 #include "meltable_heat_kernel.h"
+#include "meltable_restart.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -29,6 +30,8 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using namespace meltable::drive;   /* the outputs, OUT_... */
+namespace md = meltable::drive;
 
 static const char *const kStyle = "fix wall/shear/spring";
 
@@ -39,11 +42,11 @@ static void fail(Error *error, const std::string &what)
 }
 
 FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), sigma_(-1.), kd_(0.), vd_(0.), etad_(0.), mass_(0.), mass_given_(false),
+  : Fix(lmp, narg, arg), top_{0., 0., 0., 0., -1., 0.}, mass_given_(false),
     bottom_bit_(0), gouge_bit_(0), heat_loss_(false), heat_loss_temperature_(LOSS_FROM_MEAN), ks_(0.), ks_given_(false),
     contain_(false), melt_thickness_(NULL), contain_reaction_y_(0.), contained_(0.), contain_energy_(0.),
     xw_(0.), yw_(0.), xd_(0.), driver_work_(0.), dashpot_heat_(0.), heat_lost_(0.), have_state_(false),
-    area_(0.), drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
+    drive_force_(0.), u_prev_(0.), min_gap_(0.), gap_(0.), y_bottom_(0.), melt_(NULL)
 {
   v_[0] = v_[1] = f_prev_[0] = f_prev_[1] = fg_[0] = fg_[1] = 0.;
   local_grains_build_ = -1;
@@ -60,11 +63,11 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   };
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
-    if (key == "sigma") { sigma_ = kw.number(); have_sigma = true; }
-    else if (key == "kd") { kd_ = kw.number(); have_kd = true; }
-    else if (key == "vd") { vd_ = kw.number(); have_vd = true; }
-    else if (key == "etad") etad_ = kw.number();
-    else if (key == "mass") { mass_ = kw.number(); mass_given_ = true; }
+    if (key == "sigma") { top_.sigma = kw.number(); have_sigma = true; }
+    else if (key == "kd") { top_.kd = kw.number(); have_kd = true; }
+    else if (key == "vd") { top_.vd = kw.number(); have_vd = true; }
+    else if (key == "etad") top_.etad = kw.number();
+    else if (key == "mass") { top_.mass = kw.number(); mass_given_ = true; }
     else if (key == "ks") { ks_ = kw.number(); ks_given_ = true; }
     else if (key == "bottom") bottom_bit_ = group_bit();
     else if (key == "gouge") gouge_bit_ = group_bit();
@@ -77,10 +80,10 @@ FixWallShearSpring::FixWallShearSpring(LAMMPS *lmp, int narg, char **arg)
   if (!have_sigma || !have_kd || !have_vd || !bottom_bit_ || !gouge_bit_)
     fail(error, "needs sigma, kd, vd, bottom and gouge "
                 "(fix ID top wall/shear/spring sigma s kd K vd v bottom BGROUP gouge GGROUP)");
-  if (!(kd_ > 0.)) fail(error, "kd " + std::to_string(kd_) + " (allowed: > 0)");
-  if (sigma_ < 0.) fail(error, "sigma " + std::to_string(sigma_) + " (allowed: >= 0)");
-  if (etad_ < 0.) fail(error, "etad " + std::to_string(etad_) + " (allowed: >= 0)");
-  if (mass_given_ && !(mass_ > 0.)) fail(error, "mass " + std::to_string(mass_) + " (allowed: > 0)");
+  if (!(top_.kd > 0.)) fail(error, "kd " + std::to_string(top_.kd) + " (allowed: > 0)");
+  if (top_.sigma < 0.) fail(error, "sigma " + std::to_string(top_.sigma) + " (allowed: >= 0)");
+  if (top_.etad < 0.) fail(error, "etad " + std::to_string(top_.etad) + " (allowed: >= 0)");
+  if (mass_given_ && !(top_.mass > 0.)) fail(error, "mass " + std::to_string(top_.mass) + " (allowed: > 0)");
   if (ks_given_ && ks_ < 0.) fail(error, "ks " + std::to_string(ks_) + " (allowed: >= 0)");
   if (domain->yperiodic || !domain->xperiodic || !domain->zperiodic)
     fail(error, "the shear cell must be periodic in x (shear) and z and bounded in y, the normal "
@@ -136,7 +139,7 @@ void FixWallShearSpring::init()
     double m = 0.;
     for (int i = 0; i < atom->nlocal; i++)
       if (atom->mask[i] & groupbit) m += atom->rmass[i];
-    MPI_Allreduce(&m, &mass_, 1, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(&m, &top_.mass, 1, MPI_DOUBLE, MPI_SUM, world);
   }
   {
     double s[2] = {0., 0.}, all[2];
@@ -215,7 +218,7 @@ void FixWallShearSpring::grain_force(double *fg, double *escaped)
 
 void FixWallShearSpring::setup(int)
 {
-  area_ = domain->xprd * domain->zprd;
+  top_.area = domain->xprd * domain->zprd;
   y_bottom_ = mean_y(bottom_bit_);
   /* the wall's velocity: that of its grains (mean; they all share it) */
   double s[3] = {0., 0., 0.}, all[3];
@@ -227,20 +230,19 @@ void FixWallShearSpring::setup(int)
   gap_ = mean_y(groupbit) - y_bottom_;
   if (contain_) contain_grains();
   grain_force(fg_);
-  const double fs = area_ * kd_ * (xd_ - xw_);
-  const double fd = -etad_ * area_ * (v_[0] - vd_);
+  const double fs = md::spring_force(top_, xd_, xw_), fd = md::dashpot_force(top_, v_[0]);
   drive_force_ = fs + fd;
   f_prev_[0] = fg_[0] + fs + fd;
-  f_prev_[1] = fg_[1] - sigma_ * area_;
-  u_prev_ = v_[0] - vd_;
+  f_prev_[1] = fg_[1] - top_.sigma * top_.area;
+  u_prev_ = v_[0] - top_.vd;
   have_state_ = true;
 }
 
 void FixWallShearSpring::initial_integrate(int)
 {
   const double dt = update->dt, dtf = 0.5 * dt;
-  v_[0] += dtf * f_prev_[0] / mass_;
-  v_[1] += dtf * f_prev_[1] / mass_;
+  v_[0] += dtf * f_prev_[0] / top_.mass;
+  v_[1] += dtf * f_prev_[1] / top_.mass;
   const double dx = dt * v_[0], dy = dt * v_[1];
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   for (const int i : local_grains().wall) {
@@ -254,7 +256,7 @@ void FixWallShearSpring::initial_integrate(int)
   xw_ += dx;
   yw_ += dy;
   gap_ += dy;
-  xd_ += vd_ * dt;
+  xd_ += top_.vd * dt;
 }
 
 /* A gouge grain beyond the centre plane of a wall's grains has passed
@@ -331,13 +333,11 @@ void FixWallShearSpring::final_integrate()
   const double dt = update->dt, dtf = 0.5 * dt;
   double n_escaped = 0.;
   grain_force(fg_, &n_escaped);
-  const double fs = area_ * kd_ * (xd_ - xw_);
-  const double fn = -sigma_ * area_;
+  const double fn = -top_.sigma * top_.area;
   /* x: dashpot eta_D A (v - v_D) taken implicitly in the second half kick */
-  const double c = dtf * etad_ * area_ / mass_;
-  v_[0] = (v_[0] + dtf / mass_ * (fg_[0] + fs + etad_ * area_ * vd_)) / (1. + c);
-  v_[1] += dtf / mass_ * (fg_[1] + fn);
-  const double fd = -etad_ * area_ * (v_[0] - vd_);
+  v_[0] = md::half_kick_x_implicit(top_, dtf, v_[0], xd_, xw_, fg_[0]);
+  v_[1] += dtf / top_.mass * (fg_[1] + fn);
+  const double fs = md::spring_force(top_, xd_, xw_), fd = md::dashpot_force(top_, v_[0]);
   drive_force_ = fs + fd;
   f_prev_[0] = fg_[0] + fs + fd;
   f_prev_[1] = fg_[1] + fn;
@@ -349,10 +349,9 @@ void FixWallShearSpring::final_integrate()
     error->all(FLERR, buf);
   }
   check_escaped_grains(n_escaped);
-  driver_work_ += drive_force_ * vd_ * dt;
-  /* dashpot dissipation, trapezoid over the step (second order) */
-  const double u = v_[0] - vd_;
-  dashpot_heat_ += etad_ * area_ * 0.5 * (u_prev_ * u_prev_ + u * u) * dt;
+  driver_work_ += drive_force_ * top_.vd * dt;
+  const double u = v_[0] - top_.vd;
+  dashpot_heat_ += md::dashpot_heat(top_, u_prev_, u, dt);
   u_prev_ = u;
   double **v = atom->v;
   for (const int i : local_grains().wall) {
@@ -405,7 +404,7 @@ void FixWallShearSpring::loss_from_layer(const double *T, double *sink, double &
   const double theta0 = melt_->theta0();
   for (const int i : grains) {
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
-    const double p = 2. * meltable::heat::wall_heat_flux(k, T[i], theta0, gap_) * area_ / n_all;
+    const double p = 2. * meltable::heat::wall_heat_flux(k, T[i], theta0, gap_) * top_.area / n_all;
     sink[i] += p;
     lost += p;
   }
@@ -488,8 +487,8 @@ void FixWallShearSpring::loss_from_face_grains(const double *T, double *sink, do
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
     const double q = meltable::heat::wall_heat_flux(k, from_mean ? theta_bar : T[i], theta0, gap_);
     double p = 0.;
-    if (face_[i] & 1) p += q * area_ / nall[0];
-    if (face_[i] & 2) p += q * area_ / nall[1];
+    if (face_[i] & 1) p += q * top_.area / nall[0];
+    if (face_[i] & 2) p += q * top_.area / nall[1];
     sink[i] += p;
     lost += p;
     face_[i] = 0;
@@ -503,14 +502,14 @@ double FixWallShearSpring::compute_vector(int k)
     case OUT_WALL_X: return xw_;
     case OUT_WALL_VX: return v_[0];
     case OUT_DRIVE_FORCE: return drive_force_;
-    case OUT_TAU: return -fg_[0] / area_;
-    case OUT_TAU_OVER_SIGMA: return sigma_ > 0. ? -fg_[0] / area_ / sigma_ : 0.;
-    case OUT_SIGMA_YY: return fg_[1] / area_;
+    case OUT_TAU: return -fg_[0] / top_.area;
+    case OUT_TAU_OVER_SIGMA: return top_.sigma > 0. ? -fg_[0] / top_.area / top_.sigma : 0.;
+    case OUT_SIGMA_YY: return fg_[1] / top_.area;
     case OUT_GAP: return gap_;
     case OUT_DRIVER_WORK: return driver_work_;
     case OUT_WALL_VY: return v_[1];
     case OUT_WALL_Y: return yw_;
-    case OUT_LOAD_WORK: return -sigma_ * area_ * yw_;
+    case OUT_LOAD_WORK: return -top_.sigma * top_.area * yw_;
     case OUT_HEAT_LOST: return heat_lost_;
     case OUT_DASHPOT_HEAT: return dashpot_heat_;
     case OUT_CONTAINED: return contained_;
@@ -527,20 +526,16 @@ static const int kRestartValues = 8;
 void FixWallShearSpring::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double s[kRestartValues + 2] = {kRestartVersion, double(kRestartValues), xw_, yw_, xd_, v_[0], v_[1],
-                                  driver_work_, dashpot_heat_, heat_lost_};
-  int size = sizeof(s);
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(s, sizeof(double), kRestartValues + 2, fp);
+  const double s[kRestartValues] = {xw_, yw_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, heat_lost_};
+  meltable::restart::write_record(fp, kRestartVersion, s, kRestartValues);
 }
 
 void FixWallShearSpring::restart(char *buf)
 {
-  const double *s = reinterpret_cast<const double *>(buf);
-  if (s[0] != kRestartVersion || s[1] != kRestartValues)
+  const double *s = meltable::restart::read_record(buf, kRestartVersion, kRestartValues);
+  if (!s)
     fail(error, "the restart file holds another version of this fix's state (written by another meltable "
                 "version; rerun from the data file)");
-  s += 2;
   xw_ = s[0]; yw_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
   driver_work_ = s[5]; dashpot_heat_ = s[6]; heat_lost_ = s[7];
 }

@@ -22,6 +22,7 @@ FixStyle(wall/shear/spring,FixWallShearSpring)
 #include <vector>
 
 #include "fix.h"
+#include "meltable_drive.h"
 
 namespace LAMMPS_NS {
 
@@ -37,12 +38,6 @@ class FixWallShearSpring : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
-
-  enum Output {
-    OUT_DRIVER_X = 0, OUT_WALL_X, OUT_WALL_VX, OUT_DRIVE_FORCE, OUT_TAU, OUT_TAU_OVER_SIGMA,
-    OUT_SIGMA_YY, OUT_GAP, OUT_DRIVER_WORK, OUT_WALL_VY, OUT_WALL_Y, OUT_LOAD_WORK,
-    OUT_HEAT_LOST, OUT_DASHPOT_HEAT, OUT_CONTAINED, OUT_CONTAIN_ENERGY, OUT_COUNT
-  };
 
  private:
   void grain_force(double *fg, double *escaped = NULL);
@@ -65,7 +60,7 @@ class FixWallShearSpring : public Fix {
   void gouge_temperature_sums(const double *T, double *sums);
 
   /* parameters */
-  double sigma_, kd_, vd_, etad_, mass_;
+  meltable::drive::Top top_;   /* kd, vd, etad, mass, sigma; area at setup */
   bool mass_given_;
   int bottom_bit_, gouge_bit_;
   bool heat_loss_;
@@ -91,7 +86,7 @@ class FixWallShearSpring : public Fix {
   bool have_state_;
 
   /* this step */
-  double area_, fg_[2], drive_force_, u_prev_, min_gap_, gap_, y_bottom_;
+  double fg_[2], drive_force_, u_prev_, min_gap_, gap_, y_bottom_;
   class FixMeltLayer *melt_;
   /* heat_loss yes: looked up at init */
   class FixPropertyAtom *temp_, *sink_;

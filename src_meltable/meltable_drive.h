@@ -22,16 +22,29 @@ struct Top {
   double area;   /* A */
 };
 
-/* the driver's force on the top, A [K_D (x_D - X) - eta_D (V_x - v_D)] */
+/* the drive's spring and dashpot on the top, A K_D (x_D - X) and
+ * -A eta_D (V_x - v_D); their sum is the drive force */
+inline double spring_force(const Top &p, double xd, double x) { return p.area * p.kd * (xd - x); }
+inline double dashpot_force(const Top &p, double vx) { return -p.etad * p.area * (vx - p.vd); }
 inline double drive_force(const Top &p, double xd, double x, double vx)
 {
-  return p.area * (p.kd * (xd - x) - p.etad * (vx - p.vd));
+  return spring_force(p, xd, x) + dashpot_force(p, vx);
 }
 
-/* the total x force with the dashpot at velocity vx: drive plus grains */
-inline double force_x(const Top &p, double xd, double x, double vx, double tau)
+/* second half kick of V_x over h = dt/2 with the dashpot at the new velocity,
+ * f_grains the grains' force on the top along x (-tau A):
+ * M (v' - v) = h [f_grains + A K_D (x_D - X) - eta_D A (v' - v_D)] */
+inline double half_kick_x_implicit(const Top &p, double h, double v, double xd, double x, double f_grains)
 {
-  return drive_force(p, xd, x, vx) - tau * p.area;
+  const double c = h * p.etad * p.area / p.mass;
+  return (v + h / p.mass * (f_grains + spring_force(p, xd, x) + p.etad * p.area * p.vd)) / (1. + c);
+}
+
+/* the dashpot's dissipation over one step, the trapezoid of eta_D A u^2
+ * between the slip velocities u = V_x - v_D at its start and end */
+inline double dashpot_heat(const Top &p, double u_start, double u_end, double dt)
+{
+  return p.etad * p.area * 0.5 * (u_start * u_start + u_end * u_end) * dt;
 }
 
 /* the height's rate under stress control, a first-order servo: a stress
@@ -43,14 +56,6 @@ inline double height_rate(double height, double sigma_yy, double sigma, double m
   return height * (sigma_yy - sigma) / (modulus * response);
 }
 
-/* second half kick of V_x over h = dt/2 with the dashpot at the new velocity:
- * M (v' - v) = h [A K_D (x_D - X) - tau A - eta_D A (v' - v_D)] */
-inline double half_kick_x_implicit(const Top &p, double h, double v, double xd, double x, double tau)
-{
-  const double c = h * p.etad * p.area / p.mass;
-  return (v + h / p.mass * (p.area * (p.kd * (xd - x) + p.etad * p.vd) - tau * p.area)) / (1. + c);
-}
-
 /* The flip of a tilt that left [-L/2, L/2] (L the box length along x), as
  * fix deform makes it: -1 when it is beyond +L/2 (the tilt loses one L), +1
  * beyond -L/2, 0 inside. */
@@ -60,6 +65,32 @@ inline int flip_of(double tilt, double length)
   if (tilt < -0.5 * length) return 1;
   return 0;
 }
+
+/* The global outputs of the shear cell's top, f_ID[1 + value], the same for
+ * fix wall/shear/spring and fix shear/periodic/spring so that one table
+ * (meltable_post.outputs) reads both; a value that one fix has not is 0
+ * there (the walls have no tilt, the periodic cell contains no grain). */
+enum Output {
+  OUT_DRIVER_X = 0,   /* x_D */
+  OUT_WALL_X,         /* the top's x displacement (unwrapped) */
+  OUT_WALL_VX,        /* V_x */
+  OUT_DRIVE_FORCE,    /* drive_force */
+  OUT_TAU,            /* the grains' shear stress on the top */
+  OUT_TAU_OVER_SIGMA,
+  OUT_SIGMA_YY,       /* the grains' normal stress on the top */
+  OUT_GAP,            /* the gouge's height: between the walls, or the cell's */
+  OUT_DRIVER_WORK,    /* cumulative */
+  OUT_WALL_VY,        /* the top's y velocity */
+  OUT_WALL_Y,         /* the top's y displacement */
+  OUT_LOAD_WORK,      /* -sigma A times OUT_WALL_Y */
+  OUT_HEAT_LOST,      /* through the faces (cumulative) */
+  OUT_DASHPOT_HEAT,   /* cumulative */
+  OUT_CONTAINED,      /* walls: gouge grains pressing the walls' centre planes */
+  OUT_CONTAIN_ENERGY, /* walls: their elastic energy */
+  OUT_TILT,           /* periodic cell: the box tilt xy */
+  OUT_FLIPS,          /* periodic cell: box flips so far */
+  OUT_COUNT
+};
 
 }  // namespace drive
 }  // namespace meltable

@@ -63,7 +63,7 @@ import numpy as np
 
 from . import dump as dump_mod
 from .logfile import join_blocks, read_thermo
-from .outputs import FIX_STYLES
+from .outputs import STYLE_TABLES
 
 FORMAT = "meltable-h5 1"
 # field of the HDF5 file -> dump custom column names (first found wins)
@@ -162,7 +162,7 @@ def fix_styles_in_logs(logs: list[Path]) -> dict:
 
 def output_names(columns, styles: dict) -> dict:
     """Thermo key 'ID[n]' -> 'style name' of the package's fix outputs."""
-    by_style = {s.style: s for s in FIX_STYLES}
+    by_style = STYLE_TABLES
     out = {}
     for col in columns:
         m = re.fullmatch(r"(\w+)\[(\d+)\]", col)

@@ -3,7 +3,9 @@ reads them by.
 
 A fix's global vector is `f_ID[n]` in a deck and the thermo column `ID[n]`
 in the log, n = 1, 2, ... in the order of the fix's C++ `enum Output`
-(src_meltable/fix_melt_layer.h, src_meltable/fix_wall_shear_spring.h).
+(src_meltable/fix_melt_layer.h; src_meltable/meltable_drive.h for the top
+of the shear cell, which fix wall/shear/spring and fix shear/periodic/spring
+share).
 Each output's name here is its enum name without `OUT_`, in lower case
 (OUT_MELT_FRACTION -> melt_fraction); tests/post/test_output_names.py
 checks the tables against the headers, name for name and index for index.
@@ -16,7 +18,7 @@ checks the tables against the headers, name for name and index for index.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 @dataclass(frozen=True)
@@ -86,8 +88,10 @@ MELT_LAYER = FixOutputs("melt/layer", "src_meltable/fix_melt_layer.h", (
     "heat_pending",              # heat of the steps since the last heat step, not yet in the grains (every N > 1)
 ))
 
-# enum FixWallShearSpring::Output (docs/fix_wall_shear_spring.md, "Output")
-WALL_SHEAR_SPRING = FixOutputs("wall/shear/spring", "src_meltable/fix_wall_shear_spring.h", (
+# enum meltable::drive::Output, the top of the shear cell: fix wall/shear/spring and
+# fix shear/periodic/spring (docs/fix_wall_shear_spring.md and
+# docs/fix_shear_periodic_spring.md, "Output")
+WALL_SHEAR_SPRING = FixOutputs("wall/shear/spring", "src_meltable/meltable_drive.h", (
     "driver_x",                  # driver displacement x_D
     "wall_x",                    # wall displacement x_w
     "wall_vx",                   # wall velocity v_x
@@ -104,9 +108,14 @@ WALL_SHEAR_SPRING = FixOutputs("wall/shear/spring", "src_meltable/fix_wall_shear
     "dashpot_heat",              # (cumulative)
     "contained",                 # gouge grains pressing the walls' centre planes this step (contain yes)
     "contain_energy",            # elastic energy of those contacts this step
+    "tilt",                      # the box tilt xy (periodic cell)
+    "flips",                     # box flips so far (periodic cell)
 ))
+SHEAR_PERIODIC_SPRING = replace(WALL_SHEAR_SPRING, style="shear/periodic/spring")
 
+# by output name (names are unique here); STYLE_TABLES by fix style
 FIX_STYLES = (MELT_LAYER, WALL_SHEAR_SPRING)
+STYLE_TABLES = {s.style: s for s in FIX_STYLES + (SHEAR_PERIODIC_SPRING,)}
 
 # enum ComputeClusterBond::Output (docs/compute_cluster_bond.md): the counts, then the size
 # histogram, bin k holding the clusters of 2^(k+1) to 2^(k+2) - 1 grains (OUT_HIST0 + k)
