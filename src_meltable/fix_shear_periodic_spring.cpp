@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -12,15 +13,20 @@
 #include "compute.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_melt_layer.h"
+#include "fix_property_atom.h"
 #include "group.h"
 #include "irregular.h"
 #include "meltable_args.h"
+#include "meltable_heat_kernel.h"
 #include "meltable_restart.h"
 #include "modify.h"
+#include "pair_gran_meltable.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using LIGGGHTS::PairStyles::GranularMeltable;
 namespace md = meltable::drive;
 using namespace meltable::drive;   /* the outputs, OUT_... */
 
@@ -33,14 +39,15 @@ static void fail(Error *error, const std::string &what)
 }
 
 FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), pressure_(NULL), irregular_(NULL), x_(0.), y_(0.), xd_(0.), driver_work_(0.),
-    dashpot_heat_(0.), flips_(0.), response_(0.), modulus_(0.), tau_(0.), sigma_yy_(0.), drive_force_(0.), u_prev_(0.), flip_(0)
+  : Fix(lmp, narg, arg), pressure_(NULL), irregular_(NULL), heat_loss_(false), ks_given_(false), ks_(0.),
+    melt_(NULL), temp_(NULL), sink_(NULL), x_(0.), y_(0.), xd_(0.), driver_work_(0.),
+    dashpot_heat_(0.), flips_(0.), heat_lost_(0.), response_(0.), modulus_(0.), tau_(0.), sigma_yy_(0.), drive_force_(0.), u_prev_(0.), flip_(0)
 {
   v_[0] = v_[1] = f_prev_ = 0.;
   top_ = md::Top{0., 0., 0., 0., -1., 0.};
   bool have_kd = false, have_vd = false, have_sigma = false, have_mass = false, have_response = false,
        have_modulus = false;
-  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, mass, response, modulus, etad");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, mass, response, modulus, etad, heat_loss, ks");
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "sigma") { top_.sigma = kw.number(); have_sigma = true; }
@@ -50,6 +57,8 @@ FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg
     else if (key == "response") { response_ = kw.number(); have_response = true; }
     else if (key == "modulus") { modulus_ = kw.number(); have_modulus = true; }
     else if (key == "etad") top_.etad = kw.number();
+    else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
+    else if (key == "ks") { ks_ = kw.number(); ks_given_ = true; }
     else kw.unknown();
   }
   if (!have_sigma || !have_kd || !have_vd || !have_mass || !have_response || !have_modulus)
@@ -59,6 +68,7 @@ FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg
   if (top_.sigma < 0.) fail(error, "sigma " + std::to_string(top_.sigma) + " (allowed: >= 0)");
   if (top_.etad < 0.) fail(error, "etad " + std::to_string(top_.etad) + " (allowed: >= 0)");
   if (!(top_.mass > 0.)) fail(error, "mass " + std::to_string(top_.mass) + " (allowed: > 0)");
+  if (ks_given_ && ks_ < 0.) fail(error, "ks " + std::to_string(ks_) + " (allowed: >= 0)");
   if (!(response_ > 0.)) fail(error, "response " + std::to_string(response_) + " (allowed: > 0)");
   if (!(modulus_ > 0.)) fail(error, "modulus " + std::to_string(modulus_) + " (allowed: > 0)");
   if (!domain->triclinic || !domain->xperiodic || !domain->yperiodic || !domain->zperiodic)
@@ -99,7 +109,7 @@ FixShearPeriodicSpring::~FixShearPeriodicSpring()
 
 int FixShearPeriodicSpring::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_EXCHANGE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | PRE_EXCHANGE | POST_FORCE | FINAL_INTEGRATE;
 }
 
 void FixShearPeriodicSpring::init()
@@ -122,6 +132,18 @@ void FixShearPeriodicSpring::init()
   domain->h_rate[5] = v_[0];
   domain->h_rate[1] = v_[1];
   domain->h_ratelo[1] = 0.;
+  melt_ = NULL;
+  temp_ = sink_ = NULL;
+  if (heat_loss_) {
+    melt_ = static_cast<FixMeltLayer *>(modify->find_fix_style("melt/layer", 0));
+    if (!melt_) fail(error, "heat_loss yes needs fix melt/layer");
+    GranularMeltable *pair = GranularMeltable::instance(lmp);
+    if (!pair) fail(error, "heat_loss yes needs pair_style gran model meltable (its face cut)");
+    pair->set_face_cut(true);
+    temp_ = static_cast<FixPropertyAtom *>(modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kStyle));
+    sink_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property("heatSink", "property/atom", "scalar", 0, 0, kStyle));
+  }
 }
 
 /* the grains' stresses on the top, from the virial of this step's forces */
@@ -187,6 +209,44 @@ void FixShearPeriodicSpring::pre_exchange()
   flip_ = 0;
 }
 
+void FixShearPeriodicSpring::post_force(int)
+{
+  if (heat_loss_) face_heat_loss();
+}
+
+/* heat_loss yes: each side of the cut loses q_b A (see the header),
+ * q_b = k_s (theta_bar - theta_0)/L_y (never below theta_0), A/n_side to
+ * each of its n_side face grains (the pair's face_sides of this step) */
+void FixShearPeriodicSpring::face_heat_loss()
+{
+  const std::vector<int> &sides = GranularMeltable::instance(lmp)->face_sides();
+  if (int(sides.size()) != atom->nlocal)
+    fail(error, "heat_loss yes: the pair style evaluated no conduction at this step (fix melt/layer's "
+                "group and conductivities give it)");
+  const double *T = temp_->vector_atom;
+  double *sink = sink_->vector_atom;
+  double n[4] = {0., 0., 0., 0.}, all[4];   /* face grains below and above the cut, temperature sum, grains */
+  for (int i = 0; i < atom->nlocal; i++) {
+    n[0] += sides[i] & 1;
+    n[1] += (sides[i] >> 1) & 1;
+    if (atom->mask[i] & melt_->groupbit) { n[2] += T[i]; n[3] += 1.; }
+  }
+  MPI_Allreduce(n, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  const double theta0 = melt_->theta0();
+  const double theta_bar = all[3] > 0. ? all[2] / all[3] : theta0;
+  double lost = 0., lost_all = 0.;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!sides[i]) continue;
+    const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
+    const double qa = meltable::heat::wall_heat_flux(k, theta_bar, theta0, domain->yprd) * top_.area;
+    const double p = ((sides[i] & 1) ? qa / all[0] : 0.) + ((sides[i] & 2) ? qa / all[1] : 0.);
+    sink[i] += p;
+    lost += p;
+  }
+  MPI_Allreduce(&lost, &lost_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  heat_lost_ += lost_all * update->dt;   /* fix melt/layer takes it at this step's end */
+}
+
 void FixShearPeriodicSpring::final_integrate()
 {
   const double dt = update->dt, dtf = 0.5 * dt;
@@ -215,7 +275,7 @@ double FixShearPeriodicSpring::compute_vector(int k)
     case OUT_WALL_VY: return v_[1];
     case OUT_WALL_Y: return y_;
     case OUT_LOAD_WORK: return -top_.sigma * top_.area * y_;
-    case OUT_HEAT_LOST: return 0.;
+    case OUT_HEAT_LOST: return heat_lost_;
     case OUT_DASHPOT_HEAT: return dashpot_heat_;
     case OUT_CONTAINED: return 0.;
     case OUT_CONTAIN_ENERGY: return 0.;
@@ -227,13 +287,13 @@ double FixShearPeriodicSpring::compute_vector(int k)
 
 /* restart: the top and driver state and the cumulative work, after a
  * version and a count (checked on reading) */
-static const double kRestartVersion = 1.;
-static const int kRestartValues = 8;
+static const double kRestartVersion = 2.;   /* 1: without the heat lost (d286f26), refused */
+static const int kRestartValues = 9;
 
 void FixShearPeriodicSpring::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double s[kRestartValues] = {x_, y_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, flips_};
+  const double s[kRestartValues] = {x_, y_, xd_, v_[0], v_[1], driver_work_, dashpot_heat_, flips_, heat_lost_};
   meltable::restart::write_record(fp, kRestartVersion, s, kRestartValues);
 }
 
@@ -244,5 +304,5 @@ void FixShearPeriodicSpring::restart(char *buf)
     fail(error, "the restart file holds another version of this fix's state (written by another meltable "
                 "version; rerun from the data file)");
   x_ = s[0]; y_ = s[1]; xd_ = s[2]; v_[0] = s[3]; v_[1] = s[4];
-  driver_work_ = s[5]; dashpot_heat_ = s[6]; flips_ = s[7];
+  driver_work_ = s[5]; dashpot_heat_ = s[6]; flips_ = s[7]; heat_lost_ = s[8];
 }

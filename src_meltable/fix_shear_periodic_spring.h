@@ -7,13 +7,19 @@
  * docs/fix_shear_periodic_spring.md.
  *
  *   fix ID all shear/periodic/spring sigma s kd K vd v mass M response t_r modulus B
- *       [etad eta]
+ *       [etad eta] [heat_loss yes|no] [ks k]
  *
  * The box tilt xy is the top's x displacement; the fix moves them itself each step (no fix deform), flips
  * the box when the tilt passes half its length, and remaps the velocity of
  * a grain crossing the y face by the top's velocity.  The grains' stresses
  * on the top are the virial's (compute pressure ... virial, made by the
- * fix): tau = -P_xy, sigma_yy = P_yy. */
+ * fix): tau = -P_xy, sigma_yy = P_yy.
+ *
+ * heat_loss yes: conduction is cut across the plane y = ylo of the cell
+ * (pair_style gran model meltable's face cut), and each side of the cut
+ * loses the paper's q_b A, q_b = k_s (theta_bar - theta_0)/L_y, theta_bar
+ * the mean of fix melt/layer's grains, shared equally by the grains that
+ * touch a grain across it, through fix melt/layer's heatSink. */
 #ifdef FIX_CLASS
 FixStyle(shear/periodic/spring,FixShearPeriodicSpring)
 #else
@@ -45,16 +51,23 @@ class FixShearPeriodicSpring : public Fix {
  private:
   void measure_stress();
   void move_box(double dt);
+  void post_force(int) override;
+  void face_heat_loss();
 
   meltable::drive::Top top_;
   std::string id_press_;
   class Compute *pressure_;
   class Irregular *irregular_;
+  /* heat_loss yes: looked up at init */
+  bool heat_loss_, ks_given_;
+  double ks_;
+  class FixMeltLayer *melt_;
+  class FixPropertyAtom *temp_, *sink_;
 
   /* state (restart) */
   double x_, y_, xd_;         /* top and driver displacements since the fix was defined */
   double v_[2];               /* the top's velocity (x) and the height's rate (y) */
-  double driver_work_, dashpot_heat_, flips_;
+  double driver_work_, dashpot_heat_, flips_, heat_lost_;
 
   /* this step */
   double response_, modulus_;

@@ -153,6 +153,25 @@ inline double wall_heat_flux(double k_s, double theta, double theta0, double h)
   return theta > theta0 ? k_s * (theta - theta0) / h : 0.;
 }
 
+/* The periodic cell's heat faces (docs/fix_shear_periodic_spring.md): the
+ * plane y = ylo, repeated every L_y, cuts conduction.  cell_of is the
+ * periodic cell that holds height y (inv_ly = 1/L_y); a pair whose grains
+ * lie in different cells straddles the plane.  face_sides gives the sides
+ * of the pair's two grains: 1 for the grain below the plane (it touches
+ * the cell's top face), 2 for the one above it (the bottom face), 0 for
+ * both when the pair does not straddle. */
+inline int cell_of(double y, double ylo, double inv_ly)
+{
+  return static_cast<int>(std::floor((y - ylo) * inv_ly));
+}
+
+inline bool face_sides(int cell_i, int cell_j, int &side_i, int &side_j)
+{
+  side_i = cell_i < cell_j ? 1 : cell_i > cell_j ? 2 : 0;
+  side_j = side_i ? 3 - side_i : 0;
+  return side_i != 0;
+}
+
 }  // namespace heat
 }  // namespace meltable
 

@@ -16,6 +16,7 @@
 #include "comm.h"
 #include "contact_interface.h"
 #include "contact_model_constants.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_contact_history.h"
 #include "fix_meltable_bond_store.h"
@@ -168,6 +169,7 @@ void GranularMeltable::require_positive_per_type(const char *name, const double 
 
 void GranularMeltable::init_granular()
 {
+  face_cut_ = false;   /* fix shear/periodic/spring sets it again in its init, after this */
   if (force->newton_pair)
     error->all(FLERR, "pair_style gran model meltable: needs 'newton off' "
                       "(a pair across ranks is computed on both)");
@@ -454,6 +456,8 @@ struct GranularMeltable::StepData {
   double *stiffness_atom;  /* stiffnessPower (local grains) */
   const double *temp;      /* Temp, ghosts included (conduction; NULL without fix melt/layer) */
   double *conduction_atom; /* conductionPower (local grains; NULL without fix melt/layer) */
+  int *face_sides;         /* set_face_cut: the grains' sides of the cut (local; NULL: no cut) */
+  double face_ylo, face_inv_ly;
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
   bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
@@ -594,6 +598,13 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.conduction_atom = conduction ? fix_conduction_->vector_atom : NULL;
   if (s.conduction_atom)
     for (int i = 0; i < s.nlocal; i++) s.conduction_atom[i] = 0.;
+  s.face_sides = NULL;
+  if (face_cut_ && s.conduction_atom) {
+    face_sides_.assign(s.nlocal, 0);
+    s.face_sides = face_sides_.data();
+    s.face_ylo = domain->boxlo[1];
+    s.face_inv_ly = 1. / domain->yprd;
+  }
   s.heat_group_read = edge_heat_inside_ || s.conduction_atom;
   if (s.update_history) {
     for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = s.stiffness_atom[i] = 0.;
@@ -786,6 +797,21 @@ inline void GranularMeltable::conduct(const StepData &s, int i, int j, double a,
   if (j < s.nlocal) s.conduction_atom[j] -= q;
 }
 
+/* With the periodic cell's face cut (set_face_cut): whether the pair
+ * straddles the cut plane, its grains' sides marked (local grains only; a
+ * ghost's rank marks its own copy) */
+inline bool GranularMeltable::across_face(const StepData &s, int i, int j) const
+{
+  if (!s.face_sides) return false;
+  int side_i, side_j;
+  if (!mh::face_sides(mh::cell_of(s.x[3 * i + 1], s.face_ylo, s.face_inv_ly),
+                      mh::cell_of(s.x[3 * j + 1], s.face_ylo, s.face_inv_ly), side_i, side_j))
+    return false;
+  s.face_sides[i] |= side_i;
+  if (j < s.nlocal) s.face_sides[j] |= side_j;
+  return true;
+}
+
 /* One pair of one step: the sub-models of meltable_contact_models.h in their
  * order over one geometry, then forces, heat and diagnostics.  kPath (the
  * caller checks it): PATH_RECORD, a pair with a bond record, with contact
@@ -878,7 +904,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
       s.stiffness_atom[i] += 0.5 * load.stiffness_power;
       if (j < s.nlocal) s.stiffness_atom[j] += 0.5 * load.stiffness_power;
     }
-    if (s.conduction_atom && touching && i_in && j_in) conduct(s, i, j, g.a, p.mean_conductivity);
+    if (s.conduction_atom && touching && i_in && j_in && !across_face(s, i, j))
+      conduct(s, i, j, g.a, p.mean_conductivity);
     /* pairs without a record gain none here (only Eq. 5 forms bonds) */
     if (!kUnbonded && rec) bonds_.store_record(i, j, flag, rec, slots, bonds_.copies_this_step());
   }

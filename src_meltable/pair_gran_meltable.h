@@ -96,6 +96,13 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
     fix_heat_temp_ = temp;
     fix_conduction_ = conduction;
   }
+  /* fix shear/periodic/spring's heat faces (its init, each run; the pair's
+   * own init clears it): conduction is cut across the plane y = ylo of the
+   * periodic cell, and face_sides() holds, after each step's forces, the
+   * side (bit 1 below the plane, bit 2 above) of each local grain of the
+   * heat group that touches a grain across it */
+  void set_face_cut(bool on) { face_cut_ = on; }
+  const std::vector<int> &face_sides() const { return face_sides_; }
   /* fix melt/layer gone (its destructor): no heat group, no conduction,
    * the ledger computed; the table's heat fields follow (set_heat_fields:
    * the registry that tabulate_pair_params reads may be gone at teardown) */
@@ -170,6 +177,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
                    LIGGGHTS::ContactModels::ForceData &i_forces, const double *del, double rsq, bool touching,
                    int addflag);
   void conduct(const StepData &s, int i, int j, double a, double k_s) const;
+  bool across_face(const StepData &s, int i, int j) const;
   void release_close_pairs(LAMMPS_NS::PairGran *pg, const StepData &s);
   void release_close_pair(const StepData &s, int i, int j, int *flag, double *hist) const;
   void apply_load(const StepData &s, int i, int j, const double *force,
@@ -217,6 +225,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   std::vector<double> heat_conductivity_;
   LAMMPS_NS::FixPropertyAtom *fix_heat_temp_;     /* Temp */
   LAMMPS_NS::FixPropertyAtom *fix_conduction_;    /* conductionPower (written) */
+  /* set_face_cut, face_sides */
+  bool face_cut_ = false;
+  std::vector<int> face_sides_;
   /* keep_contacts_at / contacts_of */
   LAMMPS_NS::bigint keep_contacts_step_, kept_contacts_step_;
   LAMMPS_NS::bigint kept_contacts_build_;   /* neighbor->ncalls when kept: a rebuild drops them */

@@ -19,6 +19,9 @@ CASES = {
     "missing_response": (GOOD.replace(" response 1", ""), ["needs sigma, kd, vd, mass, response and modulus"]),
     "unknown_keyword": (GOOD + " colour red", ["unknown keyword 'colour'", "allowed"]),
     "bad_number": (GOOD.replace("vd 0.1", "vd fast"), ["vd 'fast' is not a number"]),
+    "bad_heat_loss": (GOOD + " heat_loss maybe", ["heat_loss 'maybe'", "allowed: yes, no"]),
+    "negative_ks": (GOOD + " ks -1", ["ks", "allowed: >= 0"]),
+    "heat_loss_without_heat_fix": (GOOD + " heat_loss yes", ["heat_loss yes needs fix melt/layer"]),
 }
 
 
