@@ -1,4 +1,4 @@
-/* meltable: the time-step guards (docs/model.md section 9; docs/errors.md
+/* meltable: the time-step guards (docs/model.md section 10.28; docs/errors.md
  * "Time step").  Three characteristic times of the smallest grain, each
  * compared with the time step at set-up; pure functions, no LIGGGHTS types.
  *
