@@ -28,14 +28,19 @@ class Grain:
 
 def write_data(path: str, grains: list[Grain], box: tuple[tuple[float, float], ...],
                ntypes: int, title: str = "meltable data file",
-               velocities: list[tuple[float, ...]] | None = None) -> None:
+               velocities: list[tuple[float, ...]] | None = None,
+               tilt: tuple[float, float, float] | None = None) -> None:
     """Write an `atom_style granular` data file (id type diameter density x y z),
-    with an optional Velocities section (vx vy vz omegax omegay omegaz per grain)."""
+    with an optional Velocities section (vx vy vz omegax omegay omegaz per grain);
+    tilt (xy, xz, yz) makes the box triclinic."""
     (xlo, xhi), (ylo, yhi), (zlo, zhi) = box
     with open(path, "w") as fh:
         fh.write(f"{title}\n\n{len(grains)} atoms\n{ntypes} atom types\n\n")
         fh.write(f"{float(xlo)!r} {float(xhi)!r} xlo xhi\n{float(ylo)!r} {float(yhi)!r} ylo yhi\n"
-                 f"{float(zlo)!r} {float(zhi)!r} zlo zhi\n\n")
+                 f"{float(zlo)!r} {float(zhi)!r} zlo zhi\n")
+        if tilt is not None:
+            fh.write(" ".join(repr(float(t)) for t in tilt) + " xy xz yz\n")
+        fh.write("\n")
         fh.write("Atoms\n\n")
         for k, g in enumerate(grains, start=1):
             vals = " ".join(repr(float(v)) for v in (g.diameter, g.density, g.x, g.y, g.z))
@@ -62,29 +67,14 @@ def read_atoms(path: str) -> dict:
     return {int(r[0]): r for r in a}
 
 
-def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: float = 1.0,
-               d_min: float = D_MIN, d_max: float = D_MAX, density: float = 1.0,
-               spacing: float = 1.1, seed: int = 1) -> dict:
-    """A gouge of polydisperse grains (diameters uniform in [d_min, d_max]) on a
-    loose cubic lattice of cell `spacing`, each shifted at random inside its
-    cell so that compression gives a disordered packing, between two flat
-    layers of wall grains (diameter `d_wall`, square lattice, `nx*nz` each).
-
-    The box is periodic in x and z (length nx*d_wall, nz*d_wall) and bounded in
-    y.  Returns a dict of the geometry (box, wall heights, counts).
-    """
-    if not d_min <= d_max <= spacing:
-        raise ValueError(f"need d_min <= d_max <= spacing (got {d_min}, {d_max}, {spacing})")
-    rng = np.random.default_rng(seed)
-    lx, lz = nx * d_wall, nz * d_wall
-    grains: list[Grain] = []
-    y_bottom = 0.5 * d_wall
-    for ix in range(nx):
-        for iz in range(nz):
-            grains.append(Grain(2, d_wall, density, (ix + 0.5) * d_wall, y_bottom, (iz + 0.5) * d_wall))
+def loose_gouge(rng, lx: float, lz: float, layers: int, y0: float, d_min: float, d_max: float,
+                density: float, spacing: float) -> list[Grain]:
+    """Gouge grains (type 1, diameters uniform in [d_min, d_max]) on a loose
+    cubic lattice of cell `spacing`, the first layer's centres at height y0, each shifted at random
+    inside its cell so that compression gives a disordered packing."""
     gx, gz = int(lx // spacing), int(lz // spacing)
     sx, sz = lx / gx, lz / gz
-    y0 = d_wall + 0.5 * spacing
+    grains = []
     for layer in range(layers):
         for ix in range(gx):
             for iz in range(gz):
@@ -92,15 +82,60 @@ def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: f
                 jx, jy, jz = rng.uniform(-0.5, 0.5, 3) * (np.array([sx, spacing, sz]) - d)
                 grains.append(Grain(1, d, density, (ix + 0.5) * sx + jx,
                                     y0 + layer * spacing + jy, (iz + 0.5) * sz + jz))
+    return grains
+
+
+def check_sizes(d_min: float, d_max: float, spacing: float) -> None:
+    if not d_min <= d_max <= spacing:
+        raise ValueError(f"need d_min <= d_max <= spacing (got {d_min}, {d_max}, {spacing})")
+
+
+def shear_cell(path: str, nx: int = 10, nz: int = 5, layers: int = 14, d_wall: float = 1.0,
+               d_min: float = D_MIN, d_max: float = D_MAX, density: float = 1.0,
+               spacing: float = 1.1, seed: int = 1) -> dict:
+    """A loose gouge (loose_gouge) between two flat layers of wall grains
+    (diameter `d_wall`, square lattice, `nx*nz` each).
+
+    The box is periodic in x and z (length nx*d_wall, nz*d_wall) and bounded in
+    y.  Returns a dict of the geometry (box, wall heights, counts).
+    """
+    check_sizes(d_min, d_max, spacing)
+    rng = np.random.default_rng(seed)
+    lx, lz = nx * d_wall, nz * d_wall
+    y_bottom = 0.5 * d_wall
+    grains = [Grain(2, d_wall, density, (ix + 0.5) * d_wall, y_bottom, (iz + 0.5) * d_wall)
+              for ix in range(nx) for iz in range(nz)]
+    y0 = d_wall + 0.5 * spacing
+    gouge = loose_gouge(rng, lx, lz, layers, y0, d_min, d_max, density, spacing)
+    grains += gouge
     y_top = y0 + (layers - 0.5) * spacing + 0.5 * d_wall
-    for ix in range(nx):
-        for iz in range(nz):
-            grains.append(Grain(3, d_wall, density, (ix + 0.5) * d_wall, y_top, (iz + 0.5) * d_wall))
+    grains += [Grain(3, d_wall, density, (ix + 0.5) * d_wall, y_top, (iz + 0.5) * d_wall)
+               for ix in range(nx) for iz in range(nz)]
     box = ((0.0, lx), (-0.5 * d_wall, y_top + 4.0 * d_wall), (0.0, lz))
     write_data(path, grains, box, ntypes=3, title=f"shear cell seed {seed}")
     return {"box": box, "lx": lx, "lz": lz, "area": lx * lz, "y_bottom": y_bottom,
-            "y_top": y_top, "n_gouge": layers * gx * gz, "n_wall": nx * nz,
+            "y_top": y_top, "n_gouge": len(gouge), "n_wall": nx * nz,
             "n_atoms": len(grains)}
+
+
+def periodic_cell(path: str, lx: float = 10.0, lz: float = 5.0, layers: int = 9, loose: float = 1.25,
+                  d_min: float = D_MIN, d_max: float = D_MAX, density: float = 1.0, spacing: float = 1.1,
+                  seed: int = 1) -> dict:
+    """The paper's fully periodic cell: a loose gouge (loose_gouge) alone in a
+    triclinic box (tilt 0) periodic in x, y and z.  The box is `loose` times
+    the cell's lateral size lx, lz and of height layers*spacing, so that an
+    isotropic compression by 1/loose (examples/shear_cell/in.prepare_periodic)
+    gives a disordered packing of height about layers*spacing/loose.  Three
+    atom types are declared (only type 1 is used), so that the shear cell's
+    deck reads either cell.  Returns a dict of the geometry (the cell's lx,
+    lz, area, the loose box, the height after the isotropic compression)."""
+    check_sizes(d_min, d_max, spacing)
+    rng = np.random.default_rng(seed)
+    grains = loose_gouge(rng, loose * lx, loose * lz, layers, 0.5 * spacing, d_min, d_max, density, spacing)
+    box = ((0.0, loose * lx), (0.0, layers * spacing), (0.0, loose * lz))
+    write_data(path, grains, box, ntypes=3, title=f"periodic shear cell seed {seed}", tilt=(0.0, 0.0, 0.0))
+    return {"box": box, "lx": lx, "lz": lz, "area": lx * lz, "ly": layers * spacing / loose,
+            "n_gouge": len(grains), "n_wall": 0, "n_atoms": len(grains)}
 
 
 def main(argv=None):

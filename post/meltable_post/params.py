@@ -149,6 +149,17 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     }
 
 
+def periodic_cell_params(h: float, area: float, E: float = 1.0e4, sigma: float = 1.0, density: float = 1.0) -> dict:
+    """The deck variables of the periodic cell's top (fix shear/periodic/spring,
+    in.shear_cell -var periodic 1): its mass that of one layer of unit grains
+    over the area A, as the walled cell's top wall (rho pi/6 per unit area);
+    the height servo's modulus the gouge's (bulk_modulus) and its response
+    time that mass's inertial time on the gouge, sqrt(M h / (B A))."""
+    mass = density * math.pi / 6 * area
+    modulus = bulk_modulus(E, sigma)
+    return {"periodic": 1, "mass": mass, "modulus": modulus, "response": math.sqrt(mass * h / (modulus * area))}
+
+
 # deck variables that are words (index style), with the default a parameter file without them gets
 WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_temperature": "mean",
                   "edge_contact_heat": "inside", "wall_contain": "no", "heat_every": 1, "ledger": LEDGER}
@@ -163,6 +174,7 @@ def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: i
     # index variables: a -var NAME VALUE on the command line comes first and wins
     lines += [f"variable {k:13s} index {p[k]!r}" for k in keys]
     lines += [f"variable {k:21s} index {p.get(k, v)}" for k, v in WORD_VARIABLES.items()]
+    lines += [f"variable {k:13s} index {p[k]!r}" for k in ("periodic", "mass", "response", "modulus") if k in p]
     lines += [f"variable nsteps        index {nsteps}", f"variable thermo_every  index {thermo_every}",
               f"variable dump_every    index {dump_every}"]
     return "\n".join(lines) + "\n"
@@ -231,6 +243,11 @@ def main(argv=None):
     ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,
                     help="time step as a fraction of the Hertz collision time of two unit grains at unit "
                          "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
+    ap.add_argument("--cell", choices=("walls", "periodic"), default="walls",
+                    help="the walled cell (fix wall/shear/spring, default) or the paper's periodic one "
+                         "(fix shear/periodic/spring; examples/shear_cell/in.prepare_periodic)")
+    ap.add_argument("--area", type=float, default=50.0,
+                    help="the cell's area L_x L_z normal to y, for --cell periodic (default 50)")
     ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
     ap.add_argument("--thermo-every", type=int, default=1000, help="thermo interval in steps (default 1000)")
     ap.add_argument("--dump-every", type=int, default=100000, help="grain dump interval in steps (default 100000)")
@@ -248,6 +265,8 @@ def main(argv=None):
                               dt_fraction=a.dt_fraction, heat_every=a.heat_every, ledger=a.ledger)
     except ValueError as err:
         ap.error(str(err))
+    if a.cell == "periodic":
+        p.update(periodic_cell_params(a.h, a.area, p["E"], p["sigma"]))
     print(deck_variables(p, a.nsteps, a.thermo_every, a.dump_every), end="")
     print(conditions_comments(p), end="")
 

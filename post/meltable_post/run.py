@@ -32,10 +32,11 @@ import time
 from pathlib import Path
 
 from .logfile import read_thermo
-from .packing import shear_cell
+from .packing import periodic_cell, shear_cell
 
 REPO = Path(__file__).resolve().parents[2]
 STOCK_SHEAR = REPO / "examples" / "stock_shear"
+SHEAR_CELL = REPO / "examples" / "shear_cell"
 
 
 class LammpsError(RuntimeError):
@@ -124,6 +125,19 @@ def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = Non
     run_deck(STOCK_SHEAR / "in.prepare", nranks, wdir,
              dict(common, data="shear.data", prepared="prepared.data"), log=log, lmp=lmp)
     return geo, common
+
+
+def prepare_periodic_cell(wdir: Path | str, seed: int, variables: dict | None = None, nranks: int = 1,
+                          log: str = "log.prepare", lmp: str | None = None, **geometry) -> dict:
+    """Write the periodic cell's loose gouge (meltable_post.packing.periodic_cell)
+    to wdir/periodic.data and compress it with
+    examples/shear_cell/in.prepare_periodic into wdir/prepared.data.  Returns
+    the geometry with the prepared cell's height `h` (the last thermo row)."""
+    geo = periodic_cell(str(Path(wdir) / "periodic.data"), seed=seed, **geometry)
+    blocks, _, _ = run_deck(SHEAR_CELL / "in.prepare_periodic", nranks, wdir,
+                            dict({"data": "periodic.data", "prepared": "prepared.data", "lx": geo["lx"],
+                                  "ly": geo["ly"], "lz": geo["lz"]}, **(variables or {})), log=log, lmp=lmp)
+    return dict(geo, h=float(blocks[-1]["height"][-1]), sigma_yy=float(blocks[-1]["sig_yy"][-1]))
 
 
 # ---------------------------------------------------------------- progress

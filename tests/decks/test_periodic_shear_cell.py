@@ -1,0 +1,70 @@
+"""The paper's periodic shear cell end to end (docs/shear-cell.md,
+"Periodic cell"): meltable_post.packing.periodic_cell, compressed by
+examples/shear_cell/in.prepare_periodic, then sheared by
+examples/shear_cell/in.shear_cell -var periodic 1 with the helper's
+`--cell periodic` variables at the cyclic point, for a short loading.
+
+- preparation: the servo holds sigma_yy = sigma (to 5e-3 at rest);
+- loading: no atom lost, the height within 2 % of the prepared one, the
+  drive's stretch the driver's travel less the top's (x_D - X), and the
+  grains' shear stress building with it (stick);
+- heat: the faces ask heat and fix melt/layer takes no more than they ask;
+- the same run on 1 and 2 ranks (to 1e-8 over 4,000 steps).
+"""
+import numpy as np
+import pytest
+
+from lmprun import workdir
+from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.params import deck_variables, periodic_cell_params, shear_cell_params
+from meltable_post.run import REPO, prepare_periodic_cell, run_deck
+
+CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
+WALL, HEAT = WALL_SHEAR_SPRING.of("wall"), MELT_LAYER.of("heat")
+PREP = dict(nsqueeze=4000, ncompress=12000, nrelax=8000)
+
+
+@pytest.fixture(scope="module")
+def prepared():
+    wd = workdir("periodic_shear_cell/prepare")
+    geo = prepare_periodic_cell(wd, seed=3, variables=PREP)
+    return wd, geo
+
+
+def shear(prepared, nranks, nsteps, thermo_every):
+    src, geo = prepared
+    wd = workdir(f"periodic_shear_cell/shear.{nranks}.{nsteps}")
+    (wd / "prepared.data").write_bytes((src / "prepared.data").read_bytes())
+    p = shear_cell_params(1.0, 0.5, 0.1, h=geo["h"], dt_fraction=0.05, bond_strength_fraction=0.01)
+    p.update(periodic_cell_params(geo["h"], geo["area"], p["E"], p["sigma"]))
+    (wd / "params.in").write_text(deck_variables(p, nsteps, thermo_every, nsteps))
+    blocks, _, _ = run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": "params.in", "out": "cell",
+                                                "restart_every": 0}, timeout=600)
+    return blocks[-1], p
+
+
+def test_preparation_holds_sigma(prepared):
+    _, geo = prepared
+    assert geo["n_gouge"] == 495
+    assert abs(geo["sigma_yy"] - 1.0) < 5e-3
+    assert 5.5 < geo["h"] < 7.5
+
+
+def test_loading_sticks_and_books_heat(prepared):
+    b, p = shear(prepared, 1, 20000, 1000)
+    h0 = prepared[1]["h"]
+    assert np.all(b["Atoms"] == 495) if "Atoms" in b else True
+    assert np.max(np.abs(b[WALL("gap")] / h0 - 1)) < 0.02
+    stretch = b[WALL("driver_x")] - b[WALL("wall_x")]
+    assert np.all(stretch[1:] > 0) and stretch[-1] > 0.5 * p["vd"] * b["Time"][-1]
+    assert b[WALL("tau")][-1] > 0.5 * p["kd"] * stretch[-1]    # the gouge carries the spring's load
+    asked, taken = b[WALL("heat_lost")][-1], b[HEAT("heat_removed")][-1]
+    assert asked > 0 and 0 < taken <= asked * (1 + 1e-12)
+
+
+def test_same_on_1_and_2_ranks(prepared):
+    one, _ = shear(prepared, 1, 4000, 500)
+    two, _ = shear(prepared, 2, 4000, 500)
+    for name in ("tau", "wall_x", "gap", "heat_lost"):
+        a, b = one[WALL(name)], two[WALL(name)]
+        assert np.allclose(a, b, rtol=1e-8, atol=1e-12 * max(1.0, float(np.max(np.abs(a))))), name
