@@ -39,7 +39,7 @@ static void fail(Error *error, const std::string &what)
 }
 
 FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), pressure_(NULL), irregular_(NULL), heat_loss_(false), ks_given_(false), ks_(0.),
+  : Fix(lmp, narg, arg), pressure_(NULL), irregular_(NULL), heat_loss_(false), loss_from_layer_(false), ks_given_(false), ks_(0.),
     melt_(NULL), temp_(NULL), sink_(NULL), x_(0.), y_(0.), xd_(0.), driver_work_(0.),
     dashpot_heat_(0.), flips_(0.), heat_lost_(0.), response_(0.), modulus_(0.), tau_(0.), sigma_yy_(0.), drive_force_(0.), u_prev_(0.), flip_(0)
 {
@@ -47,7 +47,7 @@ FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg
   top_ = md::Top{0., 0., 0., 0., -1., 0.};
   bool have_kd = false, have_vd = false, have_sigma = false, have_mass = false, have_response = false,
        have_modulus = false;
-  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, mass, response, modulus, etad, heat_loss, ks");
+  meltable::KeywordArgs kw(error, kStyle, narg, arg, 3, "sigma, kd, vd, mass, response, modulus, etad, heat_loss, heat_loss_from, ks");
   for (; kw.more(); kw.next()) {
     const std::string key = kw.key();
     if (key == "sigma") { top_.sigma = kw.number(); have_sigma = true; }
@@ -58,6 +58,7 @@ FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg
     else if (key == "modulus") { modulus_ = kw.number(); have_modulus = true; }
     else if (key == "etad") top_.etad = kw.number();
     else if (key == "heat_loss") heat_loss_ = kw.flag("yes", "no");
+    else if (key == "heat_loss_from") loss_from_layer_ = kw.choice({"faces", "layer"}) == 1;
     else if (key == "ks") { ks_ = kw.number(); ks_given_ = true; }
     else kw.unknown();
   }
@@ -122,16 +123,16 @@ void FixShearPeriodicSpring::init()
   pressure_ = modify->compute[ic];
   top_.area = domain->xprd * domain->zprd;
   /* Lees-Edwards: a grain crossing the top face, and each ghost image across
-   * it, takes the top's velocity (Domain::pbc, AtomVec::pack_border_vel);
+   * it, takes the top's x velocity (Domain::pbc, AtomVec::pack_border_vel);
    * Domain::init switched this on only for fix deform, and atom->init has
    * copied the switch into the atom style already */
   domain->deform_flag = 1;
   domain->deform_vremap = 1;
   domain->deform_groupbit = groupbit;
   atom->avec->init();
+  /* the height's rate moves no velocity: the grains' heights follow it affinely (move_box) */
   domain->h_rate[5] = v_[0];
-  domain->h_rate[1] = v_[1];
-  domain->h_ratelo[1] = 0.;
+  domain->h_rate[1] = domain->h_ratelo[1] = 0.;
   melt_ = NULL;
   temp_ = sink_ = NULL;
   if (heat_loss_) {
@@ -163,19 +164,23 @@ void FixShearPeriodicSpring::setup(int)
   u_prev_ = v_[0] - top_.vd;
 }
 
-/* the top moves: the box tilt by dt V_x, its height by dt times the servo's
- * rate (the lower face stays), and the driver by dt v_D; a tilt beyond half the box length
- * flips at this step's neighbour rebuild (pre_exchange) */
+/* the top moves: the box tilt by dt V_x (Lees-Edwards: no grain moves with
+ * it, a grain crossing the face takes V_x), its height by dt times the
+ * servo's rate with every grain's height scaled with it (an affine
+ * dilation, the lower face fixed, velocities unchanged), and the driver by
+ * dt v_D; a tilt beyond half the box length flips at this step's neighbour
+ * rebuild (pre_exchange) */
 void FixShearPeriodicSpring::move_box(double dt)
 {
   x_ += dt * v_[0];
   y_ += dt * v_[1];
   xd_ += dt * top_.vd;
+  const double ylo = domain->boxlo[1], scale = md::height_scale(domain->yprd, dt * v_[1]);
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) x[i][1] = ylo + (x[i][1] - ylo) * scale;
   domain->xy += dt * v_[0];
   domain->boxhi[1] += dt * v_[1];
   domain->h_rate[5] = v_[0];
-  domain->h_rate[1] = v_[1];
-  domain->h_ratelo[1] = 0.;
   domain->set_global_box();
   domain->set_local_box();
   flip_ = md::flip_of(domain->xy, domain->xprd);
@@ -215,8 +220,10 @@ void FixShearPeriodicSpring::post_force(int)
 }
 
 /* heat_loss yes: each side of the cut loses q_b A (see the header),
- * q_b = k_s (theta_bar - theta_0)/L_y (never below theta_0), A/n_side to
- * each of its n_side face grains (the pair's face_sides of this step) */
+ * q_b = k_s (theta_bar - theta_0)/L_y (never below theta_0): from its face
+ * grains (the pair's face_sides of this step), A/n_side each, or (heat_loss_from
+ * layer) from every grain i of the N, 2 k_s (theta_i - theta_0)/L_y A/N,
+ * in sum 2 q_b A */
 void FixShearPeriodicSpring::face_heat_loss()
 {
   const std::vector<int> &sides = GranularMeltable::instance(lmp)->face_sides();
@@ -225,21 +232,26 @@ void FixShearPeriodicSpring::face_heat_loss()
                 "group and conductivities give it)");
   const double *T = temp_->vector_atom;
   double *sink = sink_->vector_atom;
+  const int *mask = atom->mask;
   double n[4] = {0., 0., 0., 0.}, all[4];   /* face grains below and above the cut, temperature sum, grains */
   for (int i = 0; i < atom->nlocal; i++) {
     n[0] += sides[i] & 1;
     n[1] += (sides[i] >> 1) & 1;
-    if (atom->mask[i] & melt_->groupbit) { n[2] += T[i]; n[3] += 1.; }
+    if (mask[i] & melt_->groupbit) { n[2] += T[i]; n[3] += 1.; }
   }
   MPI_Allreduce(n, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  const double theta0 = melt_->theta0();
+  const double theta0 = melt_->theta0(), h = domain->yprd, area = top_.area;
   const double theta_bar = all[3] > 0. ? all[2] / all[3] : theta0;
   double lost = 0., lost_all = 0.;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!sides[i]) continue;
     const double k = ks_given_ ? ks_ : melt_->conductivity(atom->type[i]);
-    const double qa = meltable::heat::wall_heat_flux(k, theta_bar, theta0, domain->yprd) * top_.area;
-    const double p = ((sides[i] & 1) ? qa / all[0] : 0.) + ((sides[i] & 2) ? qa / all[1] : 0.);
+    double p = 0.;
+    if (loss_from_layer_) {
+      if (mask[i] & melt_->groupbit) p = 2. * meltable::heat::wall_heat_flux(k, T[i], theta0, h) * area / all[3];
+    } else if (sides[i]) {
+      const double qa = meltable::heat::wall_heat_flux(k, theta_bar, theta0, h) * area;
+      p = ((sides[i] & 1) ? qa / all[0] : 0.) + ((sides[i] & 2) ? qa / all[1] : 0.);
+    }
     sink[i] += p;
     lost += p;
   }

@@ -7,7 +7,7 @@
  * docs/fix_shear_periodic_spring.md.
  *
  *   fix ID all shear/periodic/spring sigma s kd K vd v mass M response t_r modulus B
- *       [etad eta] [heat_loss yes|no] [ks k]
+ *       [etad eta] [heat_loss yes|no] [heat_loss_from faces|layer] [ks k]
  *
  * The box tilt xy is the top's x displacement; the fix moves them itself each step (no fix deform), flips
  * the box when the tilt passes half its length, and remaps the velocity of
@@ -19,7 +19,9 @@
  * (pair_style gran model meltable's face cut), and each side of the cut
  * loses the paper's q_b A, q_b = k_s (theta_bar - theta_0)/L_y, theta_bar
  * the mean of fix melt/layer's grains, shared equally by the grains that
- * touch a grain across it, through fix melt/layer's heatSink. */
+ * touch a grain across it (heat_loss_from faces, default), or by every
+ * grain in proportion to its own excess temperature (layer), through fix
+ * melt/layer's heatSink. */
 #ifdef FIX_CLASS
 FixStyle(shear/periodic/spring,FixShearPeriodicSpring)
 #else
@@ -59,7 +61,7 @@ class FixShearPeriodicSpring : public Fix {
   class Compute *pressure_;
   class Irregular *irregular_;
   /* heat_loss yes: looked up at init */
-  bool heat_loss_, ks_given_;
+  bool heat_loss_, loss_from_layer_, ks_given_;
   double ks_;
   class FixMeltLayer *melt_;
   class FixPropertyAtom *temp_, *sink_;

@@ -56,6 +56,10 @@ inline double height_rate(double height, double sigma_yy, double sigma, double m
   return height * (sigma_yy - sigma) / (modulus * response);
 }
 
+/* the factor that scales every grain's height above the lower face when the
+ * cell's height grows by dh (an affine dilation in y) */
+inline double height_scale(double height, double dh) { return (height + dh) / height; }
+
 /* The flip of a tilt that left [-L/2, L/2] (L the box length along x), as
  * fix deform makes it: -1 when it is beyond +L/2 (the tilt loses one L), +1
  * beyond -L/2, 0 inside. */

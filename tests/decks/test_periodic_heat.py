@@ -12,6 +12,9 @@ rest at 0.5 (tests/decks/in.periodic_heat).
       theta_bar_n = theta_bar_0 (1 - 2 k_s A dt / (L_y N m c_p))^n
   (explicit Euler, no grain reaches theta_0), fix melt/layer removes
   what the faces ask, and the heat content falls by that amount.
+- heat_loss_from layer: every grain gives 2 k_s (theta_i - theta_0)/L_y A/N,
+  so the top layer (cut from the bottom one) loses exactly that in the first
+  step, and the mean decays at the same rate as with the faces.
 """
 import math
 
@@ -74,3 +77,12 @@ def test_faces_book_q_b_exactly(decay, nranks):
 def test_same_on_1_and_2_ranks(decay):
     for key in ("tbar", "t_top", "t_bot", "lost"):
         assert np.allclose(decay[1][key], decay[2][key], rtol=1e-13, atol=0), key
+
+
+def test_layer_rule_takes_each_grains_share():
+    b = run("layer", nsteps=200, thermo_every=1, heat_loss_from="layer")
+    share = 2 * K * 0.5 / L * AREA / N
+    assert abs(b["t_top"][1] - (0.5 - DT * share / (MASS * CP))) < 1e-14
+    rate = 2 * K * AREA * DT / (L * N * MASS * CP)
+    assert np.allclose(b["tbar"], b["tbar"][0] * (1 - rate) ** b["Step"], rtol=1e-12, atol=0)
+    assert np.allclose(b["removed"], b["lost"], rtol=1e-12, atol=0)
