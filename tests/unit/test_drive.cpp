@@ -54,3 +54,11 @@ TEST(Drive, HeightServoGrowsUnderExcessStressAndScalesWithItsTime)
   EXPECT_EQ(md::height_rate(4.0, 10.0, 10.0, 100.0, 0.5), 0.);
   EXPECT_DOUBLE_EQ(md::height_rate(4.0, 12.0, 10.0, 100.0, 0.5), 4.0 * 2.0 / 50.0);
 }
+
+TEST(Drive, HeightScaleMapsTheCellOntoItsNewHeight)
+{
+  /* a grain at the top face stays at the top face, one at ylo stays there */
+  const double h = 6.5, dh = -0.013, s = md::height_scale(h, dh);
+  EXPECT_DOUBLE_EQ(h * s, h + dh);
+  EXPECT_DOUBLE_EQ(0. * s, 0.);
+}
