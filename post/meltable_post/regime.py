@@ -66,7 +66,7 @@ import numpy as np
 from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
-from .outputs import CLUSTER_BOND, MELT_LAYER
+from .outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
 from .plot_cell import read_params
 from .cliutil import ArgumentParser
 
@@ -97,6 +97,14 @@ OPTIONAL_COLUMNS = {
     # fix melt/layer (ID heat) cumulative break counts, when the deck prints them
     "broken_tension": (MELT_LAYER.of("heat")("bonds_broken_tension"),),
     "broken_shear": (MELT_LAYER.of("heat")("bonds_broken_shear"),),
+    # the cell's quantities (cell_fields), as examples/shear_cell/in.shear_cell prints them
+    "atoms": ("Atoms",),
+    "theta_min_grain": ("tmin",),
+    "grain_volume": ("vg",),
+    "wall_grain_volume": ("vw",),
+    "area": ("A",),
+    "heat_asked": (WALL_SHEAR_SPRING.of("wall")("heat_lost"),),
+    "heat_removed": (MELT_LAYER.of("heat")("heat_removed"),),
 }
 
 
@@ -353,6 +361,35 @@ def write_outputs(result: dict, out_dir, extra: dict | None = None) -> dict:
     return summary
 
 
+def cell_fields(series: dict, p: dict, events: list) -> dict:
+    """The cell's summary fields (None where the log lacks a column):
+    cell ("periodic" or "walls", the parameter file's periodic), lost_atoms,
+    height_min_ratio (the smallest gap over its value before the first slip),
+    packing_fraction_max (the grains' whole volume, cores and melt, over the
+    smallest volume A h; in the walled cell half of each wall grain lies
+    between the walls' centre planes), heat_loss_ratio (the heat fix
+    melt/layer removed over what q_b asked) and theta_min (the coldest grain
+    over the run, (theta - theta_0)/dtheta_m)."""
+    def has(*names):
+        return all(n in series for n in names)
+
+    gap = series["gap"]
+    gap0 = events[0]["gap_before"] if events else float(gap[0])
+    out = {"cell": "periodic" if p.get("periodic", 0) > 0 else "walls",
+           "lost_atoms": int(series["atoms"][0] - series["atoms"][-1]) if has("atoms") else None,
+           "height_min_ratio": _f(gap.min() / gap0),
+           "packing_fraction_max": None, "heat_loss_ratio": None, "theta_min": None}
+    if has("grain_volume", "wall_grain_volume", "area"):
+        inside = series["grain_volume"][-1] + 0.5 * series["wall_grain_volume"][-1]
+        out["packing_fraction_max"] = _f(inside / (series["area"][-1] * gap.min()))
+    if has("heat_asked", "heat_removed") and series["heat_asked"][-1] > 0:
+        out["heat_loss_ratio"] = _f(series["heat_removed"][-1] / series["heat_asked"][-1])
+    if has("theta_min_grain") and "theta_m" in p:
+        theta0 = p.get("theta0", 0.0)
+        out["theta_min"] = _f((series["theta_min_grain"].min() - theta0) / (p["theta_m"] - theta0))
+    return out
+
+
 def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
     for log in logs:
         if not Path(log).is_file():
@@ -364,7 +401,9 @@ def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
     if missing:
         raise RegimeError(f"regime: parameter file '{params_path}' lacks 'variable {missing[0]} equal ...'")
     series = read_series(logs, columns)
-    return analyse(series, p["kd"], p["vd"], p.get("sigma", 1.0), thresholds, melt_through_error(logs))
+    result = analyse(series, p["kd"], p["vd"], p.get("sigma", 1.0), thresholds, melt_through_error(logs))
+    result["summary"].update(cell_fields(series, p, result["events"]))
+    return result
 
 
 def main(argv=None):
