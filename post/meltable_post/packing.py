@@ -148,21 +148,32 @@ def main(argv=None):
                                "then compress it with examples/stock_shear/in.prepare (see docs/tutorial.md)")
     ap.add_argument("data_file", metavar="DATA_FILE", help="data file to write (atom_style granular)")
     ap.add_argument("--seed", type=int, default=1, help="random seed of the grain sizes and shifts (default 1)")
-    ap.add_argument("--nx", type=int, default=10, help="wall grains along x, the shear direction (default 10)")
-    ap.add_argument("--nz", type=int, default=5, help="wall grains along z (default 5)")
-    ap.add_argument("--layers", type=int, default=14, help="gouge layers across the fault (default 14)")
+    ap.add_argument("--cell", choices=("walls", "periodic"), default="walls",
+                    help="a gouge between two walls (default), or alone in the periodic cell's triclinic box "
+                         "(compress it with examples/shear_cell/in.prepare_periodic; its --layers default 9)")
+    ap.add_argument("--nx", type=int, default=10,
+                    help="wall grains along x, the shear direction (default 10; periodic: the length L_x)")
+    ap.add_argument("--nz", type=int, default=5, help="wall grains along z (default 5; periodic: L_z)")
+    ap.add_argument("--layers", type=int, default=None,
+                    help="gouge layers across the fault (default 14 with walls, 9 periodic)")
     ap.add_argument("--d-min", type=float, default=0.8, help="smallest gouge grain diameter (default 0.8)")
     ap.add_argument("--d-max", type=float, default=1.0, help="largest gouge grain diameter (default 1.0)")
     ap.add_argument("--spacing", type=float, default=1.1,
                     help="lattice cell of the loose gouge, >= d-max (default 1.1)")
     a = ap.parse_args(argv)
+    if a.layers is None:
+        a.layers = 14 if a.cell == "walls" else 9
     for name in ("nx", "nz", "layers"):
         if getattr(a, name) < 1:
             raise ValueError(f"--{name} must be >= 1 (got {getattr(a, name)})")
     if not 0 < a.d_min:
         raise ValueError(f"--d-min must be > 0 (got {a.d_min})")
-    info = shear_cell(a.data_file, nx=a.nx, nz=a.nz, layers=a.layers, d_min=a.d_min, d_max=a.d_max,
-                      spacing=a.spacing, seed=a.seed)
+    if a.cell == "walls":
+        info = shear_cell(a.data_file, nx=a.nx, nz=a.nz, layers=a.layers, d_min=a.d_min, d_max=a.d_max,
+                          spacing=a.spacing, seed=a.seed)
+    else:
+        info = periodic_cell(a.data_file, lx=float(a.nx), lz=float(a.nz), layers=a.layers, d_min=a.d_min,
+                             d_max=a.d_max, spacing=a.spacing, seed=a.seed)
     print(json.dumps(info))
 
 
