@@ -40,7 +40,7 @@ static void fail(Error *error, const std::string &what)
 
 FixShearPeriodicSpring::FixShearPeriodicSpring(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), pressure_(NULL), irregular_(NULL), heat_loss_(false), loss_from_layer_(false), ks_given_(false), ks_(0.),
-    melt_(NULL), temp_(NULL), sink_(NULL), x_(0.), y_(0.), xd_(0.), driver_work_(0.),
+    melt_(NULL), temp_(NULL), sink_(NULL), pair_(NULL), x_(0.), y_(0.), xd_(0.), driver_work_(0.),
     dashpot_heat_(0.), flips_(0.), heat_lost_(0.), response_(0.), modulus_(0.), tau_(0.), sigma_yy_(0.), drive_force_(0.), u_prev_(0.), flip_(0)
 {
   v_[0] = v_[1] = f_prev_ = 0.;
@@ -138,9 +138,9 @@ void FixShearPeriodicSpring::init()
   if (heat_loss_) {
     melt_ = static_cast<FixMeltLayer *>(modify->find_fix_style("melt/layer", 0));
     if (!melt_) fail(error, "heat_loss yes needs fix melt/layer");
-    GranularMeltable *pair = GranularMeltable::instance(lmp);
-    if (!pair) fail(error, "heat_loss yes needs pair_style gran model meltable (its face cut)");
-    pair->set_face_cut(true);
+    pair_ = GranularMeltable::instance(lmp);
+    if (!pair_) fail(error, "heat_loss yes needs pair_style gran model meltable (its face cut)");
+    pair_->set_face_cut(true);
     temp_ = static_cast<FixPropertyAtom *>(modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, kStyle));
     sink_ = static_cast<FixPropertyAtom *>(
         modify->find_fix_property("heatSink", "property/atom", "scalar", 0, 0, kStyle));
@@ -226,7 +226,7 @@ void FixShearPeriodicSpring::post_force(int)
  * in sum 2 q_b A */
 void FixShearPeriodicSpring::face_heat_loss()
 {
-  const std::vector<int> &sides = GranularMeltable::instance(lmp)->face_sides();
+  const std::vector<int> &sides = pair_->face_sides();
   if (int(sides.size()) != atom->nlocal)
     fail(error, "heat_loss yes: the pair style evaluated no conduction at this step (fix melt/layer's "
                 "group and conductivities give it)");

@@ -34,6 +34,8 @@ FixStyle(shear/periodic/spring,FixShearPeriodicSpring)
 #include "fix.h"
 #include "meltable_drive.h"
 
+namespace LIGGGHTS { namespace PairStyles { class GranularMeltable; } }
+
 namespace LAMMPS_NS {
 
 class FixShearPeriodicSpring : public Fix {
@@ -65,6 +67,7 @@ class FixShearPeriodicSpring : public Fix {
   double ks_;
   class FixMeltLayer *melt_;
   class FixPropertyAtom *temp_, *sink_;
+  LIGGGHTS::PairStyles::GranularMeltable *pair_;
 
   /* state (restart) */
   double x_, y_, xd_;         /* top and driver displacements since the fix was defined */
