@@ -460,7 +460,8 @@ struct GranularMeltable::StepData {
   double face_ylo, face_inv_ly;
   const double *mass_rigid;  /* masses of rigid-body grains (fix rigid; NULL without) */
   bool apply_forces;         /* forces are really computed (PairGran::computeflag) */
-  bool report;               /* compute pair/gran/local or the virial want the pair (report_pair) */
+  bool report;               /* compute pair/gran/local wants the pair (report_pair) */
+  bool virial;               /* the virial wants every pair's force (PairGran evflag; any path tallies it) */
   bool plain_step;           /* compute_pair<PATH_RECORD / PATH_WET / PATH_DRY> may take pairs: a real step
                               * with per-atom masses, no rigid bodies, no report, the history without
                               * contact_output */
@@ -568,7 +569,8 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.stretch_limit = 0.5 * neighbor->skin;
   s.mass_rigid = pg->fr_pair() ? pg->mr_pair() : NULL;
   s.apply_forces = pg->computeflag();
-  s.report = (pg->cpl() && addflag) || pg->evflag;
+  s.report = pg->cpl() && addflag;
+  s.virial = pg->evflag;
   s.plain_step = history_slots_ == hs::CONTACT_STORED && s.update_history && s.apply_forces && !s.report &&
                s.rmass && !s.mass_rigid;
 
@@ -915,7 +917,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   else
     hs::store_contact_stored(stored, slots);
 
-  if (!kPlain && s.report) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
+  if (!kPlain && (s.report || s.virial)) report_pair(pg, s, i, j, hist, i_forces, del, rsq, touching, addflag);
+  else if (kPlain && s.virial) tally_virial(pg, s, i, j, i_forces.delta_F, del);
 }
 
 /* The pair for compute pair/gran/local (which sized its arrays for pairs
@@ -936,9 +939,15 @@ void GranularMeltable::report_pair(PairGran *pg, const StepData &s, int i, int j
     sidata.contact_history = hist;
     pg->cpl_add_pair(sidata, i_forces);
   }
-  if (pg->evflag)
-    pg->ev_tally_xyz(i, j, s.nlocal, 0, 0.0, 0.0, i_forces.delta_F[0], i_forces.delta_F[1], i_forces.delta_F[2],
-                     del[0], del[1], del[2]);
+  if (s.virial) tally_virial(pg, s, i, j, i_forces.delta_F, del);
+}
+
+/* the pair's force on i into the virial (compute pressure; fix
+ * shear/periodic/spring reads it every step) */
+inline void GranularMeltable::tally_virial(PairGran *pg, const StepData &s, int i, int j, const double *f,
+                                           const double *del) const
+{
+  pg->ev_tally_xyz(i, j, s.nlocal, 0, 0.0, 0.0, f[0], f[1], f[2], del[0], del[1], del[2]);
 }
 
 double GranularMeltable::break_copy(int i, int j, double *slots) const

@@ -178,6 +178,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
                    int addflag);
   void conduct(const StepData &s, int i, int j, double a, double k_s) const;
   bool across_face(const StepData &s, int i, int j) const;
+  void tally_virial(LAMMPS_NS::PairGran *pg, const StepData &s, int i, int j, const double *f,
+                    const double *del) const;
   void release_close_pairs(LAMMPS_NS::PairGran *pg, const StepData &s);
   void release_close_pair(const StepData &s, int i, int j, int *flag, double *hist) const;
   void apply_load(const StepData &s, int i, int j, const double *force,
