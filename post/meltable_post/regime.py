@@ -99,7 +99,7 @@ OPTIONAL_COLUMNS = {
     "broken_shear": (MELT_LAYER.of("heat")("bonds_broken_shear"),),
     # the cell's quantities (cell_fields), as examples/shear_cell/in.shear_cell prints them
     "atoms": ("Atoms",),
-    "theta_min_grain": ("tmin",),
+    "theta_min_grain": ("coldest",),
     "grain_volume": ("vg",),
     "wall_grain_volume": ("vw",),
     "area": ("A",),
