@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 D_MIN, D_MAX = 0.8, 1.0   # gouge grain diameters, uniform in [D_MIN, D_MAX] (the grain's d = 1 is the unit)
+CELLS = ("walls", "periodic")   # the shear cells: between two walls of grains, or the paper's periodic one
 
 
 @dataclass
@@ -148,7 +149,7 @@ def main(argv=None):
                                "then compress it with examples/stock_shear/in.prepare (see docs/tutorial.md)")
     ap.add_argument("data_file", metavar="DATA_FILE", help="data file to write (atom_style granular)")
     ap.add_argument("--seed", type=int, default=1, help="random seed of the grain sizes and shifts (default 1)")
-    ap.add_argument("--cell", choices=("walls", "periodic"), default="walls",
+    ap.add_argument("--cell", choices=CELLS, default="walls",
                     help="a gouge between two walls (default), or alone in the periodic cell's triclinic box "
                          "(compress it with examples/shear_cell/in.prepare_periodic; its --layers default 9)")
     ap.add_argument("--nx", type=int, default=10,

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 import re
-from .packing import D_MIN
+from .packing import CELLS, D_MIN
 
 
 # ---- the paper preset (docs/shear-cell.md "The paper preset"; docs/model.md section 10) --------------
@@ -243,7 +243,7 @@ def main(argv=None):
     ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,
                     help="time step as a fraction of the Hertz collision time of two unit grains at unit "
                          "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
-    ap.add_argument("--cell", choices=("walls", "periodic"), default="walls",
+    ap.add_argument("--cell", choices=CELLS, default="walls",
                     help="the walled cell (fix wall/shear/spring, default) or the paper's periodic one "
                          "(fix shear/periodic/spring; examples/shear_cell/in.prepare_periodic)")
     ap.add_argument("--area", type=float, default=50.0,

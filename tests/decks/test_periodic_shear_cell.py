@@ -53,7 +53,7 @@ def test_preparation_holds_sigma(prepared):
 def test_loading_sticks_and_books_heat(prepared):
     b, p = shear(prepared, 1, 20000, 1000)
     h0 = prepared[1]["h"]
-    assert np.all(b["Atoms"] == 495) if "Atoms" in b else True
+    assert np.all(b["Atoms"] == 495)
     assert np.max(np.abs(b[WALL("gap")] / h0 - 1)) < 0.02
     stretch = b[WALL("driver_x")] - b[WALL("wall_x")]
     assert np.all(stretch[1:] > 0) and stretch[-1] > 0.5 * p["vd"] * b["Time"][-1]
