@@ -360,8 +360,10 @@ void FixMeltLayer::follow_melt_pass()
           old = now = rec ? rec[MeltableBonds::kRecordDeltaB] : 0.;
         }
         if (!ledger) return;
+        /* Eq. 3's energy and the melt shells' (docs/model.md 3.7) */
         const double half =
-            0.5 * mc::melt_change_elastic_release(meltable_->effective_modulus(type[i], type[j]), c, old, now);
+            0.5 * (mc::melt_change_elastic_release(meltable_->effective_modulus(type[i], type[j]), c, old, now) +
+                   mc::melt_change_shell_release(meltable_->melt_modulus(type[i], type[j]), c));
         release += j < nlocal ? 2. * half : half;
       });
   bonds_formed_ = formed;

@@ -214,13 +214,17 @@ inline double contact_elastic_energy_of_cores(double e_star, double core_i, doub
 struct MeltChange {
   double core_i_before, core_j_before, delta_s_before;
   double core_i_after, core_j_after, delta_s_after;
+  double delta, reff;                 /* total overlap, R* of the whole grains */
+  double melt_before, melt_after;     /* D_i + D_j before and after (delta_s = delta - melt) */
 };
 
 inline MeltChange melt_change_at_contact(double R_i, double R_j, double D_i, double D_j, double dD_i, double dD_j,
                                          double delta)
 {
   const double Di0 = D_i - dD_i, Dj0 = D_j - dD_j;
-  return {R_i - Di0, R_j - Dj0, delta - (Di0 + Dj0), R_i - D_i, R_j - D_j, delta - (D_i + D_j)};
+  const double melt_before = Di0 + Dj0, melt_after = D_i + D_j;
+  return {R_i - Di0, R_j - Dj0, delta - melt_before, R_i - D_i, R_j - D_j, delta - melt_after,
+          delta, effective_radius(R_i, R_j), melt_before, melt_after};
 }
 
 /* The elastic energy (Eq. 3) a melt change frees at a contact without work
@@ -233,6 +237,41 @@ inline double melt_change_elastic_release(double e_star, const MeltChange &c, do
   const double u_new =
       contact_elastic_energy_of_cores(e_star, c.core_i_after, c.core_j_after, c.delta_s_after, delta_b_new);
   return u_old - u_new;
+}
+
+/* ---- melt that keeps its volume (docs/model.md 3.7, 10.17) ------------------
+ * The melt shells between two cores carry a normal load: Eq. 3's Hertz law
+ * with the shells' contact modulus E_m in the place of E*, on the part of
+ * the overlap that the shells take up, delta_m = min(delta, S), S = D_i +
+ * D_j, with R* of the whole grains:
+ *   F_m = E_m sqrt(R* delta_m) delta_m        (0 without melt or overlap)
+ * Once the cores touch (delta > S) it stays at its value at delta = S and
+ * the cores carry the rest (Eq. 3).  Conservative: its energy at fixed S,
+ *   U_m = 2/5 E_m sqrt(R*) delta^5/2                          delta <= S
+ *   U_m = E_m sqrt(R*) [2/5 S^5/2 + S^3/2 (delta - S)]        delta >  S
+ * changes without work only where the cores touch, when S changes. */
+inline double melt_shell_force(double e_melt, double reff, double delta, double melt_sum)
+{
+  if (!(e_melt > 0. && delta > 0. && melt_sum > 0.)) return 0.;
+  const double dm = delta < melt_sum ? delta : melt_sum;
+  return e_melt * std::sqrt(reff * dm) * dm;
+}
+
+inline double melt_shell_energy(double e_melt, double reff, double delta, double melt_sum)
+{
+  if (!(e_melt > 0. && delta > 0. && melt_sum > 0.)) return 0.;
+  const double sr = std::sqrt(reff);
+  if (delta <= melt_sum) return e_melt * sr * (0.4 * (delta * delta * std::sqrt(delta)));
+  const double rs = std::sqrt(melt_sum);
+  return e_melt * sr * (0.4 * (melt_sum * melt_sum * rs) + melt_sum * rs * (delta - melt_sum));
+}
+
+/* The shells' energy a melt change frees without work (with Eq. 3's, the
+ * energy ledger's item of docs/model.md 10.9): U_m before minus after. */
+inline double melt_change_shell_release(double e_melt, const MeltChange &c)
+{
+  return melt_shell_energy(e_melt, c.reff, c.delta, c.melt_before) -
+         melt_shell_energy(e_melt, c.reff, c.delta, c.melt_after);
 }
 
 /* ---- damping of the solid core (stock LIGGGHTS Hertz) ---------------------

@@ -9,6 +9,7 @@
  *   3. tangential_force  Mindlin spring with the Coulomb cut (dry contacts)
  *   4. bond_loads        bond shear force and bending / twisting moments
  *   5. melt_viscous_force  F = -zeta v_c on melt-involved contacts
+ *   6. melt_shell_force    the melt shells' normal load (melt keeps its volume)
  * and contact_force_and_torques assembles the load.  Each sub-model owns the
  * history slots it writes (column "owner" of meltable_history.h), and adds
  * the power it dissipates to ContactLoad::power (the heat tally) in this
@@ -46,6 +47,9 @@ struct PairParams {
    * of the two types' (under the Arrhenius law the pair style takes the
    * grains' temperatures instead) */
   double melt_viscosity;
+  /* E_m of the melt shells' normal load (docs/model.md 3.7): the mean of
+   * the two types' meltModulus; 0: melt without volume of its own */
+  double melt_modulus;
   /* k_s of the conduction (docs/model.md 4.1): the harmonic mean of the two
    * types' thermal conductivities, fix melt/layer's (0 without it) */
   double mean_conductivity;
@@ -382,6 +386,14 @@ inline void melt_viscous_force(double zeta, const ContactKinematics &k, ContactL
   load.Fn -= zeta * k.vn;
   for (int d = 0; d < 3; d++) load.Ft[d] -= zeta * k.vt[d];
   load.power += contact::dashpot_power(zeta, k.vn * k.vn + k.vt[0] * k.vt[0] + k.vt[1] * k.vt[1] + k.vt[2] * k.vt[2]);
+}
+
+/* 6. The melt shells' normal load (docs/model.md 3.7): elastic, no heat;
+ * melt_sum = D_i + D_j.  Only melt-involved contacts reach it, which carry
+ * no friction, so it does not enter the Coulomb cut. */
+inline void melt_shell_force(const contact::ContactGeometry &g, double melt_sum, double e_melt, ContactLoad &load)
+{
+  load.Fn += contact::melt_shell_force(e_melt, g.reff, g.delta, melt_sum);
 }
 
 /* The heat tally's split of a contact's dissipated power: the share of

@@ -84,7 +84,7 @@ GranularMeltable::GranularMeltable(LAMMPS *lmp, PairGran *parent, int64_t hash)
     viscosity_law_(VISCOSITY_CONSTANT),
     bonds_(lmp), pair_params_stride_(0), heat_group_bit_(0), edge_heat_inside_(false),
     yeff_(NULL), geff_(NULL), betaeff_(NULL), coeff_frict_(NULL),
-    melt_viscosity_(NULL), activation_temp_(NULL), reference_temp_(NULL),
+    melt_viscosity_(NULL), melt_modulus_(NULL), activation_temp_(NULL), reference_temp_(NULL),
     viscous_factor_(1.0), stiffness_ledger_(true), fix_melt_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_temp_(NULL),
     fix_heat_temp_(NULL), fix_conduction_(NULL), keep_contacts_step_(-1),
     kept_contacts_step_(-1), kept_contacts_build_(-1)
@@ -253,6 +253,17 @@ void GranularMeltable::check_type_pair_tables()
     }
 }
 
+/* An optional fix property/global (NULL where the deck defines none); one
+ * defined with another style or too few values stops with LIGGGHTS's error
+ * naming the style it needs, instead of being passed over. */
+Fix *GranularMeltable::optional_global_property(const char *name, const char *svmstyle, int len)
+{
+  for (const char *any : {"scalar", "vector", "matrix"})
+    if (modify->find_fix_property(name, "property/global", any, 0, 0, kCaller, false))
+      return modify->find_fix_property(name, "property/global", svmstyle, len, 0, kCaller, true);
+  return NULL;
+}
+
 /* meltViscosity (per type), meltViscousFactor and, for viscosity arrhenius,
  * the activation and reference temperatures and the per-atom Temp. */
 void GranularMeltable::read_viscosity_parameters()
@@ -266,8 +277,16 @@ void GranularMeltable::read_viscosity_parameters()
   melt_viscosity_ = fvisc->get_values() - 1;  /* 1-based */
   require_positive_per_type("meltViscosity", melt_viscosity_, false);
 
+  /* the melt shells' modulus per type (optional: fix property/global
+   * meltModulus peratomtype ...; without it melt has no volume of its own) */
+  melt_modulus_ = NULL;
+  if (Fix *f = optional_global_property("meltModulus", "peratomtype", ntypes)) {
+    melt_modulus_ = static_cast<FixPropertyGlobal *>(f)->get_values() - 1;  /* 1-based */
+    require_positive_per_type("meltModulus", melt_modulus_, true);
+  }
+
   viscous_factor_ = 1.0;
-  if (Fix *f = modify->find_fix_property("meltViscousFactor", "property/global", "scalar", 0, 0, kCaller, false)) {
+  if (Fix *f = optional_global_property("meltViscousFactor", "scalar", 0)) {
     viscous_factor_ = static_cast<FixPropertyGlobal *>(f)->compute_scalar();
     if (!(viscous_factor_ > 0. && std::isfinite(viscous_factor_))) {
       char buf[256];
@@ -483,6 +502,7 @@ meltable::model::PairParams GranularMeltable::pair_params(int itype, int jtype) 
   p.bond_damping = bond_damping_;
   p.broken_bond_frozen = broken_bond_frozen_;
   p.melt_viscosity = 0.5 * (melt_viscosity_[itype] + melt_viscosity_[jtype]);   /* docs: "mixing" */
+  p.melt_modulus = melt_modulus_ ? 0.5 * (melt_modulus_[itype] + melt_modulus_[jtype]) : 0.;
   set_heat_fields(itype, jtype, p);
   return p;
 }
@@ -877,6 +897,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   if (!kDry && g.melt_involved && g.delta > 0.) {
     mm::melt_viscous_force(mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype, p), g.reff,
                                                         viscous_factor_), k, load);
+    if (p.melt_modulus > 0.) mm::melt_shell_force(g, D_i + D_j, p.melt_modulus, load);
   }
 
   ContactModels::ForceData i_forces;

@@ -75,6 +75,11 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     return meltable::contact::effective_modulus_from_yeff(yeff_[itype][jtype]);
   }
+  /* E_m of the melt shells of a type pair (docs/model.md 3.7; 0: none), valid after init */
+  double melt_modulus(int itype, int jtype) const
+  {
+    return pair_params_[itype * pair_params_stride_ + jtype].melt_modulus;
+  }
   /* fix melt/layer: the group whose heat it integrates, whether a contact
    * at that group's edge gives all its heat to the grain inside
    * (model::heat_share_of_i; group bit 0: half to each grain), and the
@@ -148,6 +153,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   void require_positive_per_type(const char *name, const double *values, bool allow_zero);
   void check_type_pair_tables();
   void read_viscosity_parameters();
+  LAMMPS_NS::Fix *optional_global_property(const char *name, const char *svmstyle, int len);
   void read_bond_parameters();
   void check_time_step();
   /* eta of a melt-involved contact: the type pair's (PairParams::melt_viscosity)
@@ -210,6 +216,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* per-type data (LIGGGHTS registry; 1-based type index) */
   double **yeff_, **geff_, **betaeff_, **coeff_frict_;
   const double *melt_viscosity_;        /* meltViscosity peratomtype */
+  const double *melt_modulus_;          /* meltModulus peratomtype (optional; NULL: 0) */
   const double *activation_temp_;       /* meltViscosityActivationTemperature (arrhenius) */
   const double *reference_temp_;        /* meltViscosityReferenceTemperature (arrhenius) */
   double viscous_factor_;         /* meltViscousFactor scalar, default 1 */

@@ -169,3 +169,29 @@ def test_arrhenius_viscosity():
         zeta = 6 * math.pi * eta * R1 * R2 / (R1 + R2)
         assert st["fy"][2 * k] == pytest.approx(zeta * vt, rel=1e-12)
         assert st["fy"][2 * k] != pytest.approx(6 * math.pi * ETA * R1 * R2 / (R1 + R2) * vt, rel=1e-3)
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_melt_shells_carry_a_normal_load(n):
+    """meltModulus E_m (docs/model.md 3.7): every melt-involved pair adds
+    F_m = E_m sqrt(R* delta_m) delta_m, delta_m = min(delta, D_1 + D_2), R*
+    of the whole grains, to Eq. 3; dry pairs are unchanged, and so are the
+    tangential forces and the heat (the shells store energy, they dissipate
+    none).  Pair 4 has its cores apart: the shells alone carry it."""
+    e_melt = 55.0
+    wd = workdir(f"two_grains.melt_shells.{n}")
+    write_pairs(wd)
+    (wd / "extra.in").write_text(f"fix m9 all property/global meltModulus peratomtype {e_melt!r}\n")
+    run_deck(DECK, n, wd, {"data": "pairs.data", "melt": "melt.in", "state": "state", "eta": ETA,
+                           "contacts": "contacts", "extra": "extra.in"})
+    st = read_last(wd / "state")
+    f = st.cols("fx", "fy")
+    for k, (R1, R2, D1, D2, delta, vt) in enumerate(PAIRS):
+        fx, fy, _, p = expected(R1, R2, D1, D2, delta, vt)
+        dm = min(delta, D1 + D2)
+        fx -= e_melt * math.sqrt(R1 * R2 / (R1 + R2) * dm) * dm     # on grain 1, pushed to -x
+        tol = 1e-12 * max(1.0, abs(fx))
+        assert f[2 * k, 0] == pytest.approx(fx, abs=tol, rel=1e-12), k
+        assert f[2 * k, 1] == pytest.approx(fy, abs=tol, rel=1e-12), k
+        assert st["f_dissipatedPower"][2 * k] == pytest.approx(p, abs=1e-14, rel=1e-12)
+    assert f[8, 0] < 0.0 and expected(*PAIRS[4])[0] == 0.0           # cores apart, still pushed apart

@@ -522,6 +522,66 @@ TEST(MeltChange, ElasticReleaseClosedForm)
   EXPECT_EQ(mc::melt_change_elastic_release(es, mc::melt_change_at_contact(Ri, Rj, Di, Dj, 0., 0., delta), b0, b0), 0.);
 }
 
+/* ---- melt that keeps its volume (docs/model.md 3.7) ------------------------ */
+
+/* F_m = E_m sqrt(R* delta_m) delta_m, delta_m = min(delta, S), written out
+ * with pow; nothing without melt, overlap or modulus. */
+TEST(MeltShell, ForceClosedForm)
+{
+  const double em = 55., reff = 0.25, S = 0.3;
+  for (double delta : {1e-4, 0.01, 0.1, 0.29})
+    EXPECT_REL(mc::melt_shell_force(em, reff, delta, S), em * std::sqrt(reff) * std::pow(delta, 1.5), 1e-14);
+  for (double delta : {0.3 + 1e-6, 0.35, 0.5})
+    EXPECT_REL(mc::melt_shell_force(em, reff, delta, S), em * std::sqrt(reff) * std::pow(S, 1.5), 1e-14);
+  EXPECT_EQ(mc::melt_shell_force(em, reff, -0.01, S), 0.);
+  EXPECT_EQ(mc::melt_shell_force(em, reff, 0.1, 0.), 0.);
+  EXPECT_EQ(mc::melt_shell_force(0., reff, 0.1, S), 0.);
+}
+
+/* The energy is the integral of the force over delta at fixed S (Simpson
+ * on a fine grid, across the kink at delta = S), and dU/d delta = F. */
+TEST(MeltShell, EnergyIsIntegralOfForce)
+{
+  const double em = 55., reff = 0.3, S = 0.12;
+  for (double delta : {0.05, 0.12, 0.2}) {
+    const int n = 20000;
+    const double h = delta / n;
+    double sum = 0.;
+    for (int k = 0; k <= n; k++) {
+      const double w = (k == 0 || k == n) ? 1. : (k % 2 ? 4. : 2.);
+      sum += w * mc::melt_shell_force(em, reff, k * h, S);
+    }
+    EXPECT_REL(mc::melt_shell_energy(em, reff, delta, S), sum * h / 3., 1e-9) << "delta=" << delta;
+  }
+  for (double delta : {0.05, 0.2}) {
+    const double e = 1e-6;
+    const double dU = (mc::melt_shell_energy(em, reff, delta + e, S) - mc::melt_shell_energy(em, reff, delta - e, S)) /
+                      (2. * e);
+    EXPECT_REL(dU, mc::melt_shell_force(em, reff, delta, S), 1e-8);
+  }
+}
+
+/* A melt change frees the shells' energy only where the cores touch:
+ * U_m(S_before) - U_m(S_after) by hand; 0 while delta <= S before and after. */
+TEST(MeltShell, ReleaseOnlyWhereCoresTouch)
+{
+  const double em = 40., Ri = 0.5, Rj = 0.5, delta = 0.05;
+  const double reff = 0.25;
+  /* shells apart from the cores' contact: melting 0.01 each, S 0.1 -> 0.12 */
+  const mc::MeltChange apart = mc::melt_change_at_contact(Ri, Rj, 0.06, 0.06, 0.01, 0.01, delta);
+  EXPECT_EQ(mc::melt_change_shell_release(em, apart), 0.);
+  /* cores touching: freezing S 0.03 -> 0.02 at delta 0.05 */
+  const mc::MeltChange touch = mc::melt_change_at_contact(Ri, Rj, 0.01, 0.01, -0.005, -0.005, delta);
+  EXPECT_REL(touch.melt_before, 0.03, 1e-14);
+  EXPECT_REL(touch.reff, reff, 1e-15);
+  auto u = [&](double S) {
+    return em * std::sqrt(reff) * (0.4 * std::pow(S, 2.5) + std::pow(S, 1.5) * (delta - S));
+  };
+  EXPECT_REL(mc::melt_change_shell_release(em, touch), u(0.03) - u(0.02), 1e-12);
+  EXPECT_GT(mc::melt_change_shell_release(em, touch), 0.);   /* freezing a loaded shell frees energy */
+  EXPECT_EQ(mc::melt_change_shell_release(0., touch), 0.);
+}
+
 /* ---- solid damping (stock LIGGGHTS Hertz) --------------------------------- */
 
 TEST(Damping, LiggghtsExpressions)
