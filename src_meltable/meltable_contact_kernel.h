@@ -240,30 +240,35 @@ inline double melt_change_elastic_release(double e_star, const MeltChange &c, do
 }
 
 /* ---- melt that keeps its volume (docs/model.md 3.7, 10.17) ------------------
- * The melt shells between two cores carry a normal load: Eq. 3's Hertz law
- * with the shells' contact modulus E_m in the place of E*, on the part of
- * the overlap that the shells take up, delta_m = min(delta, S), S = D_i +
- * D_j, with R* of the whole grains:
- *   F_m = E_m sqrt(R* delta_m) delta_m        (0 without melt or overlap)
- * Once the cores touch (delta > S) it stays at its value at delta = S and
- * the cores carry the rest (Eq. 3).  Conservative: its energy at fixed S,
- *   U_m = 2/5 E_m sqrt(R*) delta^5/2                          delta <= S
- *   U_m = E_m sqrt(R*) [2/5 S^5/2 + S^3/2 (delta - S)]        delta >  S
- * changes without work only where the cores touch, when S changes. */
+ * The melt shells hold two cores apart: while the shells overlap and the
+ * cores do not (0 < delta <= S, S = D_i + D_j) they carry Eq. 3's Hertz
+ * law with the shells' contact modulus E_m in the place of E* and R* of
+ * the whole grains,
+ *   F_m = E_m sqrt(R* delta) delta            0 < delta <= S
+ *   F_m = 0                                   otherwise (the cores carry it, Eq. 3)
+ * Conservative, from the energy U_m = 2/5 E_m sqrt(R*) min(delta, S)^5/2,
+ * continuous in delta and S: the cores, once touching, take the load with
+ * no work (the melt film between them is squeezed out), and a weld that
+ * freezes there is not pulled apart by the shells. */
 inline double melt_shell_force(double e_melt, double reff, double delta, double melt_sum)
 {
-  if (!(e_melt > 0. && delta > 0. && melt_sum > 0.)) return 0.;
-  const double dm = delta < melt_sum ? delta : melt_sum;
-  return e_melt * std::sqrt(reff * dm) * dm;
+  if (!(e_melt > 0. && delta > 0. && delta <= melt_sum)) return 0.;
+  return e_melt * std::sqrt(reff * delta) * delta;
 }
 
 inline double melt_shell_energy(double e_melt, double reff, double delta, double melt_sum)
 {
   if (!(e_melt > 0. && delta > 0. && melt_sum > 0.)) return 0.;
-  const double sr = std::sqrt(reff);
-  if (delta <= melt_sum) return e_melt * sr * (0.4 * (delta * delta * std::sqrt(delta)));
-  const double rs = std::sqrt(melt_sum);
-  return e_melt * sr * (0.4 * (melt_sum * melt_sum * rs) + melt_sum * rs * (delta - melt_sum));
+  const double dm = delta < melt_sum ? delta : melt_sum;
+  return e_melt * std::sqrt(reff) * (0.4 * (dm * dm * std::sqrt(dm)));
+}
+
+/* The shells' dashpot: the Hertz dashpot of the solid (hertz_normal_damping)
+ * at the shells' stiffness dF_m/d delta = 3/2 E_m a = 2 (3/4 E_m) a, a =
+ * sqrt(R* delta): shells collide with the grains' restitution e. */
+inline double melt_shell_damping(double e_melt, double beta, double reff, double delta, double meff)
+{
+  return -2. * kSqrtFiveOverSix * beta * std::sqrt(1.5 * e_melt * std::sqrt(reff * delta) * meff);
 }
 
 /* The shells' energy a melt change frees without work (with Eq. 3's, the

@@ -388,12 +388,18 @@ inline void melt_viscous_force(double zeta, const ContactKinematics &k, ContactL
   load.power += contact::dashpot_power(zeta, k.vn * k.vn + k.vt[0] * k.vt[0] + k.vt[1] * k.vt[1] + k.vt[2] * k.vt[2]);
 }
 
-/* 6. The melt shells' normal load (docs/model.md 3.7): elastic, no heat;
- * melt_sum = D_i + D_j.  Only melt-involved contacts reach it, which carry
- * no friction, so it does not enter the Coulomb cut. */
-inline void melt_shell_force(const contact::ContactGeometry &g, double melt_sum, double e_melt, ContactLoad &load)
+/* 6. The melt shells' normal load (docs/model.md 3.7): elastic, with the
+ * shells' dashpot (restitution e, its power heat), while the shells hold
+ * the cores apart; melt_sum = D_i + D_j.  Only melt-involved contacts reach
+ * it, which carry no friction, so it does not enter the Coulomb cut. */
+inline void melt_shell_force(const contact::ContactGeometry &g, double melt_sum, const PairParams &p, double meff,
+                             double vn, ContactLoad &load)
 {
-  load.Fn += contact::melt_shell_force(e_melt, g.reff, g.delta, melt_sum);
+  const double fm = contact::melt_shell_force(p.melt_modulus, g.reff, g.delta, melt_sum);
+  if (!(fm > 0.)) return;
+  const double gamma = contact::melt_shell_damping(p.melt_modulus, p.beta, g.reff, g.delta, meff);
+  load.Fn += fm - gamma * vn;
+  load.power += contact::dashpot_power(gamma, vn * vn);
 }
 
 /* The heat tally's split of a contact's dissipated power: the share of

@@ -871,7 +871,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   const double D_i = kDry ? 0. : s.melt[i], D_j = kDry ? 0. : s.melt[j];
   mc::ContactGeometry g = mc::contact_geometry(s.radius[i], s.radius[j], D_i, D_j, r, slots[hs::DELTA_B]);
   if (kWet) g.melt_involved = true;   /* what contact_geometry found: the caller checked D_i + D_j > 0 */
-  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j, g.cores_matter);
+  /* the dashpots read m_eff: the cores' where they matter, the melt shells' where they carry */
+  const mm::PairInertia m = pair_inertia<kPlain>(s, i, j, g.cores_matter || p.melt_modulus > 0.);
   const mm::ContactKinematics k = mm::contact_kinematics(del, rinv, s.v + 3 * i, s.v + 3 * j, s.omega + 3 * i,
                                                          s.omega + 3 * j, g.arm_i, g.arm_j);
   mm::ContactLoad load = {};
@@ -897,7 +898,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   if (!kDry && g.melt_involved && g.delta > 0.) {
     mm::melt_viscous_force(mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype, p), g.reff,
                                                         viscous_factor_), k, load);
-    if (p.melt_modulus > 0.) mm::melt_shell_force(g, D_i + D_j, p.melt_modulus, load);
+    if (p.melt_modulus > 0.) mm::melt_shell_force(g, D_i + D_j, p, m.meff, k.vn, load);
   }
 
   ContactModels::ForceData i_forces;

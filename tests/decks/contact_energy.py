@@ -15,13 +15,27 @@ E_STAR = 4 / 3 * E / (2 * (1 - NU**2))
 G_EFF = E / (4 * (2 - NU) * (1 + NU))
 
 
-def elastic_energy(c, atoms):
+def melt_shell_energy(c, atoms, e_melt):
+    """The melt shells' energy (docs/model.md 3.7) of the contacts `c`:
+    2/5 E_m sqrt(R*) min(delta, S)^5/2 with S = D_i + D_j, delta = delta_s + S
+    and R* of the whole grains."""
+    R_i = np.array([atoms[int(t)][0] for t in c["id_i"]])
+    R_j = np.array([atoms[int(t)][0] for t in c["id_j"]])
+    S = np.array([atoms[int(a)][1] + atoms[int(b)][1] for a, b in zip(c["id_i"], c["id_j"])])
+    delta = c["delta_s"] + S
+    dm = np.clip(np.minimum(delta, S), 0, None)
+    return float((0.4 * e_melt * np.sqrt(R_i * R_j / (R_i + R_j)) * dm**2.5).sum())
+
+
+def elastic_energy(c, atoms, e_melt=0.0):
     """Elastic energy of the contacts `c` (meltable_post.contacts.Contacts) between grains
     atoms = {id: (radius, melt thickness)}: Eq. 3 integrated over delta_s
     on the solid cores, the tangential springs k_t |xi|^2 / 2 (k_t = 8 G_eff
-    a_s), and the bond springs when dumped."""
+    a_s), the bond springs when dumped, and with e_melt > 0 the melt shells'."""
     if len(c) == 0:
         return 0.0
+    if e_melt > 0:
+        return elastic_energy(c, atoms) + melt_shell_energy(c, atoms, e_melt)
     rs_i = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c["id_i"]])
     rs_j = np.array([atoms[int(t)][0] - atoms[int(t)][1] for t in c["id_j"]])
     rs = np.where(rs_i + rs_j > 0, rs_i * rs_j / np.maximum(rs_i + rs_j, 1e-300), 0.0)

@@ -37,7 +37,7 @@ Two checks:
 import numpy as np
 import pytest
 
-from contact_energy import elastic_energy
+from contact_energy import elastic_energy, melt_shell_energy
 from lmprun import workdir
 from meltable_post.contacts import deck_keywords, read_contact_steps
 from meltable_post.dump import read_steps
@@ -56,14 +56,14 @@ def grain_sizes(snap):
     return {int(t): (r, d) for t, r, d in snap.cols("id", "radius", "f_meltThickness")}
 
 
-def ledger(dt, nranks=1, keep=None, broken_bond="hertz"):
-    wd = workdir(f"ledger.{dt:g}.{nranks}.{broken_bond}")
+def ledger(dt, nranks=1, keep=None, broken_bond="hertz", melt_modulus=0.0):
+    wd = workdir(f"ledger.{dt:g}.{nranks}.{broken_bond}.{melt_modulus:g}")
     geo, common = prepare_shear_cell(wd, seed=3)
     n1, n2 = int(round(TIME1 / dt)), int(round(TIME2 / dt))
     blocks, _, _ = run_deck(DECK, nranks, wd, dict(common, data="prepared.data", nshear=n1, nrest=n2,
                                                    contacts="contacts", dt=dt,
                                                    pair_extra=f"contact_output yes broken_bond {broken_bond}",
-                                                   **PARAMS),
+                                                   melt_modulus=melt_modulus, **PARAMS),
                             log="log.ledger")
     s1, s2 = blocks[-2], blocks[-1]
     if keep is not None:
@@ -79,16 +79,17 @@ def ledger(dt, nranks=1, keep=None, broken_bond="hertz"):
     atoms = read_steps(wd / "contacts.atoms")
     first, last = min(local), max(local)
     assert last == n1 + n2
-    u0 = elastic_energy(local[first], grain_sizes(atoms[first]))
-    u1 = elastic_energy(local[last], grain_sizes(atoms[last]))
+    u0 = elastic_energy(local[first], grain_sizes(atoms[first]), melt_modulus)
+    u1 = elastic_energy(local[last], grain_sizes(atoms[last]), melt_modulus)
     melt = np.concatenate([s1[HEAT("melt_fraction")], s2[HEAT("melt_fraction")]])
+    shells = max(melt_shell_energy(local[s], grain_sizes(atoms[s]), melt_modulus) for s in local)
     return {"work": work, "dke": ke1 - ke0, "du": u1 - u0, "dheat": heat1 - heat0,
             "generated": s2[generated][-1], "heat_content": heat1, "melt": melt,
             "bonds_formed": s2[HEAT("bonds_formed")][-1], "bonds": s2[HEAT("bonds")][-1],
             "bonds_broken": s2[HEAT("bonds_broken_tension")][-1] + s2[HEAT("bonds_broken_shear")][-1],
             "melt_release": s2[HEAT("melt_elastic_release")][-1],
             "break_release": s2[HEAT("break_elastic_release")][-1],
-            "stiffness_release": s2[HEAT("stiffness_elastic_release")][-1]}
+            "stiffness_release": s2[HEAT("stiffness_elastic_release")][-1], "shell_energy_max": shells}
 
 
 @pytest.fixture(scope="module")
@@ -154,3 +155,27 @@ def test_same_on_two_ranks(results):
         scale = np.abs(a[col]).max()
         assert np.abs(a[col] - b[col]).max() <= 1e-9 * scale, col
     assert mismatch(r2) == pytest.approx(mismatch(r1), abs=1e-3)
+
+
+@pytest.fixture(scope="module")
+def shells():
+    """The same cell with melt that keeps its volume: meltModulus 0.01 E
+    (docs/model.md 3.7), the shells' energy in the oracle's U_elastic."""
+    return {dt: ledger(dt, melt_modulus=100.0) for dt in (5e-4, 2.5e-4)}
+
+
+def test_ledger_closes_with_melt_shells(results, shells):
+    """The shells' force is elastic (U_m continuous, output 16 books its
+    change under melt changes): the heat content still equals the heat
+    generated and the ledger closes to first order in dt as without them,
+    while the shells carry load: their energy reaches 0.1 % of the driver
+    work.  Measured at dt = 5e-4: output 16 is 0.35 with the shells, 0.29
+    without, of a work of 3.76; a shell release left out of it would stay
+    in the extrapolation to dt = 0."""
+    for r in shells.values():
+        assert r["dheat"] == pytest.approx(r["generated"], rel=1e-10)
+    err = {dt: mismatch(r) for dt, r in shells.items()}
+    assert abs(err[5e-4]) < 0.10, err
+    assert abs(2 * err[2.5e-4] - err[5e-4]) < 0.005, err
+    assert shells[5e-4]["shell_energy_max"] > 1e-3 * shells[5e-4]["work"]
+    assert results[5e-4]["shell_energy_max"] == 0.0

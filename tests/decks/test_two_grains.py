@@ -173,11 +173,11 @@ def test_arrhenius_viscosity():
 
 @pytest.mark.parametrize("n", [1, 2])
 def test_melt_shells_carry_a_normal_load(n):
-    """meltModulus E_m (docs/model.md 3.7): every melt-involved pair adds
-    F_m = E_m sqrt(R* delta_m) delta_m, delta_m = min(delta, D_1 + D_2), R*
-    of the whole grains, to Eq. 3; dry pairs are unchanged, and so are the
-    tangential forces and the heat (the shells store energy, they dissipate
-    none).  Pair 4 has its cores apart: the shells alone carry it."""
+    """meltModulus E_m (docs/model.md 3.7): a pair whose shells overlap
+    and whose cores do not (0 < delta <= D_1 + D_2: pairs 4 and 7) adds
+    F_m = E_m sqrt(R* delta) delta, R* of the whole grains, to Eq. 3; every
+    other pair is unchanged, and so are the tangential forces and the heat
+    (the shells store energy, they dissipate none)."""
     e_melt = 55.0
     wd = workdir(f"two_grains.melt_shells.{n}")
     write_pairs(wd)
@@ -188,8 +188,8 @@ def test_melt_shells_carry_a_normal_load(n):
     f = st.cols("fx", "fy")
     for k, (R1, R2, D1, D2, delta, vt) in enumerate(PAIRS):
         fx, fy, _, p = expected(R1, R2, D1, D2, delta, vt)
-        dm = min(delta, D1 + D2)
-        fx -= e_melt * math.sqrt(R1 * R2 / (R1 + R2) * dm) * dm     # on grain 1, pushed to -x
+        if 0 < delta <= D1 + D2:                                     # cores apart: the shells carry it
+            fx -= e_melt * math.sqrt(R1 * R2 / (R1 + R2) * delta) * delta   # on grain 1, pushed to -x
         tol = 1e-12 * max(1.0, abs(fx))
         assert f[2 * k, 0] == pytest.approx(fx, abs=tol, rel=1e-12), k
         assert f[2 * k, 1] == pytest.approx(fy, abs=tol, rel=1e-12), k

@@ -524,27 +524,28 @@ TEST(MeltChange, ElasticReleaseClosedForm)
 
 /* ---- melt that keeps its volume (docs/model.md 3.7) ------------------------ */
 
-/* F_m = E_m sqrt(R* delta_m) delta_m, delta_m = min(delta, S), written out
- * with pow; nothing without melt, overlap or modulus. */
+/* F_m = E_m sqrt(R* delta) delta while 0 < delta <= S (the cores apart),
+ * written out with pow; nothing once the cores touch, nor without melt,
+ * overlap or modulus. */
 TEST(MeltShell, ForceClosedForm)
 {
   const double em = 55., reff = 0.25, S = 0.3;
-  for (double delta : {1e-4, 0.01, 0.1, 0.29})
+  for (double delta : {1e-4, 0.01, 0.1, 0.29, 0.3})
     EXPECT_REL(mc::melt_shell_force(em, reff, delta, S), em * std::sqrt(reff) * std::pow(delta, 1.5), 1e-14);
-  for (double delta : {0.3 + 1e-6, 0.35, 0.5})
-    EXPECT_REL(mc::melt_shell_force(em, reff, delta, S), em * std::sqrt(reff) * std::pow(S, 1.5), 1e-14);
+  for (double delta : {0.3 + 1e-9, 0.35, 0.5}) EXPECT_EQ(mc::melt_shell_force(em, reff, delta, S), 0.);
   EXPECT_EQ(mc::melt_shell_force(em, reff, -0.01, S), 0.);
   EXPECT_EQ(mc::melt_shell_force(em, reff, 0.1, 0.), 0.);
   EXPECT_EQ(mc::melt_shell_force(0., reff, 0.1, S), 0.);
 }
 
 /* The energy is the integral of the force over delta at fixed S (Simpson
- * on a fine grid, across the kink at delta = S), and dU/d delta = F. */
+ * up to the cores' contact, constant beyond it), dU/d delta = F, and it is
+ * continuous in S where the cores meet (delta = S). */
 TEST(MeltShell, EnergyIsIntegralOfForce)
 {
   const double em = 55., reff = 0.3, S = 0.12;
-  for (double delta : {0.05, 0.12, 0.2}) {
-    const int n = 20000;
+  for (double delta : {0.05, 0.12}) {
+    const int n = 2000;
     const double h = delta / n;
     double sum = 0.;
     for (int k = 0; k <= n; k++) {
@@ -553,12 +554,12 @@ TEST(MeltShell, EnergyIsIntegralOfForce)
     }
     EXPECT_REL(mc::melt_shell_energy(em, reff, delta, S), sum * h / 3., 1e-9) << "delta=" << delta;
   }
-  for (double delta : {0.05, 0.2}) {
-    const double e = 1e-6;
-    const double dU = (mc::melt_shell_energy(em, reff, delta + e, S) - mc::melt_shell_energy(em, reff, delta - e, S)) /
-                      (2. * e);
-    EXPECT_REL(dU, mc::melt_shell_force(em, reff, delta, S), 1e-8);
-  }
+  EXPECT_EQ(mc::melt_shell_energy(em, reff, 0.2, S), mc::melt_shell_energy(em, reff, S, S));
+  const double e = 1e-6, delta = 0.05;
+  const double dU = (mc::melt_shell_energy(em, reff, delta + e, S) - mc::melt_shell_energy(em, reff, delta - e, S)) /
+                    (2. * e);
+  EXPECT_REL(dU, mc::melt_shell_force(em, reff, delta, S), 1e-8);
+  EXPECT_REL(mc::melt_shell_energy(em, reff, 0.1, 0.1 - 1e-12), mc::melt_shell_energy(em, reff, 0.1, 0.1), 1e-10);
 }
 
 /* A melt change frees the shells' energy only where the cores touch:
@@ -574,9 +575,7 @@ TEST(MeltShell, ReleaseOnlyWhereCoresTouch)
   const mc::MeltChange touch = mc::melt_change_at_contact(Ri, Rj, 0.01, 0.01, -0.005, -0.005, delta);
   EXPECT_REL(touch.melt_before, 0.03, 1e-14);
   EXPECT_REL(touch.reff, reff, 1e-15);
-  auto u = [&](double S) {
-    return em * std::sqrt(reff) * (0.4 * std::pow(S, 2.5) + std::pow(S, 1.5) * (delta - S));
-  };
+  auto u = [&](double S) { return em * std::sqrt(reff) * 0.4 * std::pow(S, 2.5); };
   EXPECT_REL(mc::melt_change_shell_release(em, touch), u(0.03) - u(0.02), 1e-12);
   EXPECT_GT(mc::melt_change_shell_release(em, touch), 0.);   /* freezing a loaded shell frees energy */
   EXPECT_EQ(mc::melt_change_shell_release(0., touch), 0.);
@@ -651,6 +650,26 @@ TEST(Damping, HertzCollisionRestitution)
       es.push_back(c.e);
     }
     EXPECT_NEAR(es[0], es[1], 1e-10) << "e=" << e;
+  }
+}
+
+/* Two molten grains whose shells collide (cores apart all through: a thick
+ * shell S): F_m with the shells' dashpot rebounds with the restitution e,
+ * as the solid's Hertz law does (to 1e-5). */
+TEST(MeltShell, CollisionRestitution)
+{
+  const double m1 = 1.3, m2 = 0.4, meff = m1 * m2 / (m1 + m2), em = 40., R = 0.7, S = 10.;
+  for (double e : {0.9, 0.5}) {
+    const double lg = std::log(e);
+    const double beta = lg / std::sqrt(lg * lg + kPiT * kPiT);
+    const double v0 = 0.5;
+    const double tc = 3.3 * std::pow(meff * meff / (R * em * em * v0), 0.2);
+    const Collision c = collide(m1, m2, v0, tc, [&](double d, double dd) {
+      const double dp = d > 0. ? d : 0.;
+      return mc::melt_shell_force(em, R, dp, S) + mc::melt_shell_damping(em, beta, R, dp, meff) * dd;
+    });
+    EXPECT_LT(v0 * tc, S);                              /* the cores never met */
+    EXPECT_NEAR(c.e, e, 1e-5) << "e=" << e;
   }
 }
 
