@@ -117,7 +117,7 @@ class Thresholds:
     theta_cooled: float = 0.3      # cooled: (theta_bar - theta_0)/dtheta_m falls to this or below
     tail_min_t_gamma: float = 3.0  # the run's tail is judged if it lasts at least this long
     min_slips: float = 1.0         # non-melting needs at least this many slip events (else too short to tell)
-    welded_min_cluster: float = 3.0  # a slip starts welded: largest cluster at the stress peak of at least this
+    welded_min_cluster: float = 10.0  # a slip starts welded: largest cluster at the stress peak of at least this
 
 
 class RegimeError(ValueError):

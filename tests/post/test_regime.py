@@ -92,7 +92,7 @@ def test_welds_at_the_stress_peak(tmp_path):
         peak = stick_start + int(np.argmax(tau[stick_start:e["start_step"] + 1]))
         assert e["peak_step"] == peak <= e["start_step"]
         assert e["bonds_at_peak"] == bonds[peak] and e["largest_cluster_at_peak"] == 2 * bonds[peak]
-        welded += 2 * bonds[peak] >= 3
+        welded += 2 * bonds[peak] >= Thresholds().welded_min_cluster
     assert all(e["bonds_at_peak"] > 0 for e in r["events"][1:])
     assert r["summary"]["slips_starting_welded"] == welded >= len(r["events"]) - 1
     strict = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in", thresholds=Thresholds(welded_min_cluster=1e9))
