@@ -30,7 +30,9 @@ TAU_P_OVER_SIGMA = 0.44      # the one tau_p: K_D = tau_p/Delta, so the h/Delta 
 BULK_MODULUS_OVER_SIGMA = 130.0  # Young's modulus of the prepared 604-grain packing at sigma = 1, grain
                              # E = 1e4 sigma, from an oedometric loading (docs/shear-cell.md)
 BULK_MODULUS_GRAIN_E = 1.0e4     # the grain modulus of that measurement (E_bulk ~ E^(2/3), Hertz packings)
-BOND_STRENGTH_BULK_FRACTION = 0.01  # sigma_U = 1 % of E_bulk (paper: 0.2 % to 2 %, results weakly sensitive)
+BOND_STRENGTH_FRACTION = 0.01  # sigma_U = 1 % of the grains' E: the paper's "bulk Young's modulus" read as
+                             # the grains' (paper: 0.2 % to 2 %, results weakly sensitive; docs/model.md 10.23)
+BOND_STRENGTH_BULK_FRACTION = 0.01  # the other reading, --bond-strength-bulk: 1 % of the gouge's E_bulk
 VISCOUS_NUMBER = 1.0e-4      # viscous over frictional force at the slip speed, the paper's field value
                              # (eta ~ 1 Pa s, sigma ~ 1e8 Pa, v* ~ 1 m/s, d ~ 1 mm: 9.4e-5)
 SLIP_SPEED_OVER_VD = 12.0    # measured peak wall speed in a slip (v*/v_D), to turn VISCOUS_NUMBER into eta
@@ -38,6 +40,8 @@ MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell
                              # paper's cell has no walls; docs/model.md section 10)
 BROKEN_BOND = "hertz"        # a broken bond returns to Hertz (the paper's literal rule); the option
                              # frozen_reference locks in the melt compaction (measured: docs/model.md 10.10)
+MELT_MODULUS_FRACTION = 0.0  # E_m of the melt shells (meltModulus, docs/model.md 3.7) over the grains' E;
+                             # 0: melt without volume of its own
 LEDGER = "no"                # fix melt/layer ledger: its outputs 16 and 18 (diagnostics) left out; the
                              # deck's own default too (examples/shear_cell/in.shear_cell)
 DT_FRACTION = 0.02           # dt = 0.02 of the Hertz collision time of two unit grains at unit speed (a
@@ -64,11 +68,11 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
                       viscous_number: float = VISCOUS_NUMBER, tau_p_over_sigma: float = TAU_P_OVER_SIGMA,
                       latent_factor: float = 1.0, etad: float | None = None,
                       dt_fraction: float = DT_FRACTION, max_melt_depth: float = MAX_MELT_DEPTH,
-                      bond_strength_bulk_fraction: float = BOND_STRENGTH_BULK_FRACTION,
+                      bond_strength_bulk_fraction: float | None = None,
                       bond_strength_fraction: float | None = None, bond_springs: str = "on",
                       broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
                       edge_contact_heat: str = "inside", wall_contain: str = "no", heat_every: int = 1,
-                      ledger: str = LEDGER) -> dict:
+                      ledger: str = LEDGER, melt_modulus_fraction: float = MELT_MODULUS_FRACTION) -> dict:
     """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
 
     eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
@@ -79,8 +83,9 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     at most CONDUCTION_DT_FRACTION of the conduction time of the smallest grain (docs/model.md 10.28).
     max_melt_depth: meltable shell depth as a fraction of the radius (fix melt/layer keyword; 1 = the
     whole grain, as in the paper's wall-less cell).
-    bond_strength_bulk_fraction: sigma_U as a fraction of the gouge's Young's modulus (bulk_modulus);
-    bond_strength_fraction, if given, sets sigma_U as a fraction of the grain's E instead.
+    bond_strength_fraction: sigma_U as a fraction of the grain's E (default BOND_STRENGTH_FRACTION);
+    bond_strength_bulk_fraction, if given instead, as a fraction of the gouge's Young's modulus
+    (bulk_modulus, the other reading of the paper's "bulk Young's modulus").
     bond_springs: "on" (paper) gives bonds shear, bending and twisting springs; "off" keeps Eq. 3's
     bonded branch alone.
     broken_bond: pair keyword (frozen_reference | hertz); heat_loss_temperature: fix wall/shear/spring
@@ -91,6 +96,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     docs/fix_melt_layer.md "Heat every N steps").
     ledger: fix melt/layer keyword ledger (no: its outputs 16 and 18, the energy ledger's elastic
     items, are not computed, which changes no other result; yes computes them).
+    melt_modulus_fraction: E_m of the melt shells' normal load (meltModulus) over E; 0: none.
     """
     for name, value, allowed in (("bond_springs", bond_springs, ("on", "off")),
                                  ("broken_bond", broken_bond, ("frozen_reference", "hertz")),
@@ -108,6 +114,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         raise ValueError("tau_p_over_sigma must be > 0 and viscous_number >= 0")
     if not (isinstance(heat_every, int) and heat_every >= 1):
         raise ValueError(f"heat_every must be an integer >= 1 (got {heat_every!r})")
+    if not melt_modulus_fraction >= 0:
+        raise ValueError(f"melt_modulus_fraction must be >= 0 (got {melt_modulus_fraction!r})")
     if not dt_fraction > 0:
         raise ValueError(f"dt_fraction must be > 0 (got {dt_fraction!r})")
     sigma = 1.0
@@ -117,8 +125,10 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     kd = tau_p_over_sigma * sigma / delta
     if eta is None:
         eta = viscosity_from_viscous_number(viscous_number, mu, vd, sigma)
-    sigma_u = (bond_strength_fraction * E if bond_strength_fraction is not None
-               else bond_strength_bulk_fraction * bulk_modulus(E, sigma))
+    if bond_strength_fraction is not None and bond_strength_bulk_fraction is not None:
+        raise ValueError("give the bond strength as a fraction of E or of the bulk modulus, not both")
+    sigma_u = (bond_strength_bulk_fraction * bulk_modulus(E, sigma) if bond_strength_bulk_fraction is not None
+               else (BOND_STRENGTH_FRACTION if bond_strength_fraction is None else bond_strength_fraction) * E)
     # the helper's Hertz time 2.87 (m_eff^2 / (R* E*^2 v))^(1/5) for d = 1, rho = 1, v = 1, with the
     # package's E* = 4/3 Y_eff (the true collision time takes Y_eff: this is 0.89 of it; docs/model.md 10.25)
     e_star = 4.0 / 3.0 * E / (2 * (1 - nu * nu))
@@ -138,7 +148,7 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
         "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
         "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
-        "sigma_u": sigma_u, "bond_springs": bond_springs, "broken_bond": broken_bond,
+        "sigma_u": sigma_u, "melt_modulus": melt_modulus_fraction * E, "bond_springs": bond_springs, "broken_bond": broken_bond,
         "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
         "wall_contain": wall_contain, "heat_every": heat_every, "ledger": ledger,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
@@ -167,12 +177,12 @@ WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_t
 
 def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: int = 100000) -> str:
     keys = ["E", "nu", "e", "mu", "eta", "cp", "ks", "theta0", "theta_m", "latent", "max_melt_depth",
-            "sigma_u", "sigma", "kd", "vd", "etad", "dt"]
+            "sigma_u", "melt_modulus", "sigma", "kd", "vd", "etad", "dt"]
     lines = [f"# shear cell: G = {p['G']:g}, M = {p['M']:g}, h/Delta = {p['h_over_delta']:g}, "
              f"t_gamma = {p['t_gamma']:g}, Delta = {p['Delta']:g}, "
              f"tau_p/sigma = {p.get('tau_p_over_sigma', TAU_P_OVER_SIGMA):g}"]
     # index variables: a -var NAME VALUE on the command line comes first and wins
-    lines += [f"variable {k:13s} index {p[k]!r}" for k in keys]
+    lines += [f"variable {k:13s} index {p[k]!r}" for k in keys if k in p]
     lines += [f"variable {k:21s} index {p.get(k, v)}" for k, v in WORD_VARIABLES.items()]
     lines += [f"variable {k:13s} index {p[k]!r}" for k in ("periodic", "mass", "response", "modulus") if k in p]
     lines += [f"variable nsteps        index {nsteps}", f"variable thermo_every  index {thermo_every}",
@@ -211,11 +221,15 @@ def main(argv=None):
                     help="L_m = factor * c_p dtheta_m (paper: 1)")
     ap.add_argument("--max-melt-depth", type=float, default=MAX_MELT_DEPTH,
                     help="meltable shell depth, fraction of the radius (1 = whole grain; default %(default)g)")
-    ap.add_argument("--bond-strength-bulk", type=float, default=BOND_STRENGTH_BULK_FRACTION,
-                    help="bond strength sigma_U as a fraction of the gouge's Young's modulus "
-                         "(paper: 0.002 to 0.02; default %(default)g)")
     ap.add_argument("--bond-strength", type=float, default=None,
-                    help="sigma_U as a fraction of the grain's E instead (overrides --bond-strength-bulk)")
+                    help=f"bond strength sigma_U as a fraction of the grain's E (paper: 0.002 to 0.02; "
+                         f"default {BOND_STRENGTH_FRACTION:g})")
+    ap.add_argument("--bond-strength-bulk", type=float, default=None,
+                    help="sigma_U as a fraction of the gouge's Young's modulus instead (the other reading of "
+                         f"the paper's bulk modulus, e.g. {BOND_STRENGTH_BULK_FRACTION:g}; docs/model.md 10.23)")
+    ap.add_argument("--melt-modulus", type=float, default=MELT_MODULUS_FRACTION,
+                    help="E_m of the melt shells' normal load (meltModulus: melt keeps its volume) as a "
+                         "fraction of the grain's E (default %(default)g; 0: melt without volume)")
     ap.add_argument("--bond-springs", choices=("on", "off"), default="on",
                     help="bond shear/bending/twisting springs (pair keyword bond_springs; paper: on)")
     ap.add_argument("--broken-bond", choices=("frozen_reference", "hertz"), default=BROKEN_BOND,
@@ -262,7 +276,8 @@ def main(argv=None):
                               broken_bond=a.broken_bond, viscous_number=a.viscous_number, eta=a.eta,
                               tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
                               edge_contact_heat=a.edge_contact_heat, wall_contain=a.wall_contain,
-                              dt_fraction=a.dt_fraction, heat_every=a.heat_every, ledger=a.ledger)
+                              dt_fraction=a.dt_fraction, heat_every=a.heat_every, ledger=a.ledger,
+                              melt_modulus_fraction=a.melt_modulus)
     except ValueError as err:
         ap.error(str(err))
     if a.cell == "periodic":
