@@ -31,16 +31,18 @@ def prepared():
     return wd, geo
 
 
-def shear(prepared, nranks, nsteps, thermo_every):
+def shear(prepared, nranks, nsteps, thermo_every, name="shear", restart_every=0, **extra):
+    """The cyclic point's run (last thermo block, parameters, folder);
+    extra: deck variables over the helper's."""
     src, geo = prepared
-    wd = workdir(f"periodic_shear_cell/shear.{nranks}.{nsteps}")
+    wd = workdir(f"periodic_shear_cell/{name}.{nranks}.{nsteps}")
     (wd / "prepared.data").write_bytes((src / "prepared.data").read_bytes())
     p = shear_cell_params(1.0, 0.5, 0.1, h=geo["h"], dt_fraction=0.05, bond_strength_fraction=0.01)
     p.update(periodic_cell_params(geo["h"], geo["area"], p["E"], p["sigma"]))
     (wd / "params.in").write_text(deck_variables(p, nsteps, thermo_every, nsteps))
-    blocks, _, _ = run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": "params.in", "out": "cell",
-                                                "restart_every": 0}, timeout=600)
-    return blocks[-1], p
+    blocks, _, _ = run_deck(CELL, nranks, wd, dict({"data": "prepared.data", "params": "params.in", "out": "cell",
+                                                    "restart_every": restart_every}, **extra), timeout=600)
+    return blocks[-1], p, wd
 
 
 def test_preparation_holds_sigma(prepared):
@@ -51,7 +53,7 @@ def test_preparation_holds_sigma(prepared):
 
 
 def test_loading_sticks_and_books_heat(prepared):
-    b, p = shear(prepared, 1, 20000, 1000)
+    b, p, _ = shear(prepared, 1, 20000, 1000)
     h0 = prepared[1]["h"]
     assert np.all(b["Atoms"] == 495)
     assert np.max(np.abs(b[WALL("gap")] / h0 - 1)) < 0.02
@@ -63,8 +65,32 @@ def test_loading_sticks_and_books_heat(prepared):
 
 
 def test_same_on_1_and_2_ranks(prepared):
-    one, _ = shear(prepared, 1, 4000, 500)
-    two, _ = shear(prepared, 2, 4000, 500)
+    one, _, _ = shear(prepared, 1, 4000, 500)
+    two, _, _ = shear(prepared, 2, 4000, 500)
     for name in ("tau", "wall_x", "gap", "heat_lost"):
         a, b = one[WALL(name)], two[WALL(name)]
         assert np.allclose(a, b, rtol=1e-8, atol=1e-12 * max(1.0, float(np.max(np.abs(a))))), name
+
+
+def test_restart_of_the_full_cell_across_flips(prepared):
+    """A stiff spring and a fast driver (kd 1, v_D 2) make the top slide, so
+    the box flips before the restart at step 2000 and again after it.  The
+    run resumed from that restart file (-var resume 1) ends with the same
+    thermo row, bit for bit, as the run left alone (1 rank): the flipped
+    box, the tilt, the top's state and every grain's state are carried."""
+    fast = dict(kd=1.0, vd=2.0)
+    whole, _, src = shear(prepared, 1, 4000, 250, name="flips", restart_every=2000, **fast)
+    flips = whole[WALL("flips")]
+    half = int(np.searchsorted(whole["Step"], 2000))
+    assert flips[half] >= 1 and flips[-1] > flips[half], flips
+    wd = workdir("periodic_shear_cell/flips_resumed")
+    for f in ("prepared.data", "params.in", "cell.restart.2000"):
+        (wd / f).write_bytes((src / f).read_bytes())
+    blocks, _, _ = run_deck(CELL, 1, wd, {"data": "prepared.data", "params": "params.in", "out": "cell",
+                                          "restart_every": 2000, "resume": 1, **fast,
+                                          "restart_file": "cell.restart.2000"}, timeout=600)
+    resumed = blocks[-1]
+    assert resumed["Step"][-1] == whole["Step"][-1] == 4000
+    for col in whole:
+        if col not in ("Time", "v_t_norm"):
+            assert resumed[col][-1] == whole[col][-1], col
