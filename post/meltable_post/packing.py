@@ -68,6 +68,20 @@ def read_atoms(path: str) -> dict:
     return {int(r[0]): r for r in a}
 
 
+def read_box(path: str) -> dict:
+    """The box edges of a data file's header: {"lx": .., "ly": .., "lz": ..}."""
+    box = {}
+    for line in open(path):
+        w = line.split()
+        if len(w) == 4 and w[2:] in (["xlo", "xhi"], ["ylo", "yhi"], ["zlo", "zhi"]):
+            box["l" + w[2][0]] = float(w[1]) - float(w[0])
+        if line.startswith("Atoms"):
+            break
+    if len(box) != 3:
+        raise ValueError(f"{path}: no xlo xhi, ylo yhi, zlo zhi lines in the header")
+    return box
+
+
 def loose_gouge(rng, lx: float, lz: float, layers: int, y0: float, d_min: float, d_max: float,
                 density: float, spacing: float) -> list[Grain]:
     """Gouge grains (type 1, diameters uniform in [d_min, d_max]) on a loose

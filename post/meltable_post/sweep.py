@@ -2,7 +2,7 @@
 (model section 8), on a laptop or on a cluster.
 
     python -m meltable_post.sweep run --G 0.1 1 10 --M 0.05 0.3 0.8 [--h-over-delta 0.1]
-        [--size quick|paper] [--np N] [--jobs J] --out DIR [--slurm]
+        [--size quick|paper] [--cell periodic|walls] [--np N] [--jobs J] --out DIR [--slurm]
     python -m meltable_post.sweep collect DIR
     python -m meltable_post.sweep status DIR
     python -m meltable_post.sweep point DIR/POINT      (one point; what a --slurm task runs)
@@ -23,10 +23,15 @@ read is renamed *.bad and the next older one is tried.  A run that stops on
 a LIGGGHTS ERROR (for example a collapsed gap) is not retried: its summary
 holds status "error", the ERROR line and the classification of what ran.
 
-The packing is prepared once per size in DIR/packing_<size>/
-(meltable_post.packing.shear_cell, then examples/stock_shear/in.prepare), as
-examples/quick/run.sh (size quick: 604 grains, h ~ 6.6) and
-examples/regimes/run.sh (size paper: about 5,000 grains, h ~ 10) do.
+`--cell periodic` (the default) runs the paper's fully periodic cell
+(fix shear/periodic/spring); its packing is prepared once per size in
+DIR/packing_periodic_<size>/ (meltable_post.packing.periodic_cell, then
+examples/shear_cell/in.prepare_periodic), as examples/quick/run.sh does
+(size quick: 495 grains, h ~ 6.6; paper: about 6,600 grains), and the
+points' h is the prepared packing's.  `--cell walls` runs the walled cell,
+its packing in DIR/packing_<size>/ (meltable_post.packing.shear_cell, then
+examples/stock_shear/in.prepare; quick: 604 grains, h ~ 6.6; paper: about
+5,000 grains, h ~ 10, as examples/regimes/run.sh).
 
 `--jobs J` runs J points side by side (each on --np ranks); one progress
 line is printed per point.  `--slurm` writes DIR/sweep.slurm, a job array
@@ -87,6 +92,14 @@ SIZES = {
     "paper": {"packing": {"nx": 24, "nz": 12, "layers": 21, "seed": 11},                    # examples/regimes
               "prepare": {"ncompress": 30000, "nrelax": 15000}, "h": 10.0, "nsteps": 3_000_000},
 }
+# The periodic cell's packings (meltable_post.packing.periodic_cell, then
+# examples/shear_cell/in.prepare_periodic); h is the prepared packing's.
+PERIODIC_SIZES = {
+    "quick": {"packing": {"seed": 3}, "prepare": {}, "nsteps": 1_500_000},                    # examples/quick
+    "paper": {"packing": {"lx": 24.0, "lz": 12.0, "layers": 21, "seed": 11}, "prepare": {}, "nsteps": 3_000_000},
+}
+CELL_SIZES = {"walls": SIZES, "periodic": PERIODIC_SIZES}
+PREPARE_PERIODIC_DECK = REPO / "examples" / "shear_cell" / "in.prepare_periodic"
 RESTART_PREFIX = "cell.restart"
 RESTORED_BY_RESTART = {"units", "atom_style", "boundary", "dimension"}
 AFTER_READ_RESTART = {"newton", "communicate", "comm_modify"}
@@ -246,20 +259,22 @@ def _run(cmd, cwd, log_path, timeout=None, progress=None):
     return proc.returncode, error
 
 
-def prepare_packing(sweep_dir: Path, size: str, cfg: dict) -> Path:
-    """DIR/packing_<size>/prepared.data, made once (a file lock serialises concurrent callers)."""
-    from .packing import shear_cell
-    pack = sweep_dir / f"packing_{size}"
+def packing_dir(sweep_dir: Path, size: str, cell: str = "walls") -> Path:
+    return sweep_dir / (f"packing_{size}" if cell == "walls" else f"packing_{cell}_{size}")
+
+
+def prepare_packing(sweep_dir: Path, size: str, cfg: dict, cell: str = "walls") -> Path:
+    """DIR/packing_<size>/prepared.data (the periodic cell: packing_periodic_<size>),
+    made once (a file lock serialises concurrent callers)."""
+    pack = packing_dir(sweep_dir, size, cell)
     pack.mkdir(parents=True, exist_ok=True)
     prepared = pack / "prepared.data"
     with open(pack / ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if prepared.exists():
             return prepared
-        geo = shear_cell(str(pack / "shear.data"), **SIZES[size]["packing"])
-        variables = {"deckdir": PREPARE_DECK.parent, "area": geo["area"], "ntop": geo["n_wall"],
-                     "data": "shear.data", "prepared": "prepared.data.tmp", **SIZES[size]["prepare"]}
-        cmd = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"], "-in", str(PREPARE_DECK), "-log", "log.prepare",
+        deck, variables = packing_deck(pack, size, cell)
+        cmd = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"], "-in", str(deck), "-log", "log.prepare",
                                                     "-screen", "none"]
         for k, v in variables.items():
             cmd += ["-var", k, str(v)]
@@ -270,26 +285,54 @@ def prepare_packing(sweep_dir: Path, size: str, cfg: dict) -> Path:
     return prepared
 
 
-def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0) -> Path:
+def packing_deck(pack: Path, size: str, cell: str) -> tuple[Path, dict]:
+    """Write the loose packing into pack; the preparation deck and its variables."""
+    from .packing import periodic_cell, shear_cell
+    if cell == "periodic":
+        geo = periodic_cell(str(pack / "periodic.data"), **PERIODIC_SIZES[size]["packing"])
+        return PREPARE_PERIODIC_DECK, {"data": "periodic.data", "prepared": "prepared.data.tmp", "lx": geo["lx"],
+                                       "ly": geo["ly"], "lz": geo["lz"], **PERIODIC_SIZES[size]["prepare"]}
+    geo = shear_cell(str(pack / "shear.data"), **SIZES[size]["packing"])
+    return PREPARE_DECK, {"deckdir": PREPARE_DECK.parent, "area": geo["area"], "ntop": geo["n_wall"],
+                          "data": "shear.data", "prepared": "prepared.data.tmp", **SIZES[size]["prepare"]}
+
+
+def cell_geometry(cell: str, size: str, prepared: Path | None) -> dict:
+    """The gap h of the parameters and, for the periodic cell, its top's
+    variables' area: the walled cell's nominal h (SIZES), the periodic
+    cell's from its prepared packing's box."""
+    from .packing import read_box
+    if cell == "walls":
+        return {"h": SIZES[size]["h"]}
+    box = read_box(str(prepared))
+    return {"h": box["ly"], "area": box["lx"] * box["lz"]}
+
+
+def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None) -> Path:
     """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it.
-    replica > 0: its time step times replica_dt_factor(replica), in a folder of its own."""
-    size = SIZES[a.size]
+    replica > 0: its time step times replica_dt_factor(replica), in a folder of its own.
+    geometry: cell_geometry of the point's cell (a.cell) and size."""
+    cell = getattr(a, "cell", "walls")
+    size = CELL_SIZES[cell][a.size]
+    geometry = geometry or cell_geometry(cell, a.size, None)
     nsteps = a.nsteps or size["nsteps"]
     restart_every = a.restart_every or max(a.thermo_every, (nsteps // 20) // a.thermo_every * a.thermo_every)
     try:
-        p = params_mod.shear_cell_params(G, M, r, h=size["h"], **overrides)
+        p = params_mod.shear_cell_params(G, M, r, h=geometry["h"], **overrides)
     except TypeError as err:
         allowed = [n for n in inspect.signature(params_mod.shear_cell_params).parameters
                    if n not in ("G", "M", "h_over_delta", "h")]
         raise SweepError(f"sweep run: --set: {err}; allowed names: {', '.join(allowed)}")
     except ValueError as err:
         raise SweepError(f"sweep run: {err}")
+    if cell == "periodic":
+        p.update(params_mod.periodic_cell_params(geometry["h"], geometry["area"], p["E"], p["sigma"]))
     unknown = [k for k in variables if k not in p]
     if unknown:
         raise SweepError(f"sweep run: --var {unknown[0]}: not a deck variable (allowed: {', '.join(p)})")
     p.update(variables)
     c = conditions(G, M, r, a.v_ratio)
-    settings = {"G": G, "M": M, "h_over_delta": r, "size": a.size, "nsteps": nsteps, "thermo_every": a.thermo_every,
+    settings = {"G": G, "M": M, "h_over_delta": r, "size": a.size, "cell": cell, "nsteps": nsteps, "thermo_every": a.thermo_every,
                 "restart_every": restart_every, "set": overrides, "var": variables, "v_ratio": a.v_ratio}
     if replica:
         # (replica 0 keeps the settings of a sweep without replicas: such a sweep goes on)
@@ -299,8 +342,9 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
     pj = pdir / "params.json"
     if pj.exists():
         old = json.loads(pj.read_text())
-        if old.get("settings") != settings:
-            diff = sorted(k for k in settings if old.get("settings", {}).get(k) != settings[k])
+        old_settings = dict({"cell": "walls"}, **old.get("settings", {}))    # points made before cells had names
+        if old_settings != settings:
+            diff = sorted(k for k in settings if old_settings.get(k) != settings[k])
             raise SweepError(f"sweep run: {pdir} was made with other settings ({', '.join(diff)}); "
                              "use another --out or remove the point")
         return pdir
@@ -329,7 +373,8 @@ def run_point(pdir: Path, cfg: dict) -> dict:
     pj = json.loads((pdir / "params.json").read_text())
     settings = pj["settings"]
     nsteps = settings["nsteps"]
-    prepared = Path(pj["prepared"]) if pj.get("prepared") else prepare_packing(pdir.parent, settings["size"], cfg)
+    prepared = (Path(pj["prepared"]) if pj.get("prepared")
+                else prepare_packing(pdir.parent, settings["size"], cfg, settings.get("cell", "walls")))
     base = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"]]
     common = ["-screen", "none", "-var", "params", "params.in", "-var", "restart_every",
               str(settings["restart_every"])]
@@ -648,7 +693,10 @@ def main(argv=None):
     r.add_argument("--M", type=float, nargs="+", required=True, help="meltabilities")
     r.add_argument("--h-over-delta", type=float, nargs="+", default=[0.1], help="default %(default)s")
     r.add_argument("--size", choices=sorted(SIZES), default="quick",
-                   help="quick: the 604-grain packing; paper: the 5,000-grain one")
+                   help="quick: the 495-grain periodic packing (604 with walls); paper: about 6,600 "
+                        "periodic (5,000 with walls)")
+    r.add_argument("--cell", choices=sorted(CELL_SIZES), default="periodic",
+                   help="the paper's periodic cell (default) or the walled one")
     r.add_argument("--jobs", type=int, default=1, help="points run side by side (default 1)")
     r.add_argument("--out", required=True, help="sweep folder")
     r.add_argument("--nsteps", type=int, help="steps per point (default: quick 1.5M, paper 3M)")
@@ -731,7 +779,11 @@ def main(argv=None):
         overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
         out = Path(a.out).resolve()
         out.mkdir(parents=True, exist_ok=True)
-        points = [make_point(out, G, M, hd, a, overrides, variables, k)
+        # the periodic cell's parameters need its prepared packing's height: prepared first
+        prepared = Path(a.prepared) if a.prepared else (prepare_packing(out, a.size, cfg, a.cell)
+                                                        if a.cell == "periodic" else None)
+        geometry = cell_geometry(a.cell, a.size, prepared)
+        points = [make_point(out, G, M, hd, a, overrides, variables, k, geometry)
                   for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M) for k in range(a.replicas)]
         todo = [p for p in points if not (p / "summary.json").exists()]
         if a.slurm:
@@ -745,9 +797,10 @@ def main(argv=None):
         print(f"sweep {out}: {len(points)} points, {len(points) - len(todo)} done, {len(todo)} to run "
               f"({a.jobs} side by side, {a.np} ranks each)", flush=True)
         if todo and not a.prepared:
-            sizes = {json.loads((p / 'params.json').read_text())["settings"]["size"] for p in todo}
-            for size in sizes:
-                prepare_packing(out, size, cfg)
+            cells = {(s["size"], s.get("cell", "walls"))
+                     for s in (json.loads((p / 'params.json').read_text())["settings"] for p in todo)}
+            for size, cell in cells:
+                prepare_packing(out, size, cfg, cell)
         lock = threading.Lock()
         count = itertools.count(1)
         failures = []

@@ -1,8 +1,9 @@
-"""One short point of meltable_post.sweep with lmp_meltable on 1 rank: the
-point is prepared, run and summarised; a second sweep killed half way and
-run again continues from its restart file and gives the same thermo, row
-for row, as the uninterrupted one (restart continuity of the sweep's
-continuation deck, examples/shear_cell/in.shear_cell + read_restart)."""
+"""One short point of meltable_post.sweep with lmp_meltable on 1 rank, in
+the periodic cell (the default) and the walled one: the point is prepared,
+run and summarised; a second sweep killed half way and run again continues
+from its restart file and gives the same thermo, row for row, as the
+uninterrupted one (restart continuity of the sweep's continuation deck,
+examples/shear_cell/in.shear_cell + read_restart)."""
 import json
 import os
 import subprocess
@@ -10,6 +11,7 @@ import sys
 import time
 
 import numpy as np
+import pytest
 
 from lmprun import kill_session, workdir
 from meltable_post.run import REPO, lmp_executable, mpi_env
@@ -19,29 +21,31 @@ NSTEPS, RESTART_EVERY = 12000, 3000
 POINT = "G1_M0.5_r0.1"
 
 
-def sweep_cmd(out, *extra):
+def sweep_cmd(out, cell, *extra):
     mpiexec = os.environ.get("MELTABLE_MPIEXEC") or "mpirun"
     return [sys.executable, "-m", "meltable_post.sweep", "run", "--G", "1", "--M", "0.5", "--h-over-delta", "0.1",
             "--size", "quick", "--np", "1", "--nsteps", str(NSTEPS), "--thermo-every", "500",
             "--restart-every", str(RESTART_EVERY), "--lmp", lmp_executable(), "--mpirun", f"{mpiexec} -np {{np}}",
-            "--out", str(out), *extra]
+            "--cell", cell, "--out", str(out), *extra]
 
 
 def env():
     return dict(mpi_env(), PYTHONPATH=str(REPO / "post"))
 
 
-def test_sweep_point_runs_and_continues_after_a_kill():
-    wd = workdir("sweep_point")
-    a = subprocess.run(sweep_cmd(wd / "A"), env=env(), capture_output=True, text=True, timeout=300)
+@pytest.mark.parametrize("cell", ["periodic", "walls"])
+def test_sweep_point_runs_and_continues_after_a_kill(cell):
+    wd = workdir(f"sweep_point.{cell}")
+    a = subprocess.run(sweep_cmd(wd / "A", cell), env=env(), capture_output=True, text=True, timeout=300)
     assert a.returncode == 0, a.stdout + a.stderr
     assert f"{POINT}: done" in a.stdout
     s = json.loads((wd / "A" / POINT / "summary.json").read_text())
     assert s["status"] == "ok" and s["last_step"] == NSTEPS and s["predicted_regime"] == "cyclic"
+    assert s["cell"] == cell and s["lost_atoms"] == 0
     assert s["regime"] in ("non_melting", "cyclic", "intermediate", "fully_melting", "undetermined")
 
-    prepared = wd / "A" / "packing_quick" / "prepared.data"
-    b = subprocess.Popen(sweep_cmd(wd / "B", "--prepared", str(prepared)), env=env(), stdout=subprocess.PIPE,
+    prepared = wd / "A" / ("packing_quick" if cell == "walls" else f"packing_{cell}_quick") / "prepared.data"
+    b = subprocess.Popen(sweep_cmd(wd / "B", cell, "--prepared", str(prepared)), env=env(), stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, start_new_session=True)
     point = wd / "B" / POINT
     deadline = time.time() + 120
@@ -52,7 +56,7 @@ def test_sweep_point_runs_and_continues_after_a_kill():
     b.wait()
     assert not (point / "summary.json").exists()
 
-    c = subprocess.run(sweep_cmd(wd / "B", "--prepared", str(prepared)), env=env(), capture_output=True, text=True,
+    c = subprocess.run(sweep_cmd(wd / "B", cell, "--prepared", str(prepared)), env=env(), capture_output=True, text=True,
                        timeout=300)
     assert c.returncode == 0, c.stdout + c.stderr
     # from a restart before the end: the kill comes once the second exists, but on a busy machine (ctest -j,

@@ -30,7 +30,7 @@ NSTEPS = 2000
 def sweep(out, *args, env=None, G=("1",), M=("0.5", "0.05")):
     cmd = [sys.executable, "-m", "meltable_post.sweep", "run", "--G", *G, "--M", *M, "--out", str(out),
            "--lmp", str(FAKE), "--mpirun", "none", "--nsteps", str(NSTEPS), "--thermo-every", "1",
-           "--restart-every", "500", *args]
+           "--restart-every", "500", "--cell", "walls", *args]     # the fake writes no box
     e = dict(os.environ, PYTHONPATH=str(POST), FAKE_LMP_CALLS=str(Path(out).parent / "calls"), **(env or {}))
     return subprocess.run(cmd, capture_output=True, text=True, env=e, timeout=120)
 
