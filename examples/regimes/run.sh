@@ -47,7 +47,7 @@ stock="$repo/examples/stock_shear"
   --nsteps "$((prep + prep / 2))" --every 60 --var deckdir "$stock" \
   --var area "$area" --var ntop "$ntop" --var data shear.data --var prepared prepared.data \
   --var ncompress "$prep" --var nrelax "$((prep / 2))"
-"$py" -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.1 --h 10 \
+"$py" -m meltable_post.params --G "$G" --M "$M" --h-over-delta 0.1 --h 10 --cell walls \
   --nsteps "$nsteps" --thermo-every 1000 --dump-every 100000 > params.in
 "$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
   --every 60 --var data prepared.data --var params params.in --var out "$regime"

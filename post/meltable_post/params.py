@@ -40,8 +40,8 @@ MAX_MELT_DEPTH = 0.9         # an unmeltable core of 0.1 R keeps the walled cell
                              # paper's cell has no walls; docs/model.md section 10)
 BROKEN_BOND = "hertz"        # a broken bond returns to Hertz (the paper's literal rule); the option
                              # frozen_reference locks in the melt compaction (measured: docs/model.md 10.10)
-MELT_MODULUS_FRACTION = 0.0  # E_m of the melt shells (meltModulus, docs/model.md 3.7) over the grains' E;
-                             # 0: melt without volume of its own
+MELT_MODULUS_FRACTION = 0.01  # E_m of the melt shells (meltModulus, docs/model.md 3.7) over the grains' E:
+                             # a molten gouge keeps its height (docs/model.md 10.17); 0: melt without volume
 LEDGER = "no"                # fix melt/layer ledger: its outputs 16 and 18 (diagnostics) left out; the
                              # deck's own default too (examples/shear_cell/in.shear_cell)
 DT_FRACTION = 0.02           # dt = 0.02 of the Hertz collision time of two unit grains at unit speed (a
@@ -257,9 +257,9 @@ def main(argv=None):
     ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,
                     help="time step as a fraction of the Hertz collision time of two unit grains at unit "
                          "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
-    ap.add_argument("--cell", choices=CELLS, default="walls",
-                    help="the walled cell (fix wall/shear/spring, default) or the paper's periodic one "
-                         "(fix shear/periodic/spring; examples/shear_cell/in.prepare_periodic)")
+    ap.add_argument("--cell", choices=CELLS, default="periodic",
+                    help="the paper's periodic cell (fix shear/periodic/spring, default; its packing from "
+                         "examples/shear_cell/in.prepare_periodic) or the walled one (fix wall/shear/spring)")
     ap.add_argument("--area", type=float, default=50.0,
                     help="the cell's area L_x L_z normal to y, for --cell periodic (default 50)")
     ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
