@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Quick stick-slip example: a 604-grain fault shear cell (h ~ 6.6 grain
-# diameters) in the cyclic-melting regime, on N MPI ranks (default 2), then a
+# Quick stick-slip example: the paper's fully periodic fault shear cell, 495
+# grains (h ~ 6.6 grain diameters), in the cyclic-melting regime with the
+# paper preset, on N MPI ranks (default 2), then a
 # plot of tau/sigma and (theta_mean - theta_0)/dtheta_m against t/t_gamma.
 # Output in examples/quick/out/: log.cell, params.in, quick.png.
 # Under 2 minutes on 2 cores; QUICK_NSTEPS changes the length.  See docs/shear-cell.md.
@@ -22,16 +23,14 @@ export PYTHONPATH="$repo/post${PYTHONPATH:+:$PYTHONPATH}"
 export OMPI_ALLOW_RUN_AS_ROOT="${OMPI_ALLOW_RUN_AS_ROOT:-1}" OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}"
 # shellcheck source=/dev/null
 source "$here/settings.sh"
-read -r area ntop < <("$py" -c "
-from meltable_post.packing import shear_cell
-g = shear_cell('shear.data', seed=$QUICK_SEED)
-print(g['area'], g['n_wall'])")
-stock="$repo/examples/stock_shear"
-echo "quick example: 604 grains, G=$QUICK_G M=$QUICK_M h/Delta=$QUICK_H_OVER_DELTA, $QUICK_NSTEPS steps on $np ranks"
-"$py" -m meltable_post.run "$stock/in.prepare" --np "$np" --lmp "$lmp" --log log.prepare --nsteps 36000 \
-  --var deckdir "$stock" --var area "$area" --var ntop "$ntop" --var data shear.data --var prepared prepared.data
+# the paper's periodic cell: the loose gouge, compressed to sigma (meltable_post.run.prepare_periodic_cell)
+read -r area h n < <("$py" -c "
+from meltable_post.run import prepare_periodic_cell
+g = prepare_periodic_cell('.', seed=$QUICK_SEED, nranks=$np, lmp='$lmp')
+print(g['area'], g['h'], g['n_atoms'])")
+echo "quick example: $n grains (periodic cell, height $h), G=$QUICK_G M=$QUICK_M h/Delta=$QUICK_H_OVER_DELTA, $QUICK_NSTEPS steps on $np ranks"
 "$py" -m meltable_post.params --G "$QUICK_G" --M "$QUICK_M" --h-over-delta "$QUICK_H_OVER_DELTA" \
-  --h "$QUICK_H" --nsteps "$QUICK_NSTEPS" --dt-fraction "$QUICK_DT_FRACTION" \
+  --h "$h" --cell periodic --area "$area" --nsteps "$QUICK_NSTEPS" --dt-fraction "$QUICK_DT_FRACTION" \
   --thermo-every "$QUICK_THERMO_EVERY" --dump-every "$QUICK_NSTEPS" > params.in
 "$py" -m meltable_post.run "$repo/examples/shear_cell/in.shear_cell" --np "$np" --lmp "$lmp" --log log.cell \
   --var data prepared.data --var params params.in --var out quick --var restart_every "$QUICK_RESTART_EVERY"

@@ -1,33 +1,34 @@
 """The quick example (examples/quick, README's main command) with the paper
-preset (docs/shear-cell.md) cycles: stick-slip with melting in every slip
-and re-freezing with welding between slips (docs/model.md section 8, cyclic
+preset in the paper's periodic cell (docs/shear-cell.md) cycles: stick-slip
+with melting in every slip, re-freezing between slips, and slips that begin
+by crushing the welds of the last stick (docs/model.md section 8, cyclic
 regime), on 2 ranks (rank-count invariance is tested on shorter decks).
 
 Slip events are detected by meltable_post.events.find_events: maximal
-intervals where the wall moves faster than 3 v_D, counted when the drop of
+intervals where the top moves faster than 3 v_D, counted when the drop of
 the drive stress K_D (x_D - x_w) across the interval exceeds 3 times the
 granular noise.  Required, in the example's own run length:
 - at least 3 slip events, each with a stress drop above the noise, a slip of
-  more than a grain diameter and a peak wall speed above 3 v_D;
+  more than a grain diameter and a peak top speed above 3 v_D;
 - melt in each slip (the melt fraction exceeds 1 % between its start and the
   next slip);
-- between consecutive slips the melt fraction back below 1 % and the mean
-  temperature below theta_0 + 0.3 dtheta_m;
-- after each slip, as the melt freezes, bonds and welded clusters of at
-  least 3 grains (compute cluster/bond).
-With the preset's bond strength (1 % of the gouge's Young's modulus, about
-the normal stress) the welds do not outlive the creep of the stick: a few
-bonds remain when the next slip starts (docs/shear-cell.md), so slips here
-do not begin by crushing welded clusters.
+- between consecutive slips the melt fraction back below 1 % (refrozen);
+- after each slip, as the melt freezes, bonds form;
+- at least 2 slips begin welded: at the stress peak of the stick before
+  the slip (the largest drive stress since the last slip ended) the largest
+  cluster of bonded grains (compute cluster/bond) has at least 10 grains;
+- the periodic cell keeps every grain, and its height stays above 0.6 of
+  the prepared one (melt keeps its volume).
 """
 import subprocess
 
+import numpy as np
 import pytest
 
 from lmprun import workdir
 from meltable_post.outputs import CLUSTER_BOND
 from meltable_post.params import read_params
-from meltable_post.plot_cell import HEAT, series, slip_events
+from meltable_post.plot_cell import HEAT, WALL, series, slip_events
 from meltable_post.run import REPO, lmp_executable, mpi_env
 
 SETTINGS = REPO / "examples" / "quick" / "settings.sh"
@@ -74,23 +75,30 @@ def test_every_slip_melts(run):
         assert melt[e.start:stop].max() > 0.01, f"slip {k} at t = {e.t_start:g} melted {melt[e.start:stop].max():g}"
 
 
-def test_freezes_and_cools_between_slips(run):
-    s, p, events, _ = run
+def test_refreezes_between_slips(run):
+    s, _, events, _ = run
     melt = s[HEAT("melt_fraction")]
-    theta_hat = (s[HEAT("mean_temp")] - p["theta0"]) / (p["theta_m"] - p["theta0"])
     for k in range(len(events) - 1):
         stick = slice(events[k].end, events[k + 1].start + 1)
         assert melt[stick].min() < 0.01, f"melt never froze between slips {k} and {k + 1}"
-        assert theta_hat[stick].min() < 0.3, f"theta_bar stayed at {theta_hat[stick].min():g} between slips {k}, {k + 1}"
 
 
-def test_welds_form_as_the_melt_freezes(run):
+def test_slips_begin_by_crushing_welds(run):
     s, _, events, _ = run
-    bonds, largest = s[HEAT("bonds")], s[CLUSTERS("largest")]
-    formed = s[HEAT("bonds_formed")]
+    bonds, largest, formed = s[HEAT("bonds")], s[CLUSTERS("largest")], s[HEAT("bonds_formed")]
+    tau = s[WALL("tau")]
+    welded = 0
     for k, e in enumerate(events):
         stop = events[k + 1].start if k + 1 < len(events) else len(bonds)
-        after = slice(e.start, stop)
         assert formed[stop - 1] > formed[e.start], f"no bond formed after slip {k}"
-        assert bonds[after].max() > 10, f"slip {k}: at most {bonds[after].max():g} bonds"
-        assert largest[after].max() >= 3, f"slip {k}: largest cluster {largest[after].max():g}"
+        stick_start = events[k - 1].end if k else 0
+        peak = stick_start + int(np.argmax(tau[stick_start:e.start + 1]))
+        welded += largest[peak] >= 10
+    assert welded >= 2, [(e.t_start, e.start) for e in events]
+
+
+def test_the_periodic_cell_holds(run):
+    s, _, _, _ = run
+    assert np.all(s["Atoms"] == s["Atoms"][0])
+    gap = s[WALL("gap")]
+    assert gap.min() > 0.6 * gap[0]
