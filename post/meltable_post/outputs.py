@@ -82,7 +82,7 @@ MELT_LAYER = FixOutputs("melt/layer", "src_meltable/fix_melt_layer.h", (
     "heat_outside",              # generated in grains outside the group (cumulative)
     "bonds_broken_tension",      # (cumulative)
     "bonds_broken_shear",        # (cumulative)
-    "melt_elastic_release",      # Eq. 3 energy freed by melt changes (cumulative)
+    "melt_elastic_release",      # Eq. 3 and melt-shell energy freed by melt changes (cumulative)
     "break_elastic_release",     # Eq. 3 energy removed by bond breaks (cumulative)
     "stiffness_elastic_release", # spring energy freed by stiffness changes (cumulative; docs/model.md 10.7)
     "heat_pending",              # heat of the steps since the last heat step, not yet in the grains (every N > 1)
