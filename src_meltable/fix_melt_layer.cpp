@@ -40,7 +40,7 @@ FixMeltLayer::FixMeltLayer(LAMMPS *lmp, int narg, char **arg)
     meltable_(NULL),
     fix_temp_(NULL), fix_melt_(NULL), fix_vm_(NULL), fix_source_(NULL), fix_sink_(NULL), fix_power_(NULL), fix_stiffness_(NULL), fix_conduction_(NULL),
     fix_dD_(NULL), fix_pending_(NULL), fix_sink_pending_(NULL), heat_generated_(0.), heat_removed_(0.), heat_added_(0.), heat_outside_(0.),
-    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), stiffness_release_(0.),
+    bonds_formed_(0.), bonds_melted_(0.), bonds_broken_tension_(0.), bonds_broken_shear_(0.), melt_elastic_release_(0.), break_elastic_release_(0.), stiffness_release_(0.), viscous_heat_(0.),
     n_bonds_(0.), n_melt_contacts_(0.),
     reduced_step_(-1), sums_valid_(false), sums_fresh_(false), counts_fresh_(false)
 {
@@ -420,6 +420,7 @@ void FixMeltLayer::end_of_step()
   double heat_generated = heat_generated_, heat_added = heat_added_, heat_removed = heat_removed_;
   const GrainHeatArrays grains = grain_heat_arrays();
   if (!ledger_) ledger_sums_complete_ = false;
+  viscous_heat_ += meltable_->viscous_power_step() * dt;
   for (int i = 0; i < nlocal; i++) {
     dD[i] = 0.;
     /* the springs' stiffness-change energy: a ledger item of every grain (output 18) */
@@ -575,6 +576,7 @@ void FixMeltLayer::local_sums()
   local_[OUT_BREAK_ELASTIC_RELEASE] = break_elastic_release_;
   local_[OUT_STIFFNESS_ELASTIC_RELEASE] = stiffness_release_;
   local_[OUT_HEAT_PENDING] = heat_pending;
+  local_[OUT_VISCOUS_HEAT] = viscous_heat_;
   count_and_volume_[0] = n;
   count_and_volume_[1] = sumV;
   sums_valid_ = true;
@@ -634,16 +636,16 @@ double FixMeltLayer::compute_vector(int k)
  * reading) */
 /* 1: the count alone (sessions 1-3); 2: without the stiffness release (session 4); both refused.
  * 3: without the ledger flag: read as complete (a file that 72818a3 to 12bdd41 wrote with ledger no is
- *    not; docs/fix_melt_layer.md) */
-static const double kRestartVersion = 4.;
-static const int kRestartSums = 11;
+ *    not; docs/fix_melt_layer.md); 4: without the viscous heat (output 20 then counts from the restart) */
+static const double kRestartVersion = 5.;
+static const int kRestartSums = 12;
 static const int kRestartValues = kRestartSums + 1;
 
 void FixMeltLayer::write_restart(FILE *fp)
 {
   double mine[kRestartSums] = {heat_generated_, heat_removed_, heat_added_, bonds_formed_, bonds_melted_,
                                heat_outside_, bonds_broken_tension_, bonds_broken_shear_, melt_elastic_release_,
-                               break_elastic_release_, stiffness_release_};
+                               break_elastic_release_, stiffness_release_, viscous_heat_};
   double all[kRestartValues];
   MPI_Allreduce(mine, all, kRestartSums, MPI_DOUBLE, MPI_SUM, world);
   all[kRestartSums] = ledger_sums_complete_ ? 1. : 0.;
@@ -653,13 +655,19 @@ void FixMeltLayer::write_restart(FILE *fp)
 void FixMeltLayer::restart(char *buf)
 {
   const double *v = reinterpret_cast<const double *>(buf);
-  const bool without_flag = v[0] == 3. && v[1] == kRestartSums;
-  if (!without_flag && (v[0] != kRestartVersion || v[1] != kRestartValues))
+  /* versions 3 and 4 hold the first 11 sums (3: without the ledger flag) */
+  const bool without_flag = v[0] == 3. && v[1] == kRestartSums - 1;
+  const bool without_viscous = without_flag || (v[0] == 4. && v[1] == kRestartValues - 1);
+  if (!without_viscous && (v[0] != kRestartVersion || v[1] != kRestartValues))
     error->all(FLERR, "fix melt/layer: the restart file holds another version of this fix's state "
                       "(written by another meltable version; rerun from the data file)");
   v += 2;
+  const int n_sums = without_viscous ? kRestartSums - 1 : kRestartSums;
   /* every rank: compute_vector's check of outputs 16 and 18 is collective */
-  ledger_sums_complete_ = without_flag || v[kRestartSums] != 0.;
+  ledger_sums_complete_ = without_flag || v[n_sums] != 0.;
+  if (without_viscous && !without_flag && comm->me == 0)
+    error->warning(FLERR, "fix melt/layer: the restart file holds this fix's state of version 4, without the "
+                          "viscous heat: output 20 counts from this restart on");
   if (without_flag && comm->me == 0)
     error->warning(FLERR, "fix melt/layer: the restart file holds this fix's state of version 3, without the "
                           "record of steps run with 'ledger no': outputs 16 and 18 are read as complete "
@@ -676,6 +684,7 @@ void FixMeltLayer::restart(char *buf)
   melt_elastic_release_ = keep ? v[8] : 0.;
   break_elastic_release_ = keep ? v[9] : 0.;
   stiffness_release_ = keep ? v[10] : 0.;
+  viscous_heat_ = keep && !without_viscous ? v[11] : 0.;
 }
 
 /* ghosts: temperature, melt thickness and its change this step */

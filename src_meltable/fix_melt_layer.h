@@ -63,7 +63,7 @@ class FixMeltLayer : public Fix {
     OUT_HEAT_GENERATED, OUT_HEAT_REMOVED, OUT_HEAT_ADDED, OUT_BONDS, OUT_BONDS_FORMED,
     OUT_BONDS_MELTED, OUT_MELT_CONTACTS, OUT_HEAT_OUTSIDE, OUT_BONDS_BROKEN_TENSION,
     OUT_BONDS_BROKEN_SHEAR, OUT_MELT_ELASTIC_RELEASE,
-    OUT_BREAK_ELASTIC_RELEASE, OUT_STIFFNESS_ELASTIC_RELEASE, OUT_HEAT_PENDING, OUT_COUNT
+    OUT_BREAK_ELASTIC_RELEASE, OUT_STIFFNESS_ELASTIC_RELEASE, OUT_HEAT_PENDING, OUT_VISCOUS_HEAT, OUT_COUNT
   };
 
  private:
@@ -122,6 +122,7 @@ class FixMeltLayer : public Fix {
   double break_elastic_release_;   /* Eq. 3 energy removed by bond breaks (cumulative, rank 0) */
   double stiffness_release_;       /* spring energy freed by stiffness changes, stiffnessPower (cumulative,
                                       this rank's grains, in the group or not) */
+  double viscous_heat_;            /* the melt drag's heat (cumulative, this rank's grains, in the group or not) */
   std::string events_path_;   /* bond_events keyword (the file is MeltableBonds') */
   /* this step, this rank */
   double n_bonds_, n_melt_contacts_;

@@ -89,6 +89,7 @@ struct ContactLoad {
    * extension (Mindlin k_t and bond springs following the overlap; either
    * sign): not heat, a ledger item (docs/model.md 10.7, 10.8) */
   double stiffness_power;
+  double viscous_power;  /* the melt drag's part of power (fix melt/layer output 20) */
 };
 
 /* What the bond sub-model decided this step. */
@@ -385,7 +386,10 @@ inline void melt_viscous_force(double zeta, const ContactKinematics &k, ContactL
 {
   load.Fn -= zeta * k.vn;
   for (int d = 0; d < 3; d++) load.Ft[d] -= zeta * k.vt[d];
-  load.power += contact::dashpot_power(zeta, k.vn * k.vn + k.vt[0] * k.vt[0] + k.vt[1] * k.vt[1] + k.vt[2] * k.vt[2]);
+  const double pv =
+      contact::dashpot_power(zeta, k.vn * k.vn + k.vt[0] * k.vt[0] + k.vt[1] * k.vt[1] + k.vt[2] * k.vt[2]);
+  load.power += pv;
+  load.viscous_power = pv;
 }
 
 /* 6. The melt shells' normal load (docs/model.md 3.7): elastic, with the

@@ -630,6 +630,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
   s.heat_group_read = edge_heat_inside_ || s.conduction_atom;
   if (s.update_history) {
     for (int i = 0; i < s.nlocal; i++) s.power_atom[i] = s.stiffness_atom[i] = 0.;
+    viscous_power_step_ = 0.;
     bonds_.begin_step();
     /* the other grain's copy of each record: brought in line and kept so
      * by this step's updates only when a restart file is written at its end
@@ -921,6 +922,8 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     const bool j_in = s.heat_group_read && (s.mask[j] & heat_group_bit_);
     const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
     tally_contact_heat(s.power_atom, i, j, s.nlocal, share_i, load.power);
+    /* the melt drag's heat that lands on this rank's grains (fix melt/layer output 20) */
+    if (!kDry && load.viscous_power != 0.) viscous_power_step_ += load.viscous_power * (j < s.nlocal ? 1. : share_i);
     /* a wet pair without bond has no spring whose stiffness changes, and
      * without the ledger nothing is computed: their +0 left out (the
      * tallies start at +0, so adding +0 changes no bit) */

@@ -75,6 +75,9 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   {
     return meltable::contact::effective_modulus_from_yeff(yeff_[itype][jtype]);
   }
+  /* the melt drag's power of the last real step that lands on this rank's
+   * grains (model::melt_viscous_force; fix melt/layer's output 20) */
+  double viscous_power_step() const { return viscous_power_step_; }
   /* E_m of the melt shells of a type pair (docs/model.md 3.7; 0: none), valid after init */
   double melt_modulus(int itype, int jtype) const
   {
@@ -217,6 +220,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   double **yeff_, **geff_, **betaeff_, **coeff_frict_;
   const double *melt_viscosity_;        /* meltViscosity peratomtype */
   const double *melt_modulus_;          /* meltModulus peratomtype (optional; NULL: 0) */
+  double viscous_power_step_ = 0.;      /* viscous_power_step() */
   const double *activation_temp_;       /* meltViscosityActivationTemperature (arrhenius) */
   const double *reference_temp_;        /* meltViscosityReferenceTemperature (arrhenius) */
   double viscous_factor_;         /* meltViscousFactor scalar, default 1 */

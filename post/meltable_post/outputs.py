@@ -86,6 +86,7 @@ MELT_LAYER = FixOutputs("melt/layer", "src_meltable/fix_melt_layer.h", (
     "break_elastic_release",     # Eq. 3 energy removed by bond breaks (cumulative)
     "stiffness_elastic_release", # spring energy freed by stiffness changes (cumulative; docs/model.md 10.7)
     "heat_pending",              # heat of the steps since the last heat step, not yet in the grains (every N > 1)
+    "viscous_heat",              # the melt drag's part of the contacts' heat (cumulative, grains in the group or not)
 ))
 
 # enum meltable::drive::Output, the top of the shear cell: fix wall/shear/spring and

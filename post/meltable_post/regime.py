@@ -105,6 +105,8 @@ OPTIONAL_COLUMNS = {
     "area": ("A",),
     "heat_asked": (WALL_SHEAR_SPRING.of("wall")("heat_lost"),),
     "heat_removed": (MELT_LAYER.of("heat")("heat_removed"),),
+    "heat_generated": (MELT_LAYER.of("heat")("heat_generated"),),
+    "viscous_heat": (MELT_LAYER.of("heat")("viscous_heat"),),
 }
 
 
@@ -368,8 +370,9 @@ def cell_fields(series: dict, p: dict, events: list) -> dict:
     packing_fraction_max (the grains' whole volume, cores and melt, over the
     smallest volume A h; in the walled cell half of each wall grain lies
     between the walls' centre planes), heat_loss_ratio (the heat fix
-    melt/layer removed over what q_b asked) and theta_min (the coldest grain
-    over the run, (theta - theta_0)/dtheta_m)."""
+    melt/layer removed over what q_b asked), theta_min (the coldest grain
+    over the run, (theta - theta_0)/dtheta_m) and viscous_share (the melt
+    drag's part of the heat the contacts made over the run)."""
     def has(*names):
         return all(n in series for n in names)
 
@@ -378,12 +381,15 @@ def cell_fields(series: dict, p: dict, events: list) -> dict:
     out = {"cell": "periodic" if p.get("periodic", 0) > 0 else "walls",
            "lost_atoms": int(series["atoms"][0] - series["atoms"][-1]) if has("atoms") else None,
            "height_min_ratio": _f(gap.min() / gap0),
-           "packing_fraction_max": None, "heat_loss_ratio": None, "theta_min": None}
+           "packing_fraction_max": None, "heat_loss_ratio": None, "theta_min": None, "viscous_share": None}
     if has("grain_volume", "wall_grain_volume", "area"):
         inside = series["grain_volume"][-1] + 0.5 * series["wall_grain_volume"][-1]
         out["packing_fraction_max"] = _f(inside / (series["area"][-1] * gap.min()))
     if has("heat_asked", "heat_removed") and series["heat_asked"][-1] > 0:
         out["heat_loss_ratio"] = _f(series["heat_removed"][-1] / series["heat_asked"][-1])
+    if has("viscous_heat", "heat_generated"):
+        made = series["heat_generated"][-1] - series["heat_generated"][0]
+        out["viscous_share"] = _f((series["viscous_heat"][-1] - series["viscous_heat"][0]) / made) if made > 0 else None
     if has("theta_min_grain") and "theta_m" in p:
         theta0 = p.get("theta0", 0.0)
         out["theta_min"] = _f((series["theta_min_grain"].min() - theta0) / (p["theta_m"] - theta0))

@@ -87,9 +87,9 @@ def test_restart_of_another_state_version_is_refused(prepared):
     run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": 10, "n2": 10,
                                                 "restart": "r.restart", "state": "stateA"}, log="log.A")
     blob = (wd / "r.restart").read_bytes()
-    header = struct.pack("dd", 4.0, 12.0)           # fix melt/layer: version 4, 12 values
+    header = struct.pack("dd", 5.0, 13.0)           # fix melt/layer: version 5, 13 values
     assert blob.count(header) == 1
-    (wd / "old.restart").write_bytes(blob.replace(header, struct.pack("dd", 2.0, 12.0)))
+    (wd / "old.restart").write_bytes(blob.replace(header, struct.pack("dd", 2.0, 13.0)))
     deck = (HERE / "in.restart_read").read_text()
     proc, error, text = first_error("restart.version.read", deck, {"deckdir": HERE, "n2": 10,
                                                                    "restart": wd / "old.restart", "state": "s"})
@@ -97,43 +97,49 @@ def test_restart_of_another_state_version_is_refused(prepared):
     assert "fix melt/layer: the restart file holds another version of this fix's state" in error
 
 
-def test_restart_of_state_version_3_is_read(prepared):
-    """A restart file of the fix's state version 3 (the 11 sums, without version 4's record of
-    steps run with ledger no) is read, as complete: the run from it is the run from the
-    version-4 file, bit for bit, in the grains' state and in the fix's cumulative sums, outputs 16
-    and 18 included (read there, so their check passes).  The version-3 file is the version-4
-    one with the record cut out (the block's size, the header and the 12th value)."""
+def test_restart_of_state_versions_3_and_4_is_read(prepared):
+    """Restart files of the fix's state versions 3 (the 11 first sums, without the record of
+    steps run with ledger no) and 4 (with the record, without version 5's viscous heat) are
+    read: the runs from them are the run from the version-5 file, bit for bit, in the grains'
+    state and in the fix's cumulative sums, outputs 16 and 18 included (read there, so their
+    check passes); output 20 of version 4 counts from the restart on, with a warning that says
+    so.  Both files are the version-5 one with values cut out (the block's size, the header)."""
     import struct
     wd = workdir("restart.version3")
     ba, _, _ = run_deck(HERE / "in.restart_write", 1, wd, {"deckdir": HERE, "data": prepared, "n1": N1, "n2": N2,
                                                            "restart": "r.restart", "state": "stateA"}, log="log.A")
     sums = ("heat_generated", "bonds_formed", "melt_elastic_release", "stiffness_elastic_release")
-    for name in sums:
+    for name in sums + ("viscous_heat",):
         assert ba[-2][HEAT(name)][-1] != 0, name       # at the restart: something to carry
     # the fix's block: an int (its size in bytes), then version, count and the values, doubles
-    n_sums, d = 11, 8
+    n_sums, d = 12, 8
     blob = (wd / "r.restart").read_bytes()
-    header = struct.pack("dd", 4.0, n_sums + 1)
+    header = struct.pack("dd", 5.0, n_sums + 1)
     at = blob.index(header)
     sums_at, end = at + 2 * d, at + 2 * d + (n_sums + 1) * d
     assert blob.count(header) == 1 and struct.unpack("i", blob[at - 4:at])[0] == (n_sums + 3) * d
     assert struct.unpack("d", blob[end - d:end])[0] == 1.0      # the record: every step with ledger yes
-    old = (blob[:at - 4] + struct.pack("i", (n_sums + 2) * d) + struct.pack("dd", 3.0, n_sums)
-           + blob[sums_at:end - d] + blob[end:])
-    (wd / "v3.restart").write_bytes(old)
+    eleven = blob[sums_at:sums_at + 11 * d]
+    v3 = blob[:at - 4] + struct.pack("i", 13 * d) + struct.pack("dd", 3.0, 11) + eleven + blob[end:]
+    v4 = blob[:at - 4] + struct.pack("i", 14 * d) + struct.pack("dd", 4.0, 12) + eleven + blob[end - d:]
+    (wd / "v3.restart").write_bytes(v3)
+    (wd / "v4.restart").write_bytes(v4)
     runs = {}
-    for name, restart in (("B4", "r.restart"), ("B3", "v3.restart")):
+    for name, restart in (("B5", "r.restart"), ("B4", "v4.restart"), ("B3", "v3.restart")):
         blocks, _, _ = run_deck(HERE / "in.restart_read", 1, wd, {"deckdir": HERE, "n2": N2, "restart": restart,
                                                                   "state": f"state{name}"}, log=f"log.{name}")
         runs[name] = blocks[-1]
-    # the version-3 file is read with a warning that says what it cannot tell
+    # the older files are read with a warning that says what they cannot tell
     assert "state of version 3" in (wd / "log.B3").read_text()
-    assert "state of version 3" not in (wd / "log.B4").read_text()
-    np.testing.assert_array_equal(read_last(wd / "stateB3").data, read_last(wd / "stateB4").data)
-    np.testing.assert_array_equal(read_last(wd / "stateB4").data, read_last(wd / "stateA").data)
-    for name in sums:
-        np.testing.assert_array_equal(runs["B3"][HEAT(name)], runs["B4"][HEAT(name)])
-        np.testing.assert_array_equal(runs["B4"][HEAT(name)], ba[-1][HEAT(name)])
+    assert "state of version 4" in (wd / "log.B4").read_text()
+    assert "state of version" not in (wd / "log.B5").read_text()
+    for name in ("B3", "B4", "B5"):
+        np.testing.assert_array_equal(read_last(wd / f"state{name}").data, read_last(wd / "stateA").data)
+        for col in sums:
+            np.testing.assert_array_equal(runs[name][HEAT(col)], ba[-1][HEAT(col)])
+    viscous = HEAT("viscous_heat")
+    np.testing.assert_array_equal(runs["B5"][viscous], ba[-1][viscous])
+    np.testing.assert_allclose(runs["B4"][viscous], ba[-1][viscous] - ba[-2][viscous][-1], rtol=1e-12, atol=1e-15)
 
 
 def test_contact_output_changes_nothing_computed(prepared):

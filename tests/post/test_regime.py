@@ -225,17 +225,19 @@ def test_cell_fields_by_hand():
     falls from 6 (before the first slip) to 4.5, grains of volume 150 and
     walls of 40 (half of it between the walls' centre planes), 2 of 100
     atoms lost, half of the asked heat removed, the coldest grain 0.1 below
-    theta_0 with dtheta_m = 2."""
+    theta_0 with dtheta_m = 2, a quarter of the heat made (from 2 to 10) by
+    the melt drag (from 1 to 3)."""
     from meltable_post.regime import cell_fields
     series = {"gap": np.array([6.2, 6.0, 4.5, 5.0]), "atoms": np.array([100., 100., 99., 98.]),
               "grain_volume": np.full(4, 150.), "wall_grain_volume": np.full(4, 40.), "area": np.full(4, 50.),
               "heat_asked": np.array([0., 1., 2., 4.]), "heat_removed": np.array([0., 1., 1.5, 2.]),
-              "theta_min_grain": np.array([1.0, 0.9, 0.9, 1.1])}
+              "theta_min_grain": np.array([1.0, 0.9, 0.9, 1.1]),
+              "heat_generated": np.array([2., 4., 8., 10.]), "viscous_heat": np.array([1., 1., 2., 3.])}
     p = {"theta0": 1.0, "theta_m": 3.0}
     f = cell_fields(series, p, [{"gap_before": 6.0}])
     assert f == {"cell": "walls", "lost_atoms": 2, "height_min_ratio": 0.75,
                  "packing_fraction_max": (150 + 20) / (50 * 4.5), "heat_loss_ratio": 0.5,
-                 "theta_min": pytest.approx(-0.05)}
+                 "theta_min": pytest.approx(-0.05), "viscous_share": 0.25}
     assert cell_fields({"gap": series["gap"]}, dict(p, periodic=1), [])["cell"] == "periodic"
     bare = cell_fields({"gap": series["gap"]}, p, [])
     assert bare["height_min_ratio"] == 4.5 / 6.2 and bare["lost_atoms"] is None and bare["theta_min"] is None
