@@ -17,6 +17,7 @@
 #include "meltable_contact_kernel.h"
 #include "meltable_heat_kernel.h"
 #include "meltable_history.h"
+#include "meltable_error.h"
 #include "meltable_restart.h"
 #include "meltable_timestep_check.h"
 #include "modify.h"
@@ -242,7 +243,7 @@ void FixMeltLayer::sync_melt_volume_with_thickness()
       char buf[256];
       snprintf(buf, sizeof(buf), "%s: meltThickness %g of atom %d outside [0, max_melt_depth * radius = %g]",
                kStyle, D[i], atom->tag[i], max_melt_depth_ * R);
-      error->one(FLERR, buf);
+      meltable::stop_one(lmp, FLERR, buf);
     }
     const double Vmax = max_melt_depth_ < 1. ? mh::melt_volume(R, max_melt_depth_ * R) : mh::sphere_volume(R);
     if (D[i] > max_melt_depth_ * R) D[i] = max_melt_depth_ * R;
@@ -448,6 +449,7 @@ void FixMeltLayer::end_of_step()
   heat_added_ = heat_added;
   heat_removed_ = heat_removed;
   if (heat_step) {
+    check_grains();
     comm->forward_comm_fix(this);
     /* Eq. 5 and the elastic energy it frees where a melt layer changed */
     if (melt_changed_here()) follow_melt_pass();
@@ -460,6 +462,35 @@ void FixMeltLayer::end_of_step()
   bond_events_of_step();
   sums_fresh_ = false;
   reduced_step_ = -1;
+}
+
+/* Every grain of the group: finite velocity and temperature, and a travel
+ * per step within the bound of meltable::timestep::grain_fault; the first
+ * fault stops the run naming the grain, the step and the quantity. */
+void FixMeltLayer::check_grains()
+{
+  namespace mt = meltable::timestep;
+  const double *T = fix_temp_->vector_atom;
+  const double dt = update->dt;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double *v = atom->v[i];
+    const mt::GrainFault fault = mt::grain_fault(v, T[i], atom->radius[i], dt);
+    if (fault == mt::GrainFault::NONE) continue;
+    char buf[512];
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (fault == mt::GrainFault::TOO_FAST)
+      snprintf(buf, sizeof(buf), "fix melt/layer: atom %ld at step %ld: speed %g moves it %g of its radius per "
+               "step (allowed: at most %g; the time step is too large or a force blew up)",
+               static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), speed,
+               speed * dt / atom->radius[i], mt::kMaxTravel);
+    else
+      snprintf(buf, sizeof(buf), "fix melt/layer: atom %ld at step %ld: %s %g (allowed: finite)",
+               static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep),
+               fault == mt::GrainFault::VELOCITY_NOT_FINITE ? "velocity" : "temperature",
+               fault == mt::GrainFault::VELOCITY_NOT_FINITE ? speed : T[i]);
+    meltable::stop_one(lmp, FLERR, buf);
+  }
 }
 
 FixMeltLayer::GrainHeatArrays FixMeltLayer::grain_heat_arrays() const

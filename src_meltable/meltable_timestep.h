@@ -73,6 +73,23 @@ inline Verdict judge(double dt, double t, const Guard &g)
   return Verdict::OK;
 }
 
+/* A grain's state during a run (docs/model.md 10.28): its velocity and
+ * temperature finite, and its travel per step |v| dt at most kMaxTravel of
+ * its radius, beyond which contacts are found too late (a time step too
+ * large, or a force that blew up).  The first fault found, in this order. */
+enum class GrainFault { NONE, VELOCITY_NOT_FINITE, TEMPERATURE_NOT_FINITE, TOO_FAST };
+constexpr double kMaxTravel = 0.2;
+
+inline GrainFault grain_fault(const double *v, double theta, double R, double dt)
+{
+  const double v_sq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  if (!std::isfinite(v_sq)) return GrainFault::VELOCITY_NOT_FINITE;
+  if (!std::isfinite(theta)) return GrainFault::TEMPERATURE_NOT_FINITE;
+  const double reach = kMaxTravel * R;
+  if (v_sq * dt * dt > reach * reach) return GrainFault::TOO_FAST;
+  return GrainFault::NONE;
+}
+
 }  // namespace timestep
 }  // namespace meltable
 

@@ -28,6 +28,7 @@
 #include "meltable_bond_kernel.h"
 #include "meltable_contact_kernel.h"
 #include "meltable_contact_models.h"
+#include "meltable_error.h"
 #include "meltable_heat_kernel.h"
 #include "meltable_history.h"
 #include "meltable_timestep_check.h"
@@ -605,7 +606,7 @@ void GranularMeltable::prepare_step(PairGran *pg, StepData &s, int addflag)
         char buf[256];
         snprintf(buf, sizeof(buf), "pair_style gran model meltable: meltThickness %g of atom %d outside "
                  "[0, radius %g]", D[i], atom->tag[i], s.radius[i]);
-        error->one(FLERR, buf);
+        meltable::stop_one(lmp, FLERR, buf);
       }
     fix_melt_->do_forward_comm();
     if (fix_temp_) fix_temp_->do_forward_comm();

@@ -69,6 +69,10 @@ CASES = {
                                       "allowed: every x timestep <= 0.5 x"]),
     "timestep_beyond_viscous_time": (dict(visc="fix m5 all property/global meltViscosity peratomtype 1.0e4"),
                                      ["fix melt/layer", "timestep 0.0001", "viscous time", "allowed: timestep <= 1 x"]),
+    # dt = 1e-4: at speed 2000 a grain of R = 0.5 moves 0.4 of its radius per step
+    "grain_too_fast": (dict(fixargs="theta0 1.0\nvelocity all set 2000.0 0.0 0.0"),
+                       ["fix melt/layer", "atom 1 at step 1: speed", "of its radius per step",
+                        "allowed: at most 0.2"]),
     "bad_ledger": (dict(fixargs="theta0 1.0 ledger maybe"), ["fix melt/layer", "ledger 'maybe'", "allowed: yes, no"]),
     # outputs 16 and 18 are not computed with ledger no: reading one stops the run, naming it and the keyword
     "ledger_no_output_16": (dict(fixargs="theta0 1.0 ledger no\nthermo_style custom step f_heat[16]"),

@@ -121,3 +121,22 @@ TEST(TimestepGuards, ConductionErrorIsWhereExplicitExchangeOscillates)
   const double dt = mt::kConductionGuard.warn_fraction * t_k;
   EXPECT_GE(1. - 2. * 5. * dt / t_k, 0.);
 }
+
+/* grain_fault: a finite velocity and temperature, and |v| dt <= 0.2 R; NaN and
+ * infinity caught in either, the velocity first. */
+TEST(GrainFault, FiniteAndWithinTravel)
+{
+  namespace mt = meltable::timestep;
+  const double R = 0.5, dt = 1e-3;
+  const double slow[3] = {3., 4., 0.};          /* |v| dt = 5e-3 = 0.01 R */
+  EXPECT_EQ(mt::grain_fault(slow, 1.2, R, dt), mt::GrainFault::NONE);
+  const double edge[3] = {0., 0., 0.2 * R / dt};
+  EXPECT_EQ(mt::grain_fault(edge, 1.2, R, dt), mt::GrainFault::NONE);
+  const double fast[3] = {0., 0., 1.001 * 0.2 * R / dt};
+  EXPECT_EQ(mt::grain_fault(fast, 1.2, R, dt), mt::GrainFault::TOO_FAST);
+  const double nan_v[3] = {std::nan(""), 0., 0.}, inf_v[3] = {0., INFINITY, 0.};
+  EXPECT_EQ(mt::grain_fault(nan_v, 1.2, R, dt), mt::GrainFault::VELOCITY_NOT_FINITE);
+  EXPECT_EQ(mt::grain_fault(inf_v, std::nan(""), R, dt), mt::GrainFault::VELOCITY_NOT_FINITE);
+  EXPECT_EQ(mt::grain_fault(slow, std::nan(""), R, dt), mt::GrainFault::TEMPERATURE_NOT_FINITE);
+  EXPECT_EQ(mt::grain_fault(slow, -INFINITY, R, dt), mt::GrainFault::TEMPERATURE_NOT_FINITE);
+}
