@@ -31,7 +31,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 build_dir="${MELTABLE_BUILD_DIR:-build}"
 jobs="${MELTABLE_JOBS:-$(nproc 2>/dev/null || echo 2)}"
-venv="${MELTABLE_VENV:-$here/.venv}"
+venv="$(realpath -ms "${MELTABLE_VENV:-$here/.venv}")"     # absolute, as its scripts name it
 tests="${MELTABLE_TESTS:-auto}"
 
 say() { printf '[setup] %s\n' "$*"; }
@@ -91,6 +91,11 @@ fi
 
 # --- Python: a virtual environment ---------------------------------------------------
 py="$venv/bin/python"
+# a venv copied from another folder runs that folder's code: its scripts name the old path
+if [ -f "$venv/bin/meltable" ] && [ "$(head -n 1 "$venv/bin/meltable")" != "#!$venv/bin/python" ]; then
+  say "$venv was made for another folder ($(head -n 1 "$venv/bin/meltable" | cut -c3-)): making it again"
+  rm -rf "$venv"
+fi
 if ! "$py" -m pip --version >/dev/null 2>&1; then
   say "making the Python virtual environment $venv"
   if ! python3 -m venv --clear --system-site-packages "$venv"; then
@@ -125,6 +130,14 @@ else say "ninja not found: using make"; fi
 use_ccache=ON
 command -v ccache >/dev/null || { use_ccache=OFF; say "ccache not found: compiling without it"; }
 cache="$build_dir/CMakeCache.txt"
+# a build folder copied from another clone keeps that clone's paths: CMake refuses it
+if [ -f "$cache" ]; then
+  made_for="$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$cache")"
+  if [ -n "$made_for" ] && [ "$made_for" != "$here" ]; then
+    say "$build_dir was configured for $made_for: building it again here"
+    rm -rf "$build_dir"
+  fi
+fi
 configure_args=("-DPython3_EXECUTABLE:FILEPATH=$py" "-DMELTABLE_BUILD_TESTS=$([ "$tests" = 1 ] && echo ON || echo OFF)"
                 "-DMELTABLE_USE_CCACHE=$use_ccache")
 if [ ! -f "$cache" ]; then
