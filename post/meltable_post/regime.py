@@ -67,6 +67,7 @@ from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
 from .outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
+from .params import TAU_P_OVER_SIGMA
 from .plot_cell import read_params
 from .cliutil import ArgumentParser
 
@@ -308,6 +309,8 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
         vals = [r[key] for r in rows if r[key] is not None and (r["melts"] or not only_melting)]
         return _f(np.median(vals)) if vals else None
 
+    if regime == UNDETERMINED:
+        reasons.append(length_hint(float(tn[-1] - tn[0]), TAU_P_OVER_SIGMA * sigma / (kd * vd) / t_gamma))
     melted = regime not in (NON_MELTING,)
     summary = {
         "regime": regime,
@@ -335,6 +338,15 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
         "melted_through": melted_through,
     }
     return {"events": rows, "summary": summary}
+
+
+def length_hint(duration_t_gamma: float, t_stick_t_gamma: float, sticks: int = 4) -> str:
+    """What an undetermined run needs: `sticks` sticks of t_stick = tau_p/(K_D v_D)
+    (the preset's tau_p), in t_gamma."""
+    need = sticks * t_stick_t_gamma
+    return (f"run longer: {duration_t_gamma:.3g} t_gamma ran, a stick lasts about {t_stick_t_gamma:.3g} t_gamma "
+            f"(tau_p/(K_D v_D)), so {sticks} sticks need about {need:.3g} t_gamma "
+            f"({max(need / duration_t_gamma, 1.0):.2g} times this run)")
 
 
 EVENT_FIELDS = ["event", "start_step", "end_step", "t_start", "t_end", "t_start_t_gamma", "t_end_t_gamma",

@@ -494,7 +494,7 @@ exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str
 TABLE_FIELDS = ["point", "G", "M", "h_over_delta", "regime", "predicted_regime", "predicted_regime_measured_v",
                 "agrees", "line_distance", "events", "melting_events", "recurrence_t_gamma", "v_star_over_v_D",
                 "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s", "replica",
-                "dt_factor"]
+                "dt_factor", "cell", "reasons"]
 MAJORITY_FIELDS = ["G", "M", "h_over_delta", "replicas", "regimes", "majority", "majority_count", "predicted_regime",
                    "agrees", "line_distance"]
 MARKERS = {"cyclic": ("o", "tab:green"), "fully_melting": ("s", "tab:red"), "non_melting": ("^", "tab:blue"),
@@ -508,6 +508,7 @@ def table(sweep_dir: Path) -> list[dict]:
         c = s.get("conditions", {})
         row = {k: s.get(k) for k in TABLE_FIELDS}
         row["point"] = sj.parent.name
+        row["reasons"] = "; ".join(s.get("reasons") or [])
         row["line_distance"] = c.get("line_distance")
         row["agrees"] = s.get("regime") == s.get("predicted_regime")
         settings = json.loads((sj.parent / "params.json").read_text())["settings"] \
@@ -743,6 +744,9 @@ def main(argv=None):
             ok = sum(1 for r in rows if r["agrees"])
             print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
                   "typical_runs.png")
+            for r in rows:
+                if r["regime"] == "undetermined":
+                    print(f"{r['point']}: undetermined: {r['reasons']}")
             if any(r["replica"] for r in rows):
                 majority = by_majority(rows)
                 write_majority_table(majority, d)

@@ -192,9 +192,16 @@ def test_melt_through_messages_are_the_wall_fix_errors():
 
 
 def test_no_slip_yet_is_undetermined(tmp_path):
+    """Undetermined, with the length it needs: 4 sticks of tau_p/(K_D v_D) at the preset's
+    tau_p = 0.44 sigma, in t_gamma = gap/v_D (synthetic: gap 6.6, v_D 0.1, 399 time units ran)."""
     write_run(tmp_path, "non_melting", nrows=400)           # the first slip would come at row ~495
     r = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
     assert r["summary"]["events"] == 0 and r["summary"]["regime"] == "undetermined"
+    t_gamma = synthetic.GAP / synthetic.VD
+    need = 4 * 0.44 / (KD * synthetic.VD) / t_gamma
+    hint = r["summary"]["reasons"][-1]
+    assert hint.startswith("run longer") and f"need about {need:.3g} t_gamma" in hint, hint
+    assert f"{399 / t_gamma:.3g} t_gamma ran" in hint
 
 
 def _cli(*args):
