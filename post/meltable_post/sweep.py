@@ -308,6 +308,16 @@ def cell_geometry(cell: str, size: str, prepared: Path | None) -> dict:
     return {"h": box["ly"], "area": box["lx"] * box["lz"]}
 
 
+STICKS = 4     # a point's default length: the first stick and STICKS more
+
+
+def default_nsteps(minimum: int, h_over_delta: float, t_gamma: float, dt: float, sticks: int = STICKS) -> int:
+    """Steps for sticks + 1 sticks of t_stick = (Delta/h) t_gamma, the stick of
+    C1-C3 (docs/model.md section 8), rounded up to 10,000; at least minimum."""
+    steps = (sticks + 1) / h_over_delta * t_gamma / dt
+    return max(minimum, int(-(-steps // 10000)) * 10000)
+
+
 def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None) -> Path:
     """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it.
     replica > 0: its time step times replica_dt_factor(replica), in a folder of its own.
@@ -315,8 +325,6 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
     cell = getattr(a, "cell", "walls")
     size = CELL_SIZES[cell][a.size]
     geometry = geometry or cell_geometry(cell, a.size, None)
-    nsteps = a.nsteps or size["nsteps"]
-    restart_every = a.restart_every or max(a.thermo_every, (nsteps // 20) // a.thermo_every * a.thermo_every)
     try:
         p = params_mod.shear_cell_params(G, M, r, h=geometry["h"], **overrides)
     except TypeError as err:
@@ -327,6 +335,8 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
         raise SweepError(f"sweep run: {err}")
     if cell == "periodic":
         p.update(params_mod.periodic_cell_params(geometry["h"], geometry["area"], p["E"], p["sigma"]))
+    nsteps = a.nsteps or default_nsteps(size["nsteps"], r, p["t_gamma"], p["dt"])
+    restart_every = a.restart_every or max(a.thermo_every, (nsteps // 20) // a.thermo_every * a.thermo_every)
     unknown = [k for k in variables if k not in p]
     if unknown:
         raise SweepError(f"sweep run: --var {unknown[0]}: not a deck variable (allowed: {', '.join(p)})")
@@ -700,7 +710,8 @@ def main(argv=None):
                    help="the paper's periodic cell (default) or the walled one")
     r.add_argument("--jobs", type=int, default=1, help="points run side by side (default 1)")
     r.add_argument("--out", required=True, help="sweep folder")
-    r.add_argument("--nsteps", type=int, help="steps per point (default: quick 1.5M, paper 3M)")
+    r.add_argument("--nsteps", type=int, help="steps per point (default: five sticks of (Delta/h) t_gamma, "
+                                              "at least 1.5M for quick, 3M for paper)")
     r.add_argument("--thermo-every", type=int, default=1000)
     r.add_argument("--dump-every", type=int, help="grain dump interval (default: the first and the final state only)")
     r.add_argument("--restart-every", type=int, help="restart interval (default about nsteps/20)")

@@ -266,3 +266,15 @@ def test_majority_of_replicas():
         (1.0, "cyclic", 2, True), (2.0, "split", None, False), (3.0, "split", None, False),
         (4.0, "non_melting", 1, False)]
     assert got[0]["regimes"] == "cyclic fully_melting cyclic" and got[0]["replicas"] == 3
+
+
+def test_default_length_follows_delta_over_h():
+    """Five sticks of (Delta/h) t_gamma (the first and STICKS = 4 more), rounded up to
+    10,000 steps, never below the size's minimum: at h/Delta = 0.03, t_gamma 65.8 and
+    dt 1.26e-3, 5 x 33.3 x 52,200 = 8.70M steps."""
+    from meltable_post.sweep import STICKS, default_nsteps
+    assert STICKS == 4
+    steps = 5 / 0.03 * 65.8 / 1.26e-3
+    assert default_nsteps(1_500_000, 0.03, 65.8, 1.26e-3) == int(np.ceil(steps / 1e4)) * 10000
+    assert default_nsteps(1_500_000, 0.3, 65.8, 1.26e-3) == 1_500_000      # 0.87M: the minimum
+    assert default_nsteps(0, 0.1, 65.8, 1.26e-3) % 10000 == 0
