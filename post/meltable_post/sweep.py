@@ -27,7 +27,7 @@ holds status "error", the ERROR line and the classification of what ran.
 (fix shear/periodic/spring); its packing is prepared once per size in
 DIR/packing_periodic_<size>/ (meltable_post.packing.periodic_cell, then
 examples/shear_cell/in.prepare_periodic), as examples/quick/run.sh does
-(size quick: 495 grains, h ~ 6.6; paper: about 6,600 grains), and the
+(size quick: 495 grains, h ~ 6.6; paper: 7,371 grains), and the
 points' h is the prepared packing's.  `--cell walls` runs the walled cell,
 its packing in DIR/packing_<size>/ (meltable_post.packing.shear_cell, then
 examples/stock_shear/in.prepare; quick: 604 grains, h ~ 6.6; paper: about
@@ -704,7 +704,7 @@ def main(argv=None):
     r.add_argument("--M", type=float, nargs="+", required=True, help="meltabilities")
     r.add_argument("--h-over-delta", type=float, nargs="+", default=[0.1], help="default %(default)s")
     r.add_argument("--size", choices=sorted(SIZES), default="quick",
-                   help="quick: the 495-grain periodic packing (604 with walls); paper: about 6,600 "
+                   help="quick: the 495-grain periodic packing (604 with walls); paper: 7,371 "
                         "periodic (5,000 with walls)")
     r.add_argument("--cell", choices=sorted(CELL_SIZES), default="periodic",
                    help="the paper's periodic cell (default) or the walled one")
