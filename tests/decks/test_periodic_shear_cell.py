@@ -94,3 +94,18 @@ def test_restart_of_the_full_cell_across_flips(prepared):
     for col in whole:
         if col not in ("Time", "v_t_norm"):
             assert resumed[col][-1] == whole[col][-1], col
+
+
+def test_1_2_and_4_ranks_agree_grain_by_grain(prepared):
+    """The cyclic point's first 1,000 steps on 1, 2 and 4 ranks: every grain's
+    position and velocity agree to 1e-10 (in d and d per time unit)."""
+    from meltable_post.dump import read_last
+    last = {}
+    for n in (1, 2, 4):
+        _, _, wd = shear(prepared, n, 1000, 100, name="ranks")
+        last[n] = read_last(wd / "cell.grains")
+        assert last[n].step == 1000
+    for n in (2, 4):
+        for cols in (("x", "y", "z"), ("vx", "vy", "vz")):
+            diff = np.abs(last[n].cols(*cols) - last[1].cols(*cols)).max()
+            assert diff < 1e-10, (n, cols, diff)
