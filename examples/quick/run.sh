@@ -3,8 +3,8 @@
 # grains (h ~ 6.6 grain diameters), in the cyclic-melting regime with the
 # paper preset, on N MPI ranks (default 2), then a
 # plot of tau/sigma and (theta_mean - theta_0)/dtheta_m against t/t_gamma.
-# Output in examples/quick/out/: log.cell, params.in, quick.png.
-# Under 2 minutes on 2 cores; QUICK_NSTEPS changes the length.  See docs/shear-cell.md.
+# Output in examples/quick/out/: log.cell, params.in, quick.png, the packing.
+# About 3 minutes on 2 idle cores; QUICK_NSTEPS changes the length.  See docs/shear-cell.md.
 # The runs print a progress line every 10 s (step, t/t_gamma, tau/sigma, melt
 # fraction, ETA: meltable_post.run).  The launcher: MELTABLE_MPIRUN ({np} =
 # ranks; e.g. "srun"; default "mpirun -np N", allowed to oversubscribe).
