@@ -250,10 +250,14 @@ inline double melt_change_elastic_release(double e_star, const MeltChange &c, do
  * continuous in delta and S: the cores, once touching, take the load with
  * no work (the melt film between them is squeezed out), and a weld that
  * freezes there is not pulled apart by the shells. */
+/* F_m of a pair whose shells hold the cores apart, from its total contact
+ * radius a = sqrt(R* delta) (ContactGeometry::a) */
+inline double melt_shell_force_of_radius(double e_melt, double a, double delta) { return e_melt * a * delta; }
+
 inline double melt_shell_force(double e_melt, double reff, double delta, double melt_sum)
 {
   if (!(e_melt > 0. && delta > 0. && delta <= melt_sum)) return 0.;
-  return e_melt * std::sqrt(reff * delta) * delta;
+  return melt_shell_force_of_radius(e_melt, std::sqrt(reff * delta), delta);
 }
 
 inline double melt_shell_energy(double e_melt, double reff, double delta, double melt_sum)
@@ -261,14 +265,6 @@ inline double melt_shell_energy(double e_melt, double reff, double delta, double
   if (!(e_melt > 0. && delta > 0. && melt_sum > 0.)) return 0.;
   const double dm = delta < melt_sum ? delta : melt_sum;
   return e_melt * std::sqrt(reff) * (0.4 * (dm * dm * std::sqrt(dm)));
-}
-
-/* The shells' dashpot: the Hertz dashpot of the solid (hertz_normal_damping)
- * at the shells' stiffness dF_m/d delta = 3/2 E_m a = 2 (3/4 E_m) a, a =
- * sqrt(R* delta): shells collide with the grains' restitution e. */
-inline double melt_shell_damping(double e_melt, double beta, double reff, double delta, double meff)
-{
-  return -2. * kSqrtFiveOverSix * beta * std::sqrt(1.5 * e_melt * std::sqrt(reff * delta) * meff);
 }
 
 /* The shells' energy a melt change frees without work (with Eq. 3's, the
@@ -288,6 +284,14 @@ inline double hertz_normal_damping(double yeff, double beta, double a_s, double 
 {
   const double Sn = 2. * yeff * a_s;
   return -2. * kSqrtFiveOverSix * beta * std::sqrt(Sn * meff);
+}
+
+/* The melt shells' dashpot (docs/model.md 3.7): the solid's at the shells'
+ * stiffness dF_m/d delta = 3/2 E_m a = 2 (3/4 E_m) a, a = sqrt(R* delta),
+ * so shells collide with the grains' restitution e. */
+inline double melt_shell_damping(double e_melt, double beta, double a, double meff)
+{
+  return hertz_normal_damping(0.75 * e_melt, beta, a, meff);
 }
 
 inline double hertz_tangential_stiffness(double geff, double a_s) { return 8. * geff * a_s; }

@@ -394,15 +394,15 @@ inline void melt_viscous_force(double zeta, const ContactKinematics &k, ContactL
 
 /* 6. The melt shells' normal load (docs/model.md 3.7): elastic, with the
  * shells' dashpot (restitution e, its power heat), while the shells hold
- * the cores apart; melt_sum = D_i + D_j.  Only melt-involved contacts reach
- * it, which carry no friction, so it does not enter the Coulomb cut. */
-inline void melt_shell_force(const contact::ContactGeometry &g, double melt_sum, const PairParams &p, double meff,
-                             double vn, ContactLoad &load)
+ * the cores apart (delta > 0 >= delta_s), from the geometry's total contact
+ * radius.  Only melt-involved contacts reach it, which carry no friction,
+ * so it does not enter the Coulomb cut. */
+inline void melt_shell_force(const contact::ContactGeometry &g, const PairParams &p, double meff, double vn,
+                             ContactLoad &load)
 {
-  const double fm = contact::melt_shell_force(p.melt_modulus, g.reff, g.delta, melt_sum);
-  if (!(fm > 0.)) return;
-  const double gamma = contact::melt_shell_damping(p.melt_modulus, p.beta, g.reff, g.delta, meff);
-  load.Fn += fm - gamma * vn;
+  if (!(g.delta > 0. && g.delta_s <= 0.)) return;
+  const double gamma = contact::melt_shell_damping(p.melt_modulus, p.beta, g.a, meff);
+  load.Fn += contact::melt_shell_force_of_radius(p.melt_modulus, g.a, g.delta) - gamma * vn;
   load.power += contact::dashpot_power(gamma, vn * vn);
 }
 

@@ -900,7 +900,7 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
   if (!kDry && g.melt_involved && g.delta > 0.) {
     mm::melt_viscous_force(mc::melt_viscous_coefficient(contact_viscosity(i, j, itype, jtype, p), g.reff,
                                                         viscous_factor_), k, load);
-    if (p.melt_modulus > 0.) mm::melt_shell_force(g, D_i + D_j, p, m.meff, k.vn, load);
+    if (p.melt_modulus > 0.) mm::melt_shell_force(g, p, m.meff, k.vn, load);
   }
 
   ContactModels::ForceData i_forces;

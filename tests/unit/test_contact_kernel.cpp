@@ -666,7 +666,7 @@ TEST(MeltShell, CollisionRestitution)
     const double tc = 3.3 * std::pow(meff * meff / (R * em * em * v0), 0.2);
     const Collision c = collide(m1, m2, v0, tc, [&](double d, double dd) {
       const double dp = d > 0. ? d : 0.;
-      return mc::melt_shell_force(em, R, dp, S) + mc::melt_shell_damping(em, beta, R, dp, meff) * dd;
+      return mc::melt_shell_force(em, R, dp, S) + mc::melt_shell_damping(em, beta, std::sqrt(R * dp), meff) * dd;
     });
     EXPECT_LT(v0 * tc, S);                              /* the cores never met */
     EXPECT_NEAR(c.e, e, 1e-5) << "e=" << e;

@@ -517,3 +517,27 @@ TEST(BrokenBond, FrozenReferenceInTensionFreesTheBondEnergyAsHeat)
   const double r = -s[hs::DELTA_B];
   EXPECT_REL(l3.Fn, p.e_star * std::sqrt(0.25) * (std::pow(2. * ds, 1.5) - std::pow(r, 1.5)), 1e-9);
 }
+
+/* 6. melt_shell_force: on a pair whose shells overlap and whose cores do not
+ * it adds E_m sqrt(R* delta) delta and the dashpot -gamma v_n, gamma =
+ * -2 sqrt(5/6) beta sqrt(3/2 E_m a m_eff) written out, with the dashpot's
+ * power; once the cores touch it adds nothing. */
+TEST(MeltShellForce, WhileTheShellsHoldTheCoresApart)
+{
+  mm::PairParams p = params();
+  p.melt_modulus = 80.;
+  const double R = 0.5, D = 0.03, meff = 0.2, vn = -0.4;
+  const mc::ContactGeometry apart = mc::contact_geometry(R, R, D, D, 2 * R - 0.05, 0.);   /* delta 0.05 < 0.06 */
+  mm::ContactLoad load = {};
+  mm::melt_shell_force(apart, p, meff, vn, load);
+  const double a = std::sqrt(0.25 * 0.05);
+  const double gamma = -2. * std::sqrt(5. / 6.) * p.beta * std::sqrt(1.5 * 80. * a * meff);
+  EXPECT_REL(load.Fn, 80. * a * 0.05 - gamma * vn, 1e-13);
+  EXPECT_REL(load.power, gamma * vn * vn, 1e-13);
+  EXPECT_GT(gamma, 0.);
+  const mc::ContactGeometry touching = mc::contact_geometry(R, R, D, D, 2 * R - 0.07, 0.);   /* delta_s 0.01 */
+  mm::ContactLoad none = {};
+  mm::melt_shell_force(touching, p, meff, vn, none);
+  EXPECT_EQ(none.Fn, 0.);
+  EXPECT_EQ(none.power, 0.);
+}
