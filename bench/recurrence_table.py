@@ -12,16 +12,17 @@ import json
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
+from meltable_post.params import read_point  # noqa: E402
+
 FIELDS = ["h_over_delta", "G", "M", "recurrence_t_gamma", "t_stick_t_gamma", "slips"]
 
 
 def row(run: Path) -> dict:
     s = json.loads((run / "summary.json").read_text())
-    head = (run / "params.in").read_text().splitlines()[0]      # "# shear cell: G = 1, M = 0.5, h/Delta = 0.1, ..."
-    point = dict(part.strip().split(" = ") for part in head.split(":", 1)[1].split(","))
-    h_over_delta = float(point["h/Delta"])
-    return {"h_over_delta": h_over_delta, "G": float(point["G"]), "M": float(point["M"]),
-            "recurrence_t_gamma": s["recurrence_t_gamma"], "t_stick_t_gamma": 1.0 / h_over_delta,
+    point = read_point(run / "params.in")
+    return {"h_over_delta": point["h_over_delta"], "G": point["G"], "M": point["M"],
+            "recurrence_t_gamma": s["recurrence_t_gamma"], "t_stick_t_gamma": 1.0 / point["h_over_delta"],
             "slips": s["events"]}
 
 

@@ -190,6 +190,18 @@ def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: i
     return "\n".join(lines) + "\n"
 
 
+def read_point(path) -> dict:
+    """The point a parameter file was written for, from the header line of
+    deck_variables ("# shear cell: G = 1, M = 0.5, h/Delta = 0.1, ..."):
+    {"G": .., "M": .., "h_over_delta": .., "t_gamma": .., "Delta": .., "tau_p_over_sigma": ..}."""
+    head = open(path).readline()
+    if not head.startswith("# shear cell:"):
+        raise ValueError(f"{path}: no '# shear cell:' header (not written by meltable_post.params)")
+    names = {"h/Delta": "h_over_delta", "tau_p/sigma": "tau_p_over_sigma"}
+    pairs = (part.strip().split(" = ") for part in head.split(":", 1)[1].split(","))
+    return {names.get(k, k): float(v) for k, v in pairs}
+
+
 def read_params(path) -> dict:
     """The numeric `variable NAME index|equal VALUE` lines of a parameter file
     written by deck_variables: {NAME: float(VALUE)} (word values are left out)."""

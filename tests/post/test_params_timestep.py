@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from meltable_post.params import shear_cell_params
+from meltable_post.params import deck_variables, shear_cell_params
 
 
 def conduction_time(d, cp, ks, rho=1.0):
@@ -83,3 +83,16 @@ def test_ledger_is_written_and_checked():
         shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, ledger="yes"), 100)
     with pytest.raises(ValueError, match="ledger must be one of no, yes"):
         shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, ledger="on")
+
+
+def test_read_point_reads_what_deck_variables_writes(tmp_path):
+    """The header line of a parameter file gives back the point it was written for."""
+    from meltable_post.params import read_point
+    p = shear_cell_params(G=2.0, M=0.3, h_over_delta=0.03, h=6.6)
+    (tmp_path / "params.in").write_text(deck_variables(p, 100))
+    point = read_point(tmp_path / "params.in")
+    assert (point["G"], point["M"], point["h_over_delta"]) == (2.0, 0.3, 0.03)
+    assert point["t_gamma"] == pytest.approx(66.0, rel=1e-5) and point["Delta"] == pytest.approx(220.0, rel=1e-5)
+    (tmp_path / "other.in").write_text("variable E index 1\n")
+    with pytest.raises(ValueError, match="no '# shear cell:' header"):
+        read_point(tmp_path / "other.in")
