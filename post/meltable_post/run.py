@@ -127,6 +127,12 @@ def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = Non
     return geo, common
 
 
+def periodic_prepare_variables(geo: dict, data: str = "periodic.data", prepared: str = "prepared.data") -> dict:
+    """The variables of examples/shear_cell/in.prepare_periodic for the loose
+    gouge `geo` (meltable_post.packing.periodic_cell) in `data`."""
+    return {"data": data, "prepared": prepared, "lx": geo["lx"], "ly": geo["ly"], "lz": geo["lz"]}
+
+
 def prepare_periodic_cell(wdir: Path | str, seed: int, variables: dict | None = None, nranks: int = 1,
                           log: str = "log.prepare", lmp: str | None = None, **geometry) -> dict:
     """Write the periodic cell's loose gouge (meltable_post.packing.periodic_cell)
@@ -135,8 +141,7 @@ def prepare_periodic_cell(wdir: Path | str, seed: int, variables: dict | None = 
     the geometry with the prepared cell's height `h` (the last thermo row)."""
     geo = periodic_cell(str(Path(wdir) / "periodic.data"), seed=seed, **geometry)
     blocks, _, _ = run_deck(SHEAR_CELL / "in.prepare_periodic", nranks, wdir,
-                            dict({"data": "periodic.data", "prepared": "prepared.data", "lx": geo["lx"],
-                                  "ly": geo["ly"], "lz": geo["lz"]}, **(variables or {})), log=log, lmp=lmp)
+                            dict(periodic_prepare_variables(geo), **(variables or {})), log=log, lmp=lmp)
     return dict(geo, h=float(blocks[-1]["height"][-1]), sigma_yy=float(blocks[-1]["sig_yy"][-1]))
 
 

@@ -77,7 +77,7 @@ from pathlib import Path
 
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
-from .run import Progress, mpi_env, watch
+from .run import Progress, mpi_env, periodic_prepare_variables, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
 
@@ -290,8 +290,8 @@ def packing_deck(pack: Path, size: str, cell: str) -> tuple[Path, dict]:
     from .packing import periodic_cell, shear_cell
     if cell == "periodic":
         geo = periodic_cell(str(pack / "periodic.data"), **PERIODIC_SIZES[size]["packing"])
-        return PREPARE_PERIODIC_DECK, {"data": "periodic.data", "prepared": "prepared.data.tmp", "lx": geo["lx"],
-                                       "ly": geo["ly"], "lz": geo["lz"], **PERIODIC_SIZES[size]["prepare"]}
+        return PREPARE_PERIODIC_DECK, dict(periodic_prepare_variables(geo, prepared="prepared.data.tmp"),
+                                           **PERIODIC_SIZES[size]["prepare"])
     geo = shear_cell(str(pack / "shear.data"), **SIZES[size]["packing"])
     return PREPARE_DECK, {"deckdir": PREPARE_DECK.parent, "area": geo["area"], "ntop": geo["n_wall"],
                           "data": "shear.data", "prepared": "prepared.data.tmp", **SIZES[size]["prepare"]}
