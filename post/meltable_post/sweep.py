@@ -318,10 +318,17 @@ def default_nsteps(minimum: int, h_over_delta: float, t_gamma: float, dt: float,
     return max(minimum, int(-(-steps // 10000)) * 10000)
 
 
-def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None) -> Path:
+def steps_for_length(length_t_gamma: float, t_gamma: float, dt: float) -> int:
+    """Steps for a run of length_t_gamma t_gamma at the time step dt, rounded up to 10,000."""
+    return max(10000, int(-(-(length_t_gamma * t_gamma / dt) // 10000)) * 10000)
+
+
+def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None,
+               length_t_gamma: float | None = None) -> Path:
     """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it.
     replica > 0: its time step times replica_dt_factor(replica), in a folder of its own.
-    geometry: cell_geometry of the point's cell (a.cell) and size."""
+    geometry: cell_geometry of the point's cell (a.cell) and size.
+    length_t_gamma: the run's length in t_gamma (a --points row), instead of --nsteps or the default."""
     cell = getattr(a, "cell", "walls")
     size = CELL_SIZES[cell][a.size]
     geometry = geometry or cell_geometry(cell, a.size, None)
@@ -335,7 +342,10 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
         raise SweepError(f"sweep run: {err}")
     if cell == "periodic":
         p.update(params_mod.periodic_cell_params(geometry["h"], geometry["area"], p["E"], p["sigma"]))
-    nsteps = a.nsteps or default_nsteps(size["nsteps"], r, p["t_gamma"], p["dt"])
+    if length_t_gamma:
+        nsteps = steps_for_length(length_t_gamma, p["t_gamma"], p["dt"] * (replica_dt_factor(replica) if replica else 1))
+    else:
+        nsteps = a.nsteps or default_nsteps(size["nsteps"], r, p["t_gamma"], p["dt"])
     restart_every = a.restart_every or max(a.thermo_every, (nsteps // 20) // a.thermo_every * a.thermo_every)
     unknown = [k for k in variables if k not in p]
     if unknown:
@@ -370,6 +380,50 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
                               indent=1) + "\n")
     tmp.replace(pj)
     return pdir
+
+
+POINTS_COLUMNS = ("G", "M", "h_over_delta")      # a --points file's columns; length_t_gamma is optional
+
+
+def read_points(path: Path) -> list[tuple[float, float, float, float | None]]:
+    """The rows (h/Delta, G, M, length in t_gamma or None) of a --points CSV file
+    (columns G, M, h_over_delta and, optionally, length_t_gamma; '#' lines are comments)."""
+    import csv
+    try:
+        lines_ = [ln for ln in Path(path).read_text().splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    except OSError as err:
+        raise SweepError(f"sweep run: --points {path}: {err.strerror}")
+    rows = list(csv.DictReader(lines_))
+    missing = [c for c in POINTS_COLUMNS if not rows or c not in rows[0]]
+    if missing:
+        raise SweepError(f"sweep run: --points {path}: needs the columns {', '.join(POINTS_COLUMNS)} "
+                         f"(and optionally length_t_gamma); missing {', '.join(missing)}")
+    out = []
+    for k, row in enumerate(rows, start=2):
+        try:
+            vals = [float(row[c]) for c in POINTS_COLUMNS]
+            length = float(row["length_t_gamma"]) if (row.get("length_t_gamma") or "").strip() else None
+        except ValueError:
+            raise SweepError(f"sweep run: --points {path}: row {k} is not a number in each column: {row}")
+        if not all(v > 0 for v in vals) or (length is not None and not length > 0):
+            raise SweepError(f"sweep run: --points {path}: row {k}: every value must be > 0: {row}")
+        out.append((vals[2], vals[0], vals[1], length))
+    return out
+
+
+def sweep_points(a) -> list[tuple[float, float, float, float | None]]:
+    """The points (h/Delta, G, M, length in t_gamma or None) of 'sweep run': --points, or the
+    grid of --G, --M and --h-over-delta."""
+    if a.points:
+        if a.G or a.M or a.nsteps:
+            raise SweepError("sweep run: --points gives the points and their lengths; leave out --G, --M and --nsteps")
+        return read_points(Path(a.points))
+    if not a.G or not a.M:
+        raise SweepError("sweep run: give --G and --M (a grid), or --points FILE")
+    for name in ("G", "M", "h_over_delta"):
+        if any(not v > 0 for v in getattr(a, name)):
+            raise SweepError(f"sweep run: --{name.replace('_', '-')} values must be > 0")
+    return [(hd, G, M, None) for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M)]
 
 
 def run_point(pdir: Path, cfg: dict) -> dict:
@@ -700,8 +754,10 @@ def main(argv=None):
                                         "         python -m meltable_post.sweep collect sweep")
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="run (or continue) the points of a sweep")
-    r.add_argument("--G", type=float, nargs="+", required=True, help="Gruntfest-like numbers (model section 8)")
-    r.add_argument("--M", type=float, nargs="+", required=True, help="meltabilities")
+    r.add_argument("--G", type=float, nargs="+", help="Gruntfest-like numbers (model section 8)")
+    r.add_argument("--M", type=float, nargs="+", help="meltabilities")
+    r.add_argument("--points", help="CSV file of points instead of the grid of --G, --M and --h-over-delta: "
+                                    "columns G, M, h_over_delta, optionally length_t_gamma (the run's length)")
     r.add_argument("--h-over-delta", type=float, nargs="+", default=[0.1], help="default %(default)s")
     r.add_argument("--size", choices=sorted(SIZES), default="quick",
                    help="quick: the 495-grain periodic packing (604 with walls); paper: 7,371 "
@@ -780,9 +836,6 @@ def main(argv=None):
             raise SweepError(f"sweep run: --jobs must be >= 1 (got {a.jobs})")
         if not 1 <= a.replicas <= 1000:
             raise SweepError(f"sweep run: --replicas must be 1 to 1000 (got {a.replicas})")
-        for name in ("G", "M", "h_over_delta"):
-            if any(not v > 0 for v in getattr(a, name)):
-                raise SweepError(f"sweep run: --{name.replace('_', '-')} values must be > 0")
         if a.nsteps is not None and a.nsteps < 1:
             raise SweepError("sweep run: --nsteps must be >= 1")
         if not Path(a.deck).is_file():
@@ -792,14 +845,15 @@ def main(argv=None):
         if not a.slurm and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
             raise SweepError(f"sweep run: --lmp {a.lmp}: executable not found (build first, or set MELTABLE_LMP)")
         overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
+        plan = sweep_points(a)
         out = Path(a.out).resolve()
         out.mkdir(parents=True, exist_ok=True)
         # the periodic cell's parameters need its prepared packing's height: prepared first
         prepared = Path(a.prepared) if a.prepared else (prepare_packing(out, a.size, cfg, a.cell)
                                                         if a.cell == "periodic" else None)
         geometry = cell_geometry(a.cell, a.size, prepared)
-        points = [make_point(out, G, M, hd, a, overrides, variables, k, geometry)
-                  for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M) for k in range(a.replicas)]
+        points = [make_point(out, G, M, hd, a, overrides, variables, k, geometry, length)
+                  for hd, G, M, length in plan for k in range(a.replicas)]
         todo = [p for p in points if not (p / "summary.json").exists()]
         if a.slurm:
             if not todo:

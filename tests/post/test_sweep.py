@@ -278,3 +278,43 @@ def test_default_length_follows_delta_over_h():
     assert default_nsteps(1_500_000, 0.03, 65.8, 1.26e-3) == int(np.ceil(steps / 1e4)) * 10000
     assert default_nsteps(1_500_000, 0.3, 65.8, 1.26e-3) == 1_500_000      # 0.87M: the minimum
     assert default_nsteps(0, 0.1, 65.8, 1.26e-3) % 10000 == 0
+
+
+def run_points(out, points_text, *args):
+    pf = Path(out).parent / "points.csv"
+    pf.write_text(points_text)
+    cmd = [sys.executable, "-m", "meltable_post.sweep", "run", "--points", str(pf), "--out", str(out),
+           "--lmp", str(FAKE), "--mpirun", "none", "--thermo-every", "1", "--restart-every", "5000",
+           "--cell", "walls", *args]
+    e = dict(os.environ, PYTHONPATH=str(POST), FAKE_LMP_CALLS=str(Path(out).parent / "calls"))
+    return subprocess.run(cmd, capture_output=True, text=True, env=e, timeout=120)
+
+
+def test_points_file_gives_each_point_and_its_length_in_t_gamma(tmp_path):
+    """--points: the rows (not a grid) are the points, at their own h/Delta; a row's
+    length_t_gamma becomes its steps at its own time step, rounded up to 10,000."""
+    out = tmp_path / "sw"
+    p = run_points(out, "# a comment\nG,M,h_over_delta,length_t_gamma\n1,0.5,0.1,0.002\n2,0.05,0.03,0.25\n")
+    assert p.returncode == 0, p.stderr
+    assert sorted(d.name for d in out.glob("G*")) == ["G1_M0.5_r0.1", "G2_M0.05_r0.03"]
+    for name, (G, M, hd, length) in (("G1_M0.5_r0.1", (1.0, 0.5, 0.1, 0.002)),
+                                     ("G2_M0.05_r0.03", (2.0, 0.05, 0.03, 0.25))):
+        q = shear_cell_params(G, M, hd, h=6.6)
+        want = 10000 * int(np.ceil(length * q["t_gamma"] / q["dt"] / 10000))
+        s = json.loads((out / name / "summary.json").read_text())
+        assert s["nsteps"] == want and s["h_over_delta"] == hd and s["status"] == "ok"
+    assert json.loads((out / "G1_M0.5_r0.1" / "summary.json").read_text())["nsteps"] == 10000
+    assert json.loads((out / "G2_M0.05_r0.03" / "summary.json").read_text())["nsteps"] == 20000
+
+
+@pytest.mark.parametrize("text, extra, words", [
+    ("G,M\n1,0.5\n", [], "missing h_over_delta"),
+    ("G,M,h_over_delta\n1,x,0.1\n", [], "row 2 is not a number"),
+    ("G,M,h_over_delta,length_t_gamma\n1,0.5,0.1,-3\n", [], "row 2: every value must be > 0"),
+    ("G,M,h_over_delta\n1,0.5,0.1\n", ["--G", "1"], "leave out --G, --M and --nsteps"),
+])
+def test_points_file_bad_input_is_refused_before_anything_runs(tmp_path, text, extra, words):
+    out = tmp_path / "sw"
+    p = run_points(out, text, *extra)
+    assert p.returncode != 0 and words in p.stderr and "--points" in p.stderr
+    assert not out.exists() and not calls(tmp_path)
