@@ -96,3 +96,18 @@ def join_blocks(blocks, names=None) -> dict:
         keep = out["Step"] < b["Step"][0]
         out = {n: np.concatenate([out[n][keep], b[n]]) for n in names}
     return out
+
+
+def loop_core_seconds(path: str) -> float:
+    """The core-seconds of a log's finished runs: the sum of `Loop time of T on
+    N procs` over its runs, T x N (a run cut off by a kill prints none)."""
+    total = 0.0
+    with open(path, errors="replace") as fh:
+        for line in fh:
+            if line.startswith("Loop time of "):
+                words = line.split()
+                try:
+                    total += float(words[3]) * int(words[5])
+                except (IndexError, ValueError):
+                    continue
+    return total

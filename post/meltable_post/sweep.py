@@ -80,6 +80,8 @@ from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
 from .run import Progress, mpi_env, periodic_prepare_variables, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
+from .campaign import cycle_times, point_series, publish
+from .logfile import loop_core_seconds
 
 REPO = Path(__file__).resolve().parents[2]
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
@@ -487,7 +489,8 @@ def run_point(pdir: Path, cfg: dict) -> dict:
     extra = {"G": settings["G"], "M": settings["M"], "h_over_delta": settings["h_over_delta"],
              "size": settings["size"], "nsteps": nsteps, "predicted_regime": pj["predicted_regime"],
              "conditions": pj["conditions"], "status": "error" if error else "ok", "error": error,
-             "logs": [f.name for f in logs], "wall_s": wall, "np": cfg["np"], "how": how}
+             "logs": [f.name for f in logs], "wall_s": wall, "np": cfg["np"], "how": how,
+             "core_s": sum(loop_core_seconds(str(f)) for f in logs)}
     s = analyse_point(pdir, logs, extra, cfg.get("thresholds"))
     for step, f in restart_files(pdir)[1:]:            # keep the newest restart file only
         f.unlink()
@@ -516,7 +519,7 @@ def analyse_point(pdir: Path, logs: list[Path], extra: dict, thresholds=None) ->
 
 # the fields of a point's summary.json that the sweep writes (the rest comes from meltable_post.regime)
 SWEEP_FIELDS = ("G", "M", "h_over_delta", "size", "nsteps", "predicted_regime", "conditions", "status", "error",
-                "logs", "wall_s", "np", "how")
+                "logs", "wall_s", "np", "how", "core_s")
 
 
 def reanalyse(sweep_dir: Path) -> int:
@@ -558,7 +561,7 @@ exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str
 TABLE_FIELDS = ["point", "G", "M", "h_over_delta", "regime", "predicted_regime", "predicted_regime_measured_v",
                 "agrees", "line_distance", "events", "melting_events", "recurrence_t_gamma", "v_star_over_v_D",
                 "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s", "replica",
-                "dt_factor", "cell", "reasons"]
+                "dt_factor", "cell", "np", "core_s", "reasons"]
 MAJORITY_FIELDS = ["G", "M", "h_over_delta", "replicas", "regimes", "majority", "majority_count", "predicted_regime",
                    "agrees", "line_distance"]
 MARKERS = {"cyclic": ("o", "tab:green"), "fully_melting": ("s", "tab:red"), "non_melting": ("^", "tab:blue"),
@@ -607,15 +610,46 @@ def by_majority(rows) -> list[dict]:
 def write_csv(path: Path, fields: list[str], rows):
     """rows (dicts) as a CSV file with the columns `fields`; None as an empty cell."""
     import csv
-    with open(path, "w", newline="") as fh:
+    tmp = Path(path).with_name(Path(path).name + ".tmp")
+    with open(tmp, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=fields)
         w.writeheader()
         for r in rows:
             w.writerow({k: ("" if r[k] is None else r[k]) for k in fields})
+    tmp.replace(path)
 
 
 def write_majority_table(rows, sweep_dir: Path):
     write_csv(sweep_dir / "points_by_majority.csv", MAJORITY_FIELDS, rows)
+
+
+FAR = 3.0      # a point farther than this factor from every line is expected to be as predicted (issue 35)
+
+
+def agreement_lines(rows) -> list[str]:
+    """Per h/Delta: how many points lie farther than FAR from every line and how many of
+    them came out as predicted; the core-hours of the runs (core_s)."""
+    out = []
+    for hd in sorted({r["h_over_delta"] for r in rows}):
+        pts = [r for r in rows if r["h_over_delta"] == hd]
+        far = [r for r in pts if (r["line_distance"] or 0) > FAR]
+        ok = sum(1 for r in far if r["agrees"])
+        share = f"{100 * ok / len(far):.0f} %" if far else "-"
+        core = sum(float(r["core_s"] or 0) for r in pts) / 3600
+        out.append(f"h/Delta = {hd:g}: {len(pts)} runs; {len(far)} farther than a factor {FAR:g} from every line, "
+                   f"{ok} of them as predicted ({share}); {core:.2f} core-hours")
+    return out
+
+
+def ratio_table_name(h_over_delta: float) -> str:
+    return f"phase_diagram_h{h_over_delta:g}.csv"
+
+
+def write_ratio_tables(rows, folder: Path):
+    """One table per h/Delta (ratio_table_name), with the columns of points.csv."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for hd in sorted({r["h_over_delta"] for r in rows}):
+        write_csv(folder / ratio_table_name(hd), TABLE_FIELDS, [r for r in rows if r["h_over_delta"] == hd])
 
 
 def write_table(rows, sweep_dir: Path):
@@ -685,27 +719,53 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
     plt.close(fig)
 
 
+TYPICAL = ("fully_melting", "cyclic", "non_melting")      # the paper's Fig. 3b, in its order
+
+
+def read_events(pdir: Path) -> list[dict]:
+    import csv
+    f = Path(pdir) / "events.csv"
+    return list(csv.DictReader(f.open())) if f.is_file() else []
+
+
+def mark_cycle(axes, times: dict, col):
+    """Fig. 3b's marks on a cyclic run: t_slip, t_theta_m, t_stick and t_c as bars with labels."""
+    spans = (("t_slip", times["slip_start"], times["t_slip"], 1.25), ("t_theta_m", times["slip_start"],
+             times["t_theta_m"], 1.12), ("t_stick", times["slip_end"], times["t_stick"], 1.25),
+             ("t_c", times["slip_end"], times["t_c"], 1.12))
+    for name, t0, length, y in spans:
+        axes[1].annotate("", xy=(t0 + length, y), xytext=(t0, y),
+                         arrowprops=dict(arrowstyle="<->", color=col, lw=0.9))
+        label = {"t_slip": r"$t_{slip}$", "t_theta_m": r"$t_{\theta_m}$", "t_stick": r"$t_{stick}$",
+                 "t_c": r"$t_c$"}[name]
+        axes[1].text(t0 + length / 2, y + 0.02, label, ha="center", va="bottom", fontsize=7, color=col)
+
+
 def plot_typical_runs(rows, sweep_dir: Path, png):
+    """The paper's Fig. 3b: tau/sigma and theta_hat of one run per regime (TYPICAL), with
+    t_slip, t_theta_m, t_stick and t_c marked on the cyclic one (campaign.cycle_times)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    picks = []
-    for regime in REGIMES:
-        cands = [r for r in rows if r["regime"] == regime]
-        if cands:   # runs that reached their end first, then agreeing ones, then the farthest from the lines
-            picks.append(max(cands, key=lambda r: (r["status"] == "ok", bool(r["agrees"]), r["line_distance"] or 0)))
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
-    for r in picks:
+    for regime in TYPICAL:
+        cands = [r for r in rows if r["regime"] == regime]
+        if not cands:
+            continue
+        # runs that reached their end first, then agreeing ones, then the farthest from the lines
+        r = max(cands, key=lambda r: (r["status"] == "ok", bool(r["agrees"]), r["line_distance"] or 0))
         pdir = sweep_dir / r["point"]
         try:
-            s = read_series(point_logs(pdir))
+            s = point_series(pdir)
         except RegimeError:
             continue
-        t = s["time"] * json.loads((pdir / "params.json").read_text())["deck_variables"]["vd"] / s["gap"][0]
         mk, col = MARKERS.get(r["regime"], MARKERS["None"])
-        lab = f"{r['regime']} (G={r['G']:g}, M={r['M']:g})"
-        axes[0].plot(t, s["tau_over_sigma"], lw=0.7, color=col, label=lab)
-        axes[1].plot(t, s["theta_hat"], lw=1.0, color=col, label=lab)
+        lab = f"{r['regime']} (G={r['G']:g}, M={r['M']:g}, h/Delta={r['h_over_delta']:g})"
+        axes[0].plot(s["t_over_t_gamma"], s["tau_over_sigma"], lw=0.7, color=col, label=lab)
+        axes[1].plot(s["t_over_t_gamma"], s["theta_hat"], lw=1.0, color=col, label=lab)
+        times = cycle_times(read_events(pdir), s, r["G"], r["M"]) if regime == "cyclic" else None
+        if times:
+            mark_cycle(axes, times, col)
     axes[0].set_ylabel(r"$\tau/\sigma_{yy}$")
     axes[1].set_ylabel(r"$(\bar\theta-\theta_0)/\Delta\theta_m$")
     axes[1].axhline(1.0, color="k", ls="--", lw=0.6)
@@ -792,8 +852,14 @@ def main(argv=None):
     c = sub.add_parser("collect", help="table, phase_diagram.png and typical_runs.png of a sweep")
     c.add_argument("dir")
     c.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the C2 line")
+    c.add_argument("--tables", help="folder for phase_diagram_h<h/Delta>.csv, one table per h/Delta "
+                                    "(default: the sweep folder)")
     c.add_argument("--reanalyse", action="store_true",
                    help="classify every finished point again from its logs first (rewrites its summary.json)")
+    pb = sub.add_parser("publish", help="copy the finished points' small results (summary, events, series) "
+                                        "to a folder that collect can read alone")
+    pb.add_argument("dir")
+    pb.add_argument("dest")
     st = sub.add_parser("status", help="where each point of a sweep stands")
     st.add_argument("dir")
     a = ap.parse_args(argv)
@@ -806,11 +872,13 @@ def main(argv=None):
             if not rows:
                 raise SweepError(f"sweep collect: no */summary.json in {d}")
             write_table(rows, d)
+            write_ratio_tables(rows, Path(a.tables) if a.tables else d)
             plot_phase_diagram(rows, d / "phase_diagram.png", a.v_ratio)
             plot_typical_runs(rows, d, d / "typical_runs.png")
             ok = sum(1 for r in rows if r["agrees"])
             print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
                   "typical_runs.png")
+            print("\n".join(agreement_lines(rows)))
             for r in rows:
                 if r["regime"] == "undetermined":
                     print(f"{r['point']}: undetermined: {r['reasons']}")
@@ -821,6 +889,10 @@ def main(argv=None):
                 split = sum(1 for r in majority if r["majority"] == "split")
                 print(f"{len(majority)} points by majority of their replicas, {ok} as predicted, {split} split; "
                       f"wrote {d}/points_by_majority.csv")
+            return
+        if a.cmd == "publish":
+            names = publish(Path(a.dir), Path(a.dest))
+            print(f"published {len(names)} points to {a.dest}" + (": " + " ".join(names) if names else ""))
             return
         if a.cmd == "status":
             print("\n".join(status_lines(Path(a.dir))) or "no points")
