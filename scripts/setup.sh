@@ -9,7 +9,7 @@
 #   - makes a Python virtual environment (default .venv in the repository,
 #     with the system's site packages visible) and installs into it, with
 #     pip, the Python packages that are missing (numpy, h5py, matplotlib,
-#     scipy, pytest, networkx) and meltable_post itself (editable: the
+#     scipy, pytest, networkx; pyvista with the tests) and meltable_post itself (editable: the
 #     `meltable` command, .venv/bin/meltable);
 #   - configures and builds in ./build (incremental: a second run recompiles
 #     nothing that did not change); the ctest Python tests run with the
@@ -23,6 +23,7 @@
 #   MELTABLE_TESTS        1: the tests are needed (GoogleTest installed or an
 #                         error); 0: build no tests; default: build them when
 #                         GoogleTest is there or can be installed
+#   MELTABLE_PICTURES=1   also install PyVista (`meltable stages`; MELTABLE_TESTS=1 does too)
 #   MELTABLE_PREFIX       after the build, cmake --install into this prefix
 #                         (bin/lmp_meltable)
 #   MELTABLE_CONFIGURE_ONLY=1  stop after the configure
@@ -107,7 +108,10 @@ if ! "$py" -m pip --version >/dev/null 2>&1; then
   fi
 fi
 py_missing=()
-for mod in numpy h5py matplotlib scipy pytest networkx; do
+py_needed=(numpy h5py matplotlib scipy pytest networkx)
+# PyVista (VTK) renders the grain pictures of `meltable stages`: with the tests, or on request
+if [ "${MELTABLE_TESTS:-}" = 1 ] || [ "${MELTABLE_PICTURES:-}" = 1 ]; then py_needed+=(pyvista); fi
+for mod in "${py_needed[@]}"; do
   "$py" -c "import $mod" 2>/dev/null || py_missing+=("$mod")
 done
 # shellcheck disable=SC2086

@@ -8,7 +8,7 @@ Each sub-command is the command line of one module, which also runs as
     packing  -> packing      params -> params      run    -> run
     events   -> events       regime -> regime      sweep  -> sweep
     field    -> field        h5     -> h5          plot   -> plot_cell
-    conditions -> conditions
+    conditions -> conditions      stages -> stages
 
 Bad input stops with one line on stderr, `meltable SUB: error: ...`.
 """
@@ -31,6 +31,7 @@ SUBCOMMANDS = {
     "conditions": ("conditions", "C1-C3 and the predicted regime of a point (G, M, h/Delta)"),
     "h5": ("h5", "one HDF5 file (+ XDMF for ParaView) of a run folder"),
     "plot": ("plot_cell", "plot a shear-cell run: tau/sigma, theta, melt fraction against t/t_gamma"),
+    "stages": ("stages", "the four stages of one cyclic slip (the paper's Fig. 4), rendered offscreen"),
 }
 
 
