@@ -428,23 +428,13 @@ def sweep_points(a) -> list[tuple[float, float, float, float | None]]:
     return [(hd, G, M, None) for hd, G, M in itertools.product(a.h_over_delta, a.G, a.M)]
 
 
-def run_point(pdir: Path, cfg: dict) -> dict:
-    """Run, continue or skip one point; returns {"status": ..., "line": progress text, ...}."""
-    pdir = Path(pdir).resolve()
-    if (pdir / "summary.json").exists():
-        s = json.loads((pdir / "summary.json").read_text())
-        return {"status": "skipped", "line": f"skipped (summary.json: {s.get('regime')})"}
-    if not (pdir / "params.json").exists():
-        raise SweepError(f"sweep: {pdir} has no params.json (make it with 'sweep run')")
-    pj = json.loads((pdir / "params.json").read_text())
-    settings = pj["settings"]
-    nsteps = settings["nsteps"]
-    prepared = (Path(pj["prepared"]) if pj.get("prepared")
-                else prepare_packing(pdir.parent, settings["size"], cfg, settings.get("cell", "walls")))
+def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str | None, str]:
+    """Run a point from its start or from its newest restart file that the logs reach, and
+    again from an older one where a restart file is unreadable; returns (rc, ERROR line, how)."""
+    settings, nsteps = pj["settings"], pj["settings"]["nsteps"]
     base = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"]]
     common = ["-screen", "none", "-var", "params", "params.in", "-var", "restart_every",
               str(settings["restart_every"])]
-    t0 = time.time()
     how = "ran"
     while True:
         # continue from the newest restart file the logs reach (rows after it are run again)
@@ -468,6 +458,7 @@ def run_point(pdir: Path, cfg: dict) -> dict:
                                                                        "-var", "out", f"resume{k}"]
             resumed_from = step
             how = f"resumed from step {step}"
+            print(f"{pdir.name}: resumes from step {step} ({rfile.name})", flush=True)
         monitor = Progress(pdir / log, nsteps, pj["deck_variables"].get("vd"), upto=resumed_from is not None)
         rc, error = _run(cmd, pdir, log, progress=(pdir.name, monitor, cfg.get("progress_every", 0)))
         if resumed_from is not None and rc != 0 and error and "restart" in error.lower():
@@ -475,6 +466,24 @@ def run_point(pdir: Path, cfg: dict) -> dict:
             (pdir / log).unlink(missing_ok=True)
             continue
         break
+    return rc, error, how
+
+
+def run_point(pdir: Path, cfg: dict) -> dict:
+    """Run, continue or skip one point; returns {"status": ..., "line": progress text, ...}."""
+    pdir = Path(pdir).resolve()
+    if (pdir / "summary.json").exists():
+        s = json.loads((pdir / "summary.json").read_text())
+        return {"status": "skipped", "line": f"skipped (summary.json: {s.get('regime')})"}
+    if not (pdir / "params.json").exists():
+        raise SweepError(f"sweep: {pdir} has no params.json (make it with 'sweep run')")
+    pj = json.loads((pdir / "params.json").read_text())
+    settings = pj["settings"]
+    nsteps = settings["nsteps"]
+    prepared = (Path(pj["prepared"]) if pj.get("prepared")
+                else prepare_packing(pdir.parent, settings["size"], cfg, settings.get("cell", "walls")))
+    t0 = time.time()
+    rc, error, how = run_legs(pdir, pj, cfg, prepared)
     wall = time.time() - t0
     logs = point_logs(pdir)
     last_step = None
@@ -806,14 +815,8 @@ def _exe_args(p):
                         "every this many seconds (default 60; 0: none)")
 
 
-def main(argv=None):
-    ap = ArgumentParser(prog="python -m meltable_post.sweep", formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 description="resumable shear-cell sweeps over the (G, M) phase diagram",
-                                 epilog="example: python -m meltable_post.sweep run --G 0.1 1 10 --M 0.05 0.3 0.8 "
-                                        "--h-over-delta 0.1 --jobs 2 --out sweep\n"
-                                        "         python -m meltable_post.sweep collect sweep")
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    r = sub.add_parser("run", help="run (or continue) the points of a sweep")
+def _run_args(r):
+    """The options of 'sweep run'."""
     r.add_argument("--G", type=float, nargs="+", help="Gruntfest-like numbers (model section 8)")
     r.add_argument("--M", type=float, nargs="+", help="meltabilities")
     r.add_argument("--points", help="CSV file of points instead of the grid of --G, --M and --h-over-delta: "
@@ -846,6 +849,16 @@ def main(argv=None):
     r.add_argument("--slurm-option", action="append", default=[], metavar="OPT",
                    help="extra #SBATCH option, e.g. --slurm-option=--partition=compute")
     _exe_args(r)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = ArgumentParser(prog="python -m meltable_post.sweep", formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 description="resumable shear-cell sweeps over the (G, M) phase diagram",
+                                 epilog="example: python -m meltable_post.sweep run --G 0.1 1 10 --M 0.05 0.3 0.8 "
+                                        "--h-over-delta 0.1 --jobs 2 --out sweep\n"
+                                        "         python -m meltable_post.sweep collect sweep")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    _run_args(sub.add_parser("run", help="run (or continue) the points of a sweep"))
     pt = sub.add_parser("point", help="run (or continue) one point folder (a --slurm task)")
     pt.add_argument("point_dir")
     _exe_args(pt)
@@ -862,104 +875,135 @@ def main(argv=None):
     pb.add_argument("dest")
     st = sub.add_parser("status", help="where each point of a sweep stands")
     st.add_argument("dir")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def cmd_collect(a):
+    d = Path(a.dir)
+    if a.reanalyse:
+        print(f"reanalysed {reanalyse(d)} points")
+    rows = table(d)
+    if not rows:
+        raise SweepError(f"sweep collect: no */summary.json in {d}")
+    write_table(rows, d)
+    write_ratio_tables(rows, Path(a.tables) if a.tables else d)
+    plot_phase_diagram(rows, d / "phase_diagram.png", a.v_ratio)
+    plot_typical_runs(rows, d, d / "typical_runs.png")
+    ok = sum(1 for r in rows if r["agrees"])
+    print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
+          "typical_runs.png")
+    print("\n".join(agreement_lines(rows)))
+    for r in rows:
+        if r["regime"] == "undetermined":
+            print(f"{r['point']}: undetermined: {r['reasons']}")
+    if any(r["replica"] for r in rows):
+        majority = by_majority(rows)
+        write_majority_table(majority, d)
+        ok = sum(1 for r in majority if r["agrees"])
+        split = sum(1 for r in majority if r["majority"] == "split")
+        print(f"{len(majority)} points by majority of their replicas, {ok} as predicted, {split} split; "
+              f"wrote {d}/points_by_majority.csv")
+
+
+def check_run_args(a):
+    """Refuse bad 'sweep run' options before anything is written."""
+    if a.jobs < 1:
+        raise SweepError(f"sweep run: --jobs must be >= 1 (got {a.jobs})")
+    if not 1 <= a.replicas <= 1000:
+        raise SweepError(f"sweep run: --replicas must be 1 to 1000 (got {a.replicas})")
+    if a.nsteps is not None and a.nsteps < 1:
+        raise SweepError("sweep run: --nsteps must be >= 1")
+    if not Path(a.deck).is_file():
+        raise SweepError(f"sweep run: --deck {a.deck}: no such file")
+    if a.prepared and not Path(a.prepared).is_file():
+        raise SweepError(f"sweep run: --prepared {a.prepared}: no such file")
+    if not a.slurm and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
+        raise SweepError(f"sweep run: --lmp {a.lmp}: executable not found (build first, or set MELTABLE_LMP)")
+
+
+def make_points(a, cfg) -> tuple[Path, list[Path]]:
+    """The sweep folder and its point folders (made where missing), the packing prepared first."""
+    overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
+    plan = sweep_points(a)
+    out = Path(a.out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    # the periodic cell's parameters need its prepared packing's height: prepared first
+    prepared = Path(a.prepared) if a.prepared else (prepare_packing(out, a.size, cfg, a.cell)
+                                                    if a.cell == "periodic" else None)
+    geometry = cell_geometry(a.cell, a.size, prepared)
+    return out, [make_point(out, G, M, hd, a, overrides, variables, k, geometry, length)
+                 for hd, G, M, length in plan for k in range(a.replicas)]
+
+
+def run_points(points: list[Path], cfg: dict, jobs: int) -> list[str]:
+    """Run the points, `jobs` side by side, a line per point as it ends; returns those that failed."""
+    lock = threading.Lock()
+    count = itertools.count(1)
+    failures = []
+
+    def one(p):
+        try:
+            res = run_point(p, cfg)
+        except (SweepError, OSError) as err:
+            res = {"status": "failed", "line": f"failed: {err}"}
+        with lock:
+            print(f"[{next(count)}/{len(points)}] {p.name}: {res['line']}", flush=True)
+            if res["status"] not in ("done", "skipped"):
+                failures.append(p.name)
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(one, points))
+    return failures
+
+
+def cmd_run(a, cfg):
+    check_run_args(a)
+    out, points = make_points(a, cfg)
+    todo = [p for p in points if not (p / "summary.json").exists()]
+    if a.slurm:
+        if not todo:
+            print(f"all {len(points)} points have a summary.json; no script written")
+            return
+        script = out / "sweep.slurm"
+        script.write_text(slurm_script(out, [p.name for p in todo], cfg, a))
+        print(f"wrote {script}: {len(todo)} tasks of {a.np} ranks (submit with: sbatch {script})")
+        return
+    print(f"sweep {out}: {len(points)} points, {len(points) - len(todo)} done, {len(todo)} to run "
+          f"({a.jobs} side by side, {a.np} ranks each)", flush=True)
+    if todo and not a.prepared:
+        cells = {(s["size"], s.get("cell", "walls"))
+                 for s in (json.loads((p / 'params.json').read_text())["settings"] for p in todo)}
+        for size, cell in cells:
+            prepare_packing(out, size, cfg, cell)
+    failures = run_points(points, cfg, a.jobs)
+    if failures:
+        sys.exit(f"error: {len(failures)} point(s) did not finish: {', '.join(failures)}")
+
+
+def dispatch(a):
+    if a.cmd == "collect":
+        return cmd_collect(a)
+    if a.cmd == "publish":
+        names = publish(Path(a.dir), Path(a.dest))
+        print(f"published {len(names)} points to {a.dest}" + (": " + " ".join(names) if names else ""))
+        return
+    if a.cmd == "status":
+        print("\n".join(status_lines(Path(a.dir))) or "no points")
+        return
+    if a.np < 1:
+        raise SweepError(f"sweep {a.cmd}: --np must be >= 1 (got {a.np})")
+    cfg = {"lmp": a.lmp, "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
+    if a.cmd == "point":
+        res = run_point(Path(a.point_dir), cfg)
+        print(f"{Path(a.point_dir).name}: {res['line']}", flush=True)
+        sys.exit(0 if res["status"] in ("done", "skipped") else 1)
+    cmd_run(a, cfg)
+
+
+def main(argv=None):
+    a = build_parser().parse_args(argv)
     try:
-        if a.cmd == "collect":
-            d = Path(a.dir)
-            if a.reanalyse:
-                print(f"reanalysed {reanalyse(d)} points")
-            rows = table(d)
-            if not rows:
-                raise SweepError(f"sweep collect: no */summary.json in {d}")
-            write_table(rows, d)
-            write_ratio_tables(rows, Path(a.tables) if a.tables else d)
-            plot_phase_diagram(rows, d / "phase_diagram.png", a.v_ratio)
-            plot_typical_runs(rows, d, d / "typical_runs.png")
-            ok = sum(1 for r in rows if r["agrees"])
-            print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
-                  "typical_runs.png")
-            print("\n".join(agreement_lines(rows)))
-            for r in rows:
-                if r["regime"] == "undetermined":
-                    print(f"{r['point']}: undetermined: {r['reasons']}")
-            if any(r["replica"] for r in rows):
-                majority = by_majority(rows)
-                write_majority_table(majority, d)
-                ok = sum(1 for r in majority if r["agrees"])
-                split = sum(1 for r in majority if r["majority"] == "split")
-                print(f"{len(majority)} points by majority of their replicas, {ok} as predicted, {split} split; "
-                      f"wrote {d}/points_by_majority.csv")
-            return
-        if a.cmd == "publish":
-            names = publish(Path(a.dir), Path(a.dest))
-            print(f"published {len(names)} points to {a.dest}" + (": " + " ".join(names) if names else ""))
-            return
-        if a.cmd == "status":
-            print("\n".join(status_lines(Path(a.dir))) or "no points")
-            return
-        if a.np < 1:
-            raise SweepError(f"sweep {a.cmd}: --np must be >= 1 (got {a.np})")
-        cfg = {"lmp": a.lmp, "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
-        if a.cmd == "point":
-            res = run_point(Path(a.point_dir), cfg)
-            print(f"{Path(a.point_dir).name}: {res['line']}", flush=True)
-            sys.exit(0 if res["status"] in ("done", "skipped") else 1)
-        if a.jobs < 1:
-            raise SweepError(f"sweep run: --jobs must be >= 1 (got {a.jobs})")
-        if not 1 <= a.replicas <= 1000:
-            raise SweepError(f"sweep run: --replicas must be 1 to 1000 (got {a.replicas})")
-        if a.nsteps is not None and a.nsteps < 1:
-            raise SweepError("sweep run: --nsteps must be >= 1")
-        if not Path(a.deck).is_file():
-            raise SweepError(f"sweep run: --deck {a.deck}: no such file")
-        if a.prepared and not Path(a.prepared).is_file():
-            raise SweepError(f"sweep run: --prepared {a.prepared}: no such file")
-        if not a.slurm and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
-            raise SweepError(f"sweep run: --lmp {a.lmp}: executable not found (build first, or set MELTABLE_LMP)")
-        overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
-        plan = sweep_points(a)
-        out = Path(a.out).resolve()
-        out.mkdir(parents=True, exist_ok=True)
-        # the periodic cell's parameters need its prepared packing's height: prepared first
-        prepared = Path(a.prepared) if a.prepared else (prepare_packing(out, a.size, cfg, a.cell)
-                                                        if a.cell == "periodic" else None)
-        geometry = cell_geometry(a.cell, a.size, prepared)
-        points = [make_point(out, G, M, hd, a, overrides, variables, k, geometry, length)
-                  for hd, G, M, length in plan for k in range(a.replicas)]
-        todo = [p for p in points if not (p / "summary.json").exists()]
-        if a.slurm:
-            if not todo:
-                print(f"all {len(points)} points have a summary.json; no script written")
-                return
-            script = out / "sweep.slurm"
-            script.write_text(slurm_script(out, [p.name for p in todo], cfg, a))
-            print(f"wrote {script}: {len(todo)} tasks of {a.np} ranks (submit with: sbatch {script})")
-            return
-        print(f"sweep {out}: {len(points)} points, {len(points) - len(todo)} done, {len(todo)} to run "
-              f"({a.jobs} side by side, {a.np} ranks each)", flush=True)
-        if todo and not a.prepared:
-            cells = {(s["size"], s.get("cell", "walls"))
-                     for s in (json.loads((p / 'params.json').read_text())["settings"] for p in todo)}
-            for size, cell in cells:
-                prepare_packing(out, size, cfg, cell)
-        lock = threading.Lock()
-        count = itertools.count(1)
-        failures = []
-
-        def one(p):
-            try:
-                res = run_point(p, cfg)
-            except (SweepError, OSError) as err:
-                res = {"status": "failed", "line": f"failed: {err}"}
-            with lock:
-                print(f"[{next(count)}/{len(points)}] {p.name}: {res['line']}", flush=True)
-                if res["status"] not in ("done", "skipped"):
-                    failures.append(p.name)
-
-        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            list(pool.map(one, points))
-        if failures:
-            sys.exit(f"error: {len(failures)} point(s) did not finish: {', '.join(failures)}")
+        dispatch(a)
     except (SweepError, RegimeError, OSError, ValueError) as err:
         sys.exit(f"error: {err}")
     except KeyboardInterrupt:

@@ -58,6 +58,7 @@ def test_resume_skips_finished_and_restarts_killed(tmp_path):
     assert p.returncode == 0, p.stderr
     assert re.search(r"G1_M0.5_r0.1: skipped", p.stdout)
     assert re.search(r"G1_M0.05_r0.1: done .*resumed from step 1000", p.stdout)
+    assert "G1_M0.05_r0.1: resumes from step 1000 (cell.restart.1000)" in p.stdout
     new = calls(tmp_path)[n_calls:]
     assert new == ["G1_M0.05_r0.1 in.resume"]                       # nothing else ran
     assert (done / "summary.json").stat().st_mtime_ns == stamp
