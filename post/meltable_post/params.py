@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass, fields, replace
 from .packing import CELLS, D_MIN
 
 
@@ -62,19 +63,12 @@ def viscosity_from_viscous_number(Vi: float, mu: float, vd: float, sigma: float 
     return Vi * mu * sigma * d / (1.5 * math.pi * slip_speed_over_vd * vd)
 
 
-def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, vd: float = 0.1,
-                      dtheta_m: float = 1.0, theta0: float = 0.0, E: float = 1.0e4, nu: float = 0.3,
-                      e: float = 0.5, mu: float = 0.5, eta: float | None = None,
-                      viscous_number: float = VISCOUS_NUMBER, tau_p_over_sigma: float = TAU_P_OVER_SIGMA,
-                      latent_factor: float = 1.0, etad: float | None = None,
-                      dt_fraction: float = DT_FRACTION, max_melt_depth: float = MAX_MELT_DEPTH,
-                      bond_strength_bulk_fraction: float | None = None,
-                      bond_strength_fraction: float | None = None, bond_springs: str = "on",
-                      broken_bond: str = BROKEN_BOND, heat_loss_temperature: str = "mean",
-                      edge_contact_heat: str = "inside", wall_contain: str = "no", heat_every: int = 1,
-                      ledger: str = LEDGER, melt_modulus_fraction: float = MELT_MODULUS_FRACTION) -> dict:
-    """Deck variables for one phase-diagram point (see module doc); the defaults are the paper preset.
+@dataclass(frozen=True)
+class CellOptions:
+    """The model options of one shear-cell point; the defaults are the paper preset.
 
+    dtheta_m, theta0: melting range and ambient; E, nu, e, mu: the grains' Young's modulus,
+    Poisson ratio, restitution and friction.
     eta: melt viscosity; default from viscous_number (viscosity_from_viscous_number).
     tau_p_over_sigma: the one peak stress: K_D = tau_p/Delta, so Delta = tau_p/K_D is the Delta of C1-C3.
     latent_factor: L_m = latent_factor * c_p dtheta_m (paper: 1).
@@ -98,64 +92,118 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
     items, are not computed, which changes no other result; yes computes them).
     melt_modulus_fraction: E_m of the melt shells' normal load (meltModulus) over E; 0: none.
     """
-    for name, value, allowed in (("bond_springs", bond_springs, ("on", "off")),
-                                 ("broken_bond", broken_bond, ("frozen_reference", "hertz")),
-                                 ("heat_loss_temperature", heat_loss_temperature, ("mean", "face", "layer")),
-                                 ("edge_contact_heat", edge_contact_heat, ("inside", "split")),
-                                 ("wall_contain", wall_contain, ("no", "yes")),
-                                 ("ledger", ledger, ("no", "yes"))):
-        if value not in allowed:
-            raise ValueError(f"{name} must be one of {', '.join(allowed)} (got {value!r})")
-    if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0 or dtheta_m <= 0:
-        raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
-    if not 0 < max_melt_depth <= 1:
-        raise ValueError(f"max_melt_depth must lie in (0, 1] (got {max_melt_depth!r})")
-    if tau_p_over_sigma <= 0 or viscous_number < 0:
-        raise ValueError("tau_p_over_sigma must be > 0 and viscous_number >= 0")
-    if not (isinstance(heat_every, int) and heat_every >= 1):
-        raise ValueError(f"heat_every must be an integer >= 1 (got {heat_every!r})")
-    if not melt_modulus_fraction >= 0:
-        raise ValueError(f"melt_modulus_fraction must be >= 0 (got {melt_modulus_fraction!r})")
-    if not dt_fraction > 0:
-        raise ValueError(f"dt_fraction must be > 0 (got {dt_fraction!r})")
-    sigma = 1.0
-    cp = 1.0 / (M * dtheta_m)
-    ks = vd * h / (G * dtheta_m)
-    delta = h / h_over_delta
-    kd = tau_p_over_sigma * sigma / delta
-    if eta is None:
-        eta = viscosity_from_viscous_number(viscous_number, mu, vd, sigma)
-    if bond_strength_fraction is not None and bond_strength_bulk_fraction is not None:
-        raise ValueError("give the bond strength as a fraction of E or of the bulk modulus, not both")
-    sigma_u = (bond_strength_bulk_fraction * bulk_modulus(E, sigma) if bond_strength_bulk_fraction is not None
-               else (BOND_STRENGTH_FRACTION if bond_strength_fraction is None else bond_strength_fraction) * E)
+    dtheta_m: float = 1.0
+    theta0: float = 0.0
+    E: float = 1.0e4
+    nu: float = 0.3
+    e: float = 0.5
+    mu: float = 0.5
+    eta: float | None = None
+    viscous_number: float = VISCOUS_NUMBER
+    tau_p_over_sigma: float = TAU_P_OVER_SIGMA
+    latent_factor: float = 1.0
+    etad: float | None = None
+    dt_fraction: float = DT_FRACTION
+    max_melt_depth: float = MAX_MELT_DEPTH
+    bond_strength_bulk_fraction: float | None = None
+    bond_strength_fraction: float | None = None
+    bond_springs: str = "on"
+    broken_bond: str = BROKEN_BOND
+    heat_loss_temperature: str = "mean"
+    edge_contact_heat: str = "inside"
+    wall_contain: str = "no"
+    heat_every: int = 1
+    ledger: str = LEDGER
+    melt_modulus_fraction: float = MELT_MODULUS_FRACTION
+
+    def check(self):
+        """ValueError naming the first bad option."""
+        for name, allowed in (("bond_springs", ("on", "off")), ("broken_bond", ("frozen_reference", "hertz")),
+                              ("heat_loss_temperature", ("mean", "face", "layer")),
+                              ("edge_contact_heat", ("inside", "split")), ("wall_contain", ("no", "yes")),
+                              ("ledger", ("no", "yes"))):
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"{name} must be one of {', '.join(allowed)} (got {getattr(self, name)!r})")
+        if self.dtheta_m <= 0:
+            raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
+        if not 0 < self.max_melt_depth <= 1:
+            raise ValueError(f"max_melt_depth must lie in (0, 1] (got {self.max_melt_depth!r})")
+        if self.tau_p_over_sigma <= 0 or self.viscous_number < 0:
+            raise ValueError("tau_p_over_sigma must be > 0 and viscous_number >= 0")
+        if not (isinstance(self.heat_every, int) and self.heat_every >= 1):
+            raise ValueError(f"heat_every must be an integer >= 1 (got {self.heat_every!r})")
+        if not self.melt_modulus_fraction >= 0:
+            raise ValueError(f"melt_modulus_fraction must be >= 0 (got {self.melt_modulus_fraction!r})")
+        if not self.dt_fraction > 0:
+            raise ValueError(f"dt_fraction must be > 0 (got {self.dt_fraction!r})")
+        if self.bond_strength_fraction is not None and self.bond_strength_bulk_fraction is not None:
+            raise ValueError("give the bond strength as a fraction of E or of the bulk modulus, not both")
+
+
+def option_names() -> list[str]:
+    """The names CellOptions takes (sweep --set)."""
+    return [f.name for f in fields(CellOptions)]
+
+
+def bond_strength(o: CellOptions, sigma: float = 1.0) -> float:
+    """sigma_U: a fraction of E (the preset) or of the gouge's Young's modulus."""
+    if o.bond_strength_bulk_fraction is not None:
+        return o.bond_strength_bulk_fraction * bulk_modulus(o.E, sigma)
+    return (BOND_STRENGTH_FRACTION if o.bond_strength_fraction is None else o.bond_strength_fraction) * o.E
+
+
+def time_step(o: CellOptions, cp: float, ks: float) -> tuple[float, float]:
+    """(dt, the smallest grain's conduction time) of a point (module doc; docs/model.md 10.25, 10.28)."""
     # the helper's Hertz time 2.87 (m_eff^2 / (R* E*^2 v))^(1/5) for d = 1, rho = 1, v = 1, with the
     # package's E* = 4/3 Y_eff (the true collision time takes Y_eff: this is 0.89 of it; docs/model.md 10.25)
-    e_star = 4.0 / 3.0 * E / (2 * (1 - nu * nu))
+    e_star = 4.0 / 3.0 * o.E / (2 * (1 - o.nu * o.nu))
     m_eff = 0.5 * math.pi / 6
     t_hertz = 2.87 * (m_eff**2 / (0.25 * e_star**2 * 1.0)) ** 0.2
     # the conduction time m c_p / (2 k_s R) of the packing's smallest grain (rho = 1), whose
     # 0.1 is fix melt/layer's time-step warning (docs/model.md 10.28)
     r_min = 0.5 * D_MIN
     t_conduction = (math.pi / 6 * D_MIN**3) * cp / (2 * ks * r_min)
-    dt = min(dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction)
+    dt = min(o.dt_fraction * t_hertz, CONDUCTION_DT_FRACTION * t_conduction)
     # fix melt/layer every N integrates conduction with the step N dt: its ERROR above 0.5 t_k
-    if heat_every * dt > 0.5 * t_conduction:
-        raise ValueError(f"heat_every {heat_every}: heat step {heat_every} x dt = {heat_every * dt:.3g} exceeds "
-                         f"0.5 of the conduction time {t_conduction:.3g} of the smallest grain (allowed: "
+    if o.heat_every * dt > 0.5 * t_conduction:
+        raise ValueError(f"heat_every {o.heat_every}: heat step {o.heat_every} x dt = {o.heat_every * dt:.3g} "
+                         f"exceeds 0.5 of the conduction time {t_conduction:.3g} of the smallest grain (allowed: "
                          f"heat_every <= {int(0.5 * t_conduction / dt)} at this point)")
+    return dt, t_conduction
+
+
+def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, vd: float = 0.1,
+                      options: CellOptions | None = None, **changes) -> dict:
+    """Deck variables for one phase-diagram point (see module doc): the gap h, the drive's v_D and
+    the model options (CellOptions, the paper preset; `changes` replace single options by name)."""
+    try:
+        o = replace(options or CellOptions(), **changes)
+    except TypeError:
+        bad = [k for k in changes if k not in option_names()]
+        raise TypeError(f"unexpected keyword argument {bad[0]!r}" if bad else "bad option") from None
+    o.check()
+    if G <= 0 or M <= 0 or h_over_delta <= 0 or h <= 0 or vd <= 0:
+        raise ValueError("G, M, h/Delta, h, v_D and dtheta_m must be > 0")
+    sigma = 1.0
+    cp = 1.0 / (M * o.dtheta_m)
+    ks = vd * h / (G * o.dtheta_m)
+    delta = h / h_over_delta
+    kd = o.tau_p_over_sigma * sigma / delta
+    eta = viscosity_from_viscous_number(o.viscous_number, o.mu, vd, sigma) if o.eta is None else o.eta
+    dt, _ = time_step(o, cp, ks)
     return {
-        "E": E, "nu": nu, "e": e, "mu": mu, "eta": eta,
-        "cp": cp, "ks": ks, "theta0": theta0, "theta_m": theta0 + dtheta_m,
-        "latent": latent_factor * cp * dtheta_m, "max_melt_depth": max_melt_depth,
-        "sigma_u": sigma_u, "melt_modulus": melt_modulus_fraction * E, "bond_springs": bond_springs, "broken_bond": broken_bond,
-        "heat_loss_temperature": heat_loss_temperature, "edge_contact_heat": edge_contact_heat,
-        "wall_contain": wall_contain, "heat_every": heat_every, "ledger": ledger,
-        "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if etad is None else etad,
+        "E": o.E, "nu": o.nu, "e": o.e, "mu": o.mu, "eta": eta,
+        "cp": cp, "ks": ks, "theta0": o.theta0, "theta_m": o.theta0 + o.dtheta_m,
+        "latent": o.latent_factor * cp * o.dtheta_m, "max_melt_depth": o.max_melt_depth,
+        "sigma_u": bond_strength(o, sigma), "melt_modulus": o.melt_modulus_fraction * o.E,
+        "bond_springs": o.bond_springs, "broken_bond": o.broken_bond,
+        "heat_loss_temperature": o.heat_loss_temperature, "edge_contact_heat": o.edge_contact_heat,
+        "wall_contain": o.wall_contain, "heat_every": o.heat_every, "ledger": o.ledger,
+        "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if o.etad is None else o.etad,
         "dt": dt,
         # for information
         "t_gamma": h / vd, "Delta": delta, "G": G, "M": M, "h_over_delta": h_over_delta,
-        "tau_p_over_sigma": tau_p_over_sigma,
+        "tau_p_over_sigma": o.tau_p_over_sigma,
     }
 
 

@@ -62,7 +62,6 @@ from __future__ import annotations
 
 import argparse
 import fcntl
-import inspect
 import itertools
 import json
 import os
@@ -337,8 +336,7 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
     try:
         p = params_mod.shear_cell_params(G, M, r, h=geometry["h"], **overrides)
     except TypeError as err:
-        allowed = [n for n in inspect.signature(params_mod.shear_cell_params).parameters
-                   if n not in ("G", "M", "h_over_delta", "h")]
+        allowed = ["vd"] + params_mod.option_names()
         raise SweepError(f"sweep run: --set: {err}; allowed names: {', '.join(allowed)}")
     except ValueError as err:
         raise SweepError(f"sweep run: {err}")
