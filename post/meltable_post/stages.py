@@ -129,6 +129,12 @@ def _glyphs(cloud):
                                                                                  phi_resolution=14))
 
 
+def _bar(title: str) -> dict:
+    """A vertical colour bar at the right edge of its picture."""
+    return {"title": title, "vertical": True, "position_x": 0.86, "position_y": 0.15, "width": 0.08,
+            "height": 0.7, "title_font_size": 12, "label_font_size": 10, "fmt": "%.1f"}
+
+
 def render(snaps: dict, theta0: float, dtheta_m: float, titles: dict, png: Path):
     """Two rows of STAGES pictures: grains by temperature, clustered grains by cluster size."""
     import pyvista as pv
@@ -142,10 +148,11 @@ def render(snaps: dict, theta0: float, dtheta_m: float, titles: dict, png: Path)
         g = _glyphs(cloud)
         g["theta"] = np.repeat((snap["f_Temp"] - theta0) / dtheta_m, g.n_points // len(snap))
         plotter.add_mesh(g, scalars="theta", cmap="inferno", clim=(0.0, 1.2), show_scalar_bar=col == len(STAGES) - 1,
-                         scalar_bar_args={"title": "(theta-theta0)/dtheta_m", "vertical": True})
+                         scalar_bar_args=_bar("theta_hat"))
         plotter.add_text(titles[stage], font_size=9)
         plotter.view_xy()
         plotter.enable_parallel_projection()
+        plotter.camera.zoom(1.35)
         plotter.subplot(1, col)
         sizes = cluster_sizes(snap["c_cl"])
         welded = (sizes >= 2) & (snap["c_cl"] > 0)
@@ -154,14 +161,14 @@ def render(snaps: dict, theta0: float, dtheta_m: float, titles: dict, png: Path)
             g["log2 size"] = np.repeat(np.log2(sizes[welded]), g.n_points // int(welded.sum()))
             plotter.add_mesh(g, scalars="log2 size", cmap="viridis", clim=(1.0, np.log2(n)),
                              show_scalar_bar=col == len(STAGES) - 1,
-                             scalar_bar_args={"title": "log2 cluster size", "vertical": True})
+                             scalar_bar_args=_bar("log2 size"))
         outline = _glyphs(_spheres(snap, ~welded))
         plotter.add_mesh(outline, color=[0.85, 0.85, 0.85], opacity=0.15)
         plotter.add_text(f"clusters: {int(welded.sum())} grains, largest {int(sizes[welded].max()) if welded.any() else 0}",
                          font_size=8)
         plotter.view_xy()
         plotter.enable_parallel_projection()
-    plotter.link_views()
+        plotter.camera.zoom(1.35)
     png = Path(png)
     png.parent.mkdir(parents=True, exist_ok=True)
     tmp = png.with_name(png.stem + ".tmp.png")
