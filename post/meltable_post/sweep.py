@@ -865,6 +865,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the C2 line")
     c.add_argument("--tables", help="folder for phase_diagram_h<h/Delta>.csv, one table per h/Delta "
                                     "(default: the sweep folder)")
+    c.add_argument("--figures", help="folder for phase_diagram.png and typical_runs.png (default: the sweep folder)")
     c.add_argument("--reanalyse", action="store_true",
                    help="classify every finished point again from its logs first (rewrites its summary.json)")
     pb = sub.add_parser("publish", help="copy the finished points' small results (summary, events, series) "
@@ -885,10 +886,12 @@ def cmd_collect(a):
         raise SweepError(f"sweep collect: no */summary.json in {d}")
     write_table(rows, d)
     write_ratio_tables(rows, Path(a.tables) if a.tables else d)
-    plot_phase_diagram(rows, d / "phase_diagram.png", a.v_ratio)
-    plot_typical_runs(rows, d, d / "typical_runs.png")
+    figures = Path(a.figures) if a.figures else d
+    figures.mkdir(parents=True, exist_ok=True)
+    plot_phase_diagram(rows, figures / "phase_diagram.png", a.v_ratio)
+    plot_typical_runs(rows, d, figures / "typical_runs.png")
     ok = sum(1 for r in rows if r["agrees"])
-    print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, phase_diagram.png, "
+    print(f"{len(rows)} runs, {ok} as predicted; wrote {d}/points.csv, points.h5, {figures}/phase_diagram.png, "
           "typical_runs.png")
     print("\n".join(agreement_lines(rows)))
     for r in rows:

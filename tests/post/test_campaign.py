@@ -52,7 +52,7 @@ def test_published_points_redraw_the_tables_without_the_sweep(tmp_path):
     p = cli("collect", str(sw), "--tables", str(tmp_path / "from_sweep"))
     assert p.returncode == 0, p.stderr
     shutil.rmtree(sw)
-    p = cli("collect", str(pub), "--tables", str(tables))
+    p = cli("collect", str(pub), "--tables", str(tables), "--figures", str(tmp_path / "figures"))
     assert p.returncode == 0, p.stderr
     assert "h/Delta = 0.1: 2 runs;" in p.stdout and "0.00 core-hours" in p.stdout
     table = (tables / "phase_diagram_h0.1.csv").read_text().splitlines()
@@ -61,7 +61,7 @@ def test_published_points_redraw_the_tables_without_the_sweep(tmp_path):
     assert len(table) == 3 and "cell" in header and "core_s" in header
     assert table[1].split(",")[header.index("cell")] == "walls"
     for png in ("phase_diagram.png", "typical_runs.png"):
-        assert (pub / png).stat().st_size > 10000
+        assert (tmp_path / "figures" / png).stat().st_size > 10000 and not (pub / png).exists()
 
 
 def test_killed_run_costs_only_the_runs_that_finished(tmp_path):
