@@ -185,101 +185,86 @@ def _f(x):
     return None if not math.isfinite(x) else x
 
 
-def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: Thresholds | None = None,
-            melted_through: str | None = None) -> dict:
-    """Events and class of one run (module doc).  Returns {"events": [...], "summary": {...}}.
+def event_row(k: int, events, series: dict, tn, peak_melt, melts, melting_rows, kd, vd, sigma) -> dict:
+    """One row of events.csv: slip k (events.find_events) with the melt, heat, bonds, gap and
+    clusters around it; its interval after the slip is filled by interval_label."""
+    step, melt, theta, n = series["step"], series["melt_fraction"], series["theta_hat"], len(series["time"])
+    ev = events[k]
+    # the peak of the grains' shear stress in the stick before the slip: where welds crush
+    stick_start = events[k - 1].end if k > 0 else 0
+    peak = stick_start + int(np.argmax(series["tau"][stick_start:ev.start + 1]))
+    nxt_any = events[k + 1].start if k + 1 < len(events) else None
+    later_melting = [r for r in melting_rows if r > ev.start]
+    nxt_melt = later_melting[0] if later_melting else None
+    stop = nxt_melt if nxt_melt is not None else n
+    after = slice(ev.end, max(stop, ev.end + 1))
+    row = {
+        "event": k + 1,
+        "start_step": int(step[ev.start]), "end_step": int(step[ev.end]),
+        "t_start": ev.t_start, "t_end": ev.t_end,
+        "t_start_t_gamma": float(tn[ev.start]), "t_end_t_gamma": float(tn[ev.end]),
+        "stress_drop": ev.stress_drop, "stress_drop_over_sigma": ev.stress_drop / sigma,
+        "peak_drive_stress_over_sigma": float(kd * (series["x_driver"][ev.start] - series["x_wall"][ev.start])) / sigma,
+        "slip": ev.slip, "v_star": ev.peak_velocity, "v_star_over_v_D": ev.peak_velocity / vd,
+        "peak_melt_fraction": peak_melt[k], "melts": bool(melts[k]),
+        "theta_hat_before": float(theta[ev.start]), "theta_hat_after": float(theta[ev.end]),
+        "theta_hat_peak": float(theta[ev.start:stop].max()),
+        "theta_hat_min_before_next": float(theta[after].min()),
+        "melt_min_before_next": float(melt[after].min()),
+        "bonds_before": float(series["bonds"][ev.start]), "bonds_after": float(series["bonds"][ev.end]),
+        "bonds_at_peak": float(series["bonds"][peak]), "peak_step": int(step[peak]),
+        "bonds_broken": None, "bonds_broken_before_next": None, "bonds_broken_from_peak": None,
+        "gap_before": float(series["gap"][ev.start]), "gap_after": float(series["gap"][ev.end]),
+        "clusters_before": None, "clusters_after": None,
+        "largest_cluster_before": None, "largest_cluster_after": None,
+        "clusters_at_peak": None, "largest_cluster_at_peak": None,
+        "to_next_t_gamma": float(tn[nxt_any] - tn[ev.start]) if nxt_any is not None else None,
+        "to_next_melting_t_gamma": (float(tn[nxt_melt] - tn[ev.start])
+                                    if melts[k] and nxt_melt is not None else None),
+        "interval": None,
+    }
+    for name in ("clusters", "largest_cluster"):
+        if name in series:
+            row[f"{name}_before"] = float(series[name][ev.start])
+            row[f"{name}_after"] = float(series[name][ev.end])
+            row[f"{name}_at_peak"] = float(series[name][peak])
+    if "broken_tension" in series and "broken_shear" in series:
+        broken = series["broken_tension"] + series["broken_shear"]
+        row["bonds_broken"] = float(broken[ev.end] - broken[ev.start])
+        row["bonds_broken_from_peak"] = float(broken[ev.end] - broken[peak])
+        if nxt_any is not None:
+            row["bonds_broken_before_next"] = float(broken[nxt_any] - broken[ev.end])
+    return row
 
-    melted_through: the wall fix's melt-through error that ended the run (melt_through_error);
-    with melt above refrozen_max at the end, the run's last interval is judged not_refrozen."""
-    th = thresholds or Thresholds()
-    t, step = series["time"], series["step"]
-    n = len(t)
-    if n < 3:
-        raise RegimeError(f"regime: only {n} thermo rows; need at least 3")
-    t_gamma = series["gap"][0] / vd
-    tn = t / t_gamma
-    melt, theta = series["melt_fraction"], series["theta_hat"]
-    events, noise = find_events(t, series["x_driver"], series["x_wall"], series["v_wall"], series["tau"],
-                                kd, vd, v_factor=th.v_factor, noise_factor=th.noise_factor)
-    # peak melt from the slip to the next slip (melting or not: the next event bounds the slip's own melt)
-    peak_melt = []
-    for k, ev in enumerate(events):
-        stop = events[k + 1].start if k + 1 < len(events) else n
-        peak_melt.append(float(melt[ev.start:stop].max()))
-    melts = [pm > th.melt_min for pm in peak_melt]
-    melting_rows = [ev.start for ev, m in zip(events, melts) if m]
-    rows = []
-    labels = []
-    for k, ev in enumerate(events):
-        # the peak of the grains' shear stress in the stick before the slip: where welds crush
-        stick_start = events[k - 1].end if k > 0 else 0
-        peak = stick_start + int(np.argmax(series["tau"][stick_start:ev.start + 1]))
-        nxt_any = events[k + 1].start if k + 1 < len(events) else None
-        later_melting = [r for r in melting_rows if r > ev.start]
-        nxt_melt = later_melting[0] if later_melting else None
-        stop = nxt_melt if nxt_melt is not None else n
-        after = slice(ev.end, max(stop, ev.end + 1))
-        row = {
-            "event": k + 1,
-            "start_step": int(step[ev.start]), "end_step": int(step[ev.end]),
-            "t_start": ev.t_start, "t_end": ev.t_end,
-            "t_start_t_gamma": float(tn[ev.start]), "t_end_t_gamma": float(tn[ev.end]),
-            "stress_drop": ev.stress_drop, "stress_drop_over_sigma": ev.stress_drop / sigma,
-            "peak_drive_stress_over_sigma": float(kd * (series["x_driver"][ev.start] - series["x_wall"][ev.start])) / sigma,
-            "slip": ev.slip, "v_star": ev.peak_velocity, "v_star_over_v_D": ev.peak_velocity / vd,
-            "peak_melt_fraction": peak_melt[k], "melts": bool(melts[k]),
-            "theta_hat_before": float(theta[ev.start]), "theta_hat_after": float(theta[ev.end]),
-            "theta_hat_peak": float(theta[ev.start:stop].max()),
-            "theta_hat_min_before_next": float(theta[after].min()),
-            "melt_min_before_next": float(melt[after].min()),
-            "bonds_before": float(series["bonds"][ev.start]), "bonds_after": float(series["bonds"][ev.end]),
-            "bonds_at_peak": float(series["bonds"][peak]), "peak_step": int(step[peak]),
-            "bonds_broken": None, "bonds_broken_before_next": None, "bonds_broken_from_peak": None,
-            "gap_before": float(series["gap"][ev.start]), "gap_after": float(series["gap"][ev.end]),
-            "clusters_before": None, "clusters_after": None,
-            "largest_cluster_before": None, "largest_cluster_after": None,
-            "clusters_at_peak": None, "largest_cluster_at_peak": None,
-            "to_next_t_gamma": float(tn[nxt_any] - tn[ev.start]) if nxt_any is not None else None,
-            "to_next_melting_t_gamma": (float(tn[nxt_melt] - tn[ev.start])
-                                        if melts[k] and nxt_melt is not None else None),
-            "interval": None,
-        }
-        for name in ("clusters", "largest_cluster"):
-            if name in series:
-                row[f"{name}_before"] = float(series[name][ev.start])
-                row[f"{name}_after"] = float(series[name][ev.end])
-                row[f"{name}_at_peak"] = float(series[name][peak])
-        if "broken_tension" in series and "broken_shear" in series:
-            broken = series["broken_tension"] + series["broken_shear"]
-            row["bonds_broken"] = float(broken[ev.end] - broken[ev.start])
-            row["bonds_broken_from_peak"] = float(broken[ev.end] - broken[peak])
-            if nxt_any is not None:
-                row["bonds_broken_before_next"] = float(broken[nxt_any] - broken[ev.end])
-        if melts[k]:
-            refrozen = row["melt_min_before_next"] <= th.refrozen_max
-            cooled = row["theta_hat_min_before_next"] <= th.theta_cooled
-            label = "not_refrozen" if not refrozen else ("refrozen_cooled" if cooled else "refrozen_hot")
-            tail = nxt_melt is None
-            through = tail and melted_through is not None and melt[-1] > th.refrozen_max
-            if through:
-                label = "not_refrozen"
-            judged = (not tail or through or tn[-1] - tn[ev.end] >= th.tail_min_t_gamma
-                      or label == "refrozen_cooled")
-            row["interval"] = (f"{label} (melted through)" if through else
-                               label if judged else f"{label} (tail too short, not judged)")
-            if judged:
-                labels.append(label)
-        rows.append(row)
 
+def interval_label(row: dict, ev, tail: bool, tn, melt, th: Thresholds, melted_through) -> str | None:
+    """Sets row["interval"], the interval after a melting slip (not_refrozen, refrozen_hot,
+    refrozen_cooled); returns the label where it is judged, else None.  tail: no melting
+    slip follows."""
+    refrozen = row["melt_min_before_next"] <= th.refrozen_max
+    cooled = row["theta_hat_min_before_next"] <= th.theta_cooled
+    label = "not_refrozen" if not refrozen else ("refrozen_cooled" if cooled else "refrozen_hot")
+    through = tail and melted_through is not None and melt[-1] > th.refrozen_max
+    if through:
+        label = "not_refrozen"
+    judged = (not tail or through or tn[-1] - tn[ev.end] >= th.tail_min_t_gamma
+              or label == "refrozen_cooled")
+    row["interval"] = (f"{label} (melted through)" if through else
+                       label if judged else f"{label} (tail too short, not judged)")
+    return label if judged else None
+
+
+def classify(melt, tn, labels, n_events: int, melting_rows, th: Thresholds, melted_through) -> tuple[str, list]:
+    """The run's regime and its reasons, from the judged interval labels (module doc)."""
     reasons = []
     max_melt = float(melt.max())
-    if max_melt <= th.melt_min and len(events) >= th.min_slips:
+    if max_melt <= th.melt_min and n_events >= th.min_slips:
         regime = NON_MELTING
         reasons.append(f"the melt fraction never exceeds {th.melt_min:g} (max {max_melt:.3g}) "
-                       f"over {len(events)} slip events")
+                       f"over {n_events} slip events")
     elif max_melt <= th.melt_min:
         regime = UNDETERMINED
-        reasons.append(f"no melt, but only {len(events)} slip events (min_slips {th.min_slips:g}): too short to tell")
+        reasons.append(f"no melt, but only {n_events} slip events (min_slips {th.min_slips:g}): too short to tell")
     elif labels:
         counts = Counter(labels)
         best = max(counts.values())
@@ -300,29 +285,31 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
         else:
             regime = UNDETERMINED
             reasons.append("the run melts but no interval after a melting slip can be judged")
-
     if melted_through is not None:
         reasons.append(f"the run ended as the gouge melted through (melt fraction {float(melt[-1]):.3g}): "
                        f"{melted_through}")
+    return regime, reasons
 
+
+def run_summary(regime, reasons, rows, labels, melts, series, tn, t_gamma, noise, th, melted_through) -> dict:
+    """summary.json's fields of meltable_post.regime (module doc)."""
     def median(key, only_melting):
         vals = [r[key] for r in rows if r[key] is not None and (r["melts"] or not only_melting)]
         return _f(np.median(vals)) if vals else None
 
-    if regime == UNDETERMINED:
-        reasons.append(length_hint(float(tn[-1] - tn[0]), TAU_P_OVER_SIGMA * sigma / (kd * vd) / t_gamma))
     melted = regime not in (NON_MELTING,)
-    summary = {
+    step = series["step"]
+    return {
         "regime": regime,
         "reasons": reasons,
-        "events": len(events),
+        "events": len(rows),
         "melting_events": int(sum(melts)),
         "interval_labels": dict(Counter(labels)),
         "recurrence_t_gamma": (median("to_next_melting_t_gamma", True) if melted and sum(melts) >= 2
                                else median("to_next_t_gamma", False)),
         "v_star_over_v_D": median("v_star_over_v_D", melted and any(melts)),
         "stress_drop_over_sigma": median("stress_drop_over_sigma", melted and any(melts)),
-        "max_melt_fraction": max_melt,
+        "max_melt_fraction": float(series["melt_fraction"].max()),
         # the gap at the start of successive slips: its mean change per cycle (None below 2 slips)
         "gap_drift_per_cycle": (_f((rows[-1]["gap_before"] - rows[0]["gap_before"]) / (len(rows) - 1))
                                 if len(rows) >= 2 else None),
@@ -337,6 +324,42 @@ def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: 
                                   if "largest_cluster" in series else None),
         "melted_through": melted_through,
     }
+
+
+def analyse(series: dict, kd: float, vd: float, sigma: float = 1.0, thresholds: Thresholds | None = None,
+            melted_through: str | None = None) -> dict:
+    """Events and class of one run (module doc).  Returns {"events": [...], "summary": {...}}.
+
+    melted_through: the wall fix's melt-through error that ended the run (melt_through_error);
+    with melt above refrozen_max at the end, the run's last interval is judged not_refrozen."""
+    th = thresholds or Thresholds()
+    t = series["time"]
+    n = len(t)
+    if n < 3:
+        raise RegimeError(f"regime: only {n} thermo rows; need at least 3")
+    t_gamma = series["gap"][0] / vd
+    tn = t / t_gamma
+    melt = series["melt_fraction"]
+    events, noise = find_events(t, series["x_driver"], series["x_wall"], series["v_wall"], series["tau"],
+                                kd, vd, v_factor=th.v_factor, noise_factor=th.noise_factor)
+    # peak melt from the slip to the next slip (melting or not: the next event bounds the slip's own melt)
+    peak_melt = [float(melt[ev.start:(events[k + 1].start if k + 1 < len(events) else n)].max())
+                 for k, ev in enumerate(events)]
+    melts = [pm > th.melt_min for pm in peak_melt]
+    melting_rows = [ev.start for ev, m in zip(events, melts) if m]
+    rows, labels = [], []
+    for k, ev in enumerate(events):
+        row = event_row(k, events, series, tn, peak_melt, melts, melting_rows, kd, vd, sigma)
+        if melts[k]:
+            tail = not [r for r in melting_rows if r > ev.start]
+            label = interval_label(row, ev, tail, tn, melt, th, melted_through)
+            if label:
+                labels.append(label)
+        rows.append(row)
+    regime, reasons = classify(melt, tn, labels, len(events), melting_rows, th, melted_through)
+    if regime == UNDETERMINED:
+        reasons.append(length_hint(float(tn[-1] - tn[0]), TAU_P_OVER_SIGMA * sigma / (kd * vd) / t_gamma))
+    summary = run_summary(regime, reasons, rows, labels, melts, series, tn, t_gamma, noise, th, melted_through)
     return {"events": rows, "summary": summary}
 
 
