@@ -45,7 +45,7 @@ h/Delta, one-order bands; the paper's Fig. 3a) and DIR/typical_runs.png
 changed by one part in a million times replica_offset(k) (0, +1, -1,
 +2, -2, ...: replica 0 is the point itself, in its usual folder; replica k
 > 0 in DIR/G<g>_M<m>_r<h/Delta>_rep<k>/).  The runs are chaotic: such a
-change gives other slips from the first one on (docs/phase-diagram.md).
+change gives other slips from the first one on (bench/records/2026-12-17-phase-diagram-walls.md).
 `collect` then also writes DIR/points_by_majority.csv, one row per point:
 the regimes of its replicas and the majority (more than half of them; else
 "split"), which phase_diagram.png then shows, with the count of agreeing
@@ -110,8 +110,8 @@ class SweepError(RuntimeError):
     pass
 
 
-def point_name(G: float, M: float, r: float, replica: int = 0) -> str:
-    return f"G{G:g}_M{M:g}_r{r:g}" + (f"_rep{replica}" if replica else "")
+def point_name(G: float, M: float, r: float, replica: int = 0, seed: int | None = None) -> str:
+    return f"G{G:g}_M{M:g}_r{r:g}" + (f"_rep{replica}" if replica else "") + (f"_seed{seed}" if seed is not None else "")
 
 
 # the time step of replica k: dt (1 + replica_offset(k) REPLICA_DT_STEP)
@@ -260,21 +260,22 @@ def _run(cmd, cwd, log_path, timeout=None, progress=None):
     return proc.returncode, error
 
 
-def packing_dir(sweep_dir: Path, size: str, cell: str = "walls") -> Path:
-    return sweep_dir / (f"packing_{size}" if cell == "walls" else f"packing_{cell}_{size}")
+def packing_dir(sweep_dir: Path, size: str, cell: str = "walls", seed: int | None = None) -> Path:
+    name = f"packing_{size}" if cell == "walls" else f"packing_{cell}_{size}"
+    return sweep_dir / (name + (f"_seed{seed}" if seed is not None else ""))
 
 
-def prepare_packing(sweep_dir: Path, size: str, cfg: dict, cell: str = "walls") -> Path:
-    """DIR/packing_<size>/prepared.data (the periodic cell: packing_periodic_<size>),
-    made once (a file lock serialises concurrent callers)."""
-    pack = packing_dir(sweep_dir, size, cell)
+def prepare_packing(sweep_dir: Path, size: str, cfg: dict, cell: str = "walls", seed: int | None = None) -> Path:
+    """DIR/packing_<size>/prepared.data (the periodic cell: packing_periodic_<size>; another
+    seed than the size's: ..._seed<seed>), made once (a file lock serialises concurrent callers)."""
+    pack = packing_dir(sweep_dir, size, cell, seed)
     pack.mkdir(parents=True, exist_ok=True)
     prepared = pack / "prepared.data"
     with open(pack / ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if prepared.exists():
             return prepared
-        deck, variables = packing_deck(pack, size, cell)
+        deck, variables = packing_deck(pack, size, cell, seed)
         cmd = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"], "-in", str(deck), "-log", "log.prepare",
                                                     "-screen", "none"]
         for k, v in variables.items():
@@ -286,14 +287,17 @@ def prepare_packing(sweep_dir: Path, size: str, cfg: dict, cell: str = "walls") 
     return prepared
 
 
-def packing_deck(pack: Path, size: str, cell: str) -> tuple[Path, dict]:
-    """Write the loose packing into pack; the preparation deck and its variables."""
+def packing_deck(pack: Path, size: str, cell: str, seed: int | None = None) -> tuple[Path, dict]:
+    """Write the loose packing into pack (the size's, or with another seed); the preparation
+    deck and its variables."""
     from .packing import periodic_cell, shear_cell
+    spec = CELL_SIZES[cell][size]["packing"]
+    spec = dict(spec, seed=seed) if seed is not None else spec
     if cell == "periodic":
-        geo = periodic_cell(str(pack / "periodic.data"), **PERIODIC_SIZES[size]["packing"])
+        geo = periodic_cell(str(pack / "periodic.data"), **spec)
         return PREPARE_PERIODIC_DECK, dict(periodic_prepare_variables(geo, prepared="prepared.data.tmp"),
                                            **PERIODIC_SIZES[size]["prepare"])
-    geo = shear_cell(str(pack / "shear.data"), **SIZES[size]["packing"])
+    geo = shear_cell(str(pack / "shear.data"), **spec)
     return PREPARE_DECK, {"deckdir": PREPARE_DECK.parent, "area": geo["area"], "ntop": geo["n_wall"],
                           "data": "shear.data", "prepared": "prepared.data.tmp", **SIZES[size]["prepare"]}
 
@@ -358,7 +362,10 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
         # (replica 0 keeps the settings of a sweep without replicas: such a sweep goes on)
         p["dt"] = p["dt"] * replica_dt_factor(replica)
         settings.update(replica=replica, dt_factor=replica_dt_factor(replica))
-    pdir = sweep_dir / point_name(G, M, r, replica)
+    seed = getattr(a, "packing_seed", None)
+    if seed is not None:
+        settings["packing_seed"] = seed
+    pdir = sweep_dir / point_name(G, M, r, replica, seed)
     pj = pdir / "params.json"
     if pj.exists():
         old = json.loads(pj.read_text())
@@ -479,7 +486,8 @@ def run_point(pdir: Path, cfg: dict) -> dict:
     settings = pj["settings"]
     nsteps = settings["nsteps"]
     prepared = (Path(pj["prepared"]) if pj.get("prepared")
-                else prepare_packing(pdir.parent, settings["size"], cfg, settings.get("cell", "walls")))
+                else prepare_packing(pdir.parent, settings["size"], cfg, settings.get("cell", "walls"),
+                                     settings.get("packing_seed")))
     t0 = time.time()
     rc, error, how = run_legs(pdir, pj, cfg, prepared)
     wall = time.time() - t0
@@ -568,7 +576,7 @@ exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str
 TABLE_FIELDS = ["point", "G", "M", "h_over_delta", "regime", "predicted_regime", "predicted_regime_measured_v",
                 "agrees", "line_distance", "events", "melting_events", "recurrence_t_gamma", "v_star_over_v_D",
                 "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s", "replica",
-                "dt_factor", "cell", "np", "core_s", "reasons"]
+                "dt_factor", "packing_seed", "cell", "np", "core_s", "reasons"]
 MAJORITY_FIELDS = ["G", "M", "h_over_delta", "replicas", "regimes", "majority", "majority_count", "predicted_regime",
                    "agrees", "line_distance"]
 MARKERS = {"cyclic": ("o", "tab:green"), "fully_melting": ("s", "tab:red"), "non_melting": ("^", "tab:blue"),
@@ -589,8 +597,15 @@ def table(sweep_dir: Path) -> list[dict]:
             if (sj.parent / "params.json").exists() else {}
         row["replica"] = settings.get("replica", 0)
         row["dt_factor"] = settings.get("dt_factor", 1.0)
+        row["packing_seed"] = settings.get("packing_seed")
         rows.append(row)
-    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0, r["replica"]))
+    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0, r["replica"],
+                                       -1 if r.get("packing_seed") is None else r["packing_seed"]))
+
+
+def has_replicas(rows) -> bool:
+    """Whether a point (G, M, h/Delta) has more than one run: replicas or other packings."""
+    return len({(r["h_over_delta"], r["G"], r["M"]) for r in rows}) < len(rows)
 
 
 def by_majority(rows) -> list[dict]:
@@ -601,7 +616,7 @@ def by_majority(rows) -> list[dict]:
         groups.setdefault((r["h_over_delta"], r["G"], r["M"]), []).append(r)
     out = []
     for (hd, G, M), reps in sorted(groups.items(), key=lambda kv: tuple(v or 0 for v in kv[0])):
-        reps = sorted(reps, key=lambda r: r["replica"])
+        reps = sorted(reps, key=lambda r: (r["replica"], -1 if r.get("packing_seed") is None else r["packing_seed"]))
         regimes = [str(r["regime"]) for r in reps]
         top = max(sorted(set(regimes)), key=regimes.count)
         count = regimes.count(top)
@@ -681,7 +696,7 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
     import matplotlib.pyplot as plt
     import numpy as np
     ratios = sorted({r["h_over_delta"] for r in rows})
-    if any(r["replica"] for r in rows):      # one marker per point: its replicas' majority
+    if has_replicas(rows):                    # one marker per point: its replicas' majority
         rows = [dict(m, regime=m["majority"]) for m in by_majority(rows)]
     fig, axes = plt.subplots(1, len(ratios), figsize=(5.5 * len(ratios), 4.8), squeeze=False)
     for ax, hd in zip(axes[0], ratios):
@@ -841,6 +856,8 @@ def _run_args(r):
                    help="runs per point, the time step of replica k changed by 1e-6 times 0, +1, -1, +2, ... "
                         "(default 1)")
     r.add_argument("--prepared", help="use this prepared packing (data file) instead of preparing one")
+    r.add_argument("--packing-seed", type=int, help="prepare the packing with this seed instead of the size's "
+                                                    "(its points are folders ..._seed<N>: replicas on other packings)")
     r.add_argument("--deck", default=str(DECK), help="shear-cell deck (default examples/shear_cell/in.shear_cell)")
     r.add_argument("--slurm", action="store_true", help="write DIR/sweep.slurm (job array) and submit nothing")
     r.add_argument("--slurm-time", default="24:00:00", help="time limit per task (default %(default)s)")
@@ -897,7 +914,7 @@ def cmd_collect(a):
     for r in rows:
         if r["regime"] == "undetermined":
             print(f"{r['point']}: undetermined: {r['reasons']}")
-    if any(r["replica"] for r in rows):
+    if has_replicas(rows):
         majority = by_majority(rows)
         write_majority_table(majority, d)
         ok = sum(1 for r in majority if r["agrees"])
@@ -916,6 +933,8 @@ def check_run_args(a):
         raise SweepError("sweep run: --nsteps must be >= 1")
     if not Path(a.deck).is_file():
         raise SweepError(f"sweep run: --deck {a.deck}: no such file")
+    if a.prepared and a.packing_seed is not None:
+        raise SweepError("sweep run: --prepared and --packing-seed: give one (a packing, or the seed of one to prepare)")
     if a.prepared and not Path(a.prepared).is_file():
         raise SweepError(f"sweep run: --prepared {a.prepared}: no such file")
     if not a.slurm and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
@@ -929,7 +948,7 @@ def make_points(a, cfg) -> tuple[Path, list[Path]]:
     out = Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     # the periodic cell's parameters need its prepared packing's height: prepared first
-    prepared = Path(a.prepared) if a.prepared else (prepare_packing(out, a.size, cfg, a.cell)
+    prepared = Path(a.prepared) if a.prepared else (prepare_packing(out, a.size, cfg, a.cell, a.packing_seed)
                                                     if a.cell == "periodic" else None)
     geometry = cell_geometry(a.cell, a.size, prepared)
     return out, [make_point(out, G, M, hd, a, overrides, variables, k, geometry, length)
@@ -972,10 +991,10 @@ def cmd_run(a, cfg):
     print(f"sweep {out}: {len(points)} points, {len(points) - len(todo)} done, {len(todo)} to run "
           f"({a.jobs} side by side, {a.np} ranks each)", flush=True)
     if todo and not a.prepared:
-        cells = {(s["size"], s.get("cell", "walls"))
+        cells = {(s["size"], s.get("cell", "walls"), s.get("packing_seed"))
                  for s in (json.loads((p / 'params.json').read_text())["settings"] for p in todo)}
-        for size, cell in cells:
-            prepare_packing(out, size, cfg, cell)
+        for size, cell, seed in cells:
+            prepare_packing(out, size, cfg, cell, seed)
     failures = run_points(points, cfg, a.jobs)
     if failures:
         sys.exit(f"error: {len(failures)} point(s) did not finish: {', '.join(failures)}")

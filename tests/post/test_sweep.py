@@ -319,3 +319,27 @@ def test_points_file_bad_input_is_refused_before_anything_runs(tmp_path, text, e
     p = run_points(out, text, *extra)
     assert p.returncode != 0 and words in p.stderr and "--points" in p.stderr
     assert not out.exists() and not calls(tmp_path)
+
+
+def test_packing_seed_runs_the_point_on_another_packing_as_a_replica(tmp_path):
+    """--packing-seed 7 prepares packing_quick_seed7 (another loose packing than the size's
+    seed 3) and runs the point in G1_M0.5_r0.1_seed7; collect counts the two runs of the
+    point as replicas (points_by_majority.csv)."""
+    out = tmp_path / "sw"
+    assert sweep(out, M=("0.5",)).returncode == 0
+    p = sweep(out, "--packing-seed", "7", M=("0.5",))
+    assert p.returncode == 0, p.stderr
+    assert (out / "G1_M0.5_r0.1_seed7" / "summary.json").exists()
+    a, b = (out / "packing_quick" / "shear.data").read_text(), (out / "packing_quick_seed7" / "shear.data").read_text()
+    assert a != b and len(a.splitlines()) == len(b.splitlines())
+    settings = json.loads((out / "G1_M0.5_r0.1_seed7" / "params.json").read_text())["settings"]
+    assert settings["packing_seed"] == 7
+    q = subprocess.run([sys.executable, "-m", "meltable_post.sweep", "collect", str(out)], capture_output=True,
+                       text=True, env=dict(os.environ, PYTHONPATH=str(POST)), timeout=120)
+    assert q.returncode == 0, q.stderr
+    assert "1 points by majority of their replicas" in q.stdout
+    rows = (out / "points.csv").read_text().splitlines()
+    seeds = [r.split(",")[rows[0].split(",").index("packing_seed")] for r in rows[1:]]
+    assert seeds == ["", "7"]
+    r = sweep(out, "--packing-seed", "7", "--prepared", str(out / "packing_quick" / "prepared.data"), M=("0.5",))
+    assert r.returncode != 0 and "--prepared and --packing-seed" in r.stderr
