@@ -23,22 +23,6 @@ namespace hs = meltable::history;
 namespace LIGGGHTS {
 namespace PairStyles {
 
-static bool by_tags(const MeltableBonds::Event &p, const MeltableBonds::Event &q)
-{
-  return p.tag_lo != q.tag_lo ? p.tag_lo < q.tag_lo : p.tag_hi < q.tag_hi;
-}
-
-/* (tag_lo, tag_hi, kind, contact point): a total order, so the lists and the
- * file do not depend on the number of ranks */
-static bool by_tags_kind_point(const MeltableBonds::Event &p, const MeltableBonds::Event &q)
-{
-  if (p.tag_lo != q.tag_lo) return p.tag_lo < q.tag_lo;
-  if (p.tag_hi != q.tag_hi) return p.tag_hi < q.tag_hi;
-  if (p.kind != q.kind) return p.kind < q.kind;
-  for (int d = 0; d < 3; d++)
-    if (p.x[d] != q.x[d]) return p.x[d] < q.x[d];
-  return false;
-}
 
 MeltableBonds::MeltableBonds(LAMMPS *lmp)
   : Pointers(lmp), breaks_step_(-1), warned_stretch_(false), store_(NULL), copies_this_step_(true),
@@ -227,10 +211,7 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       warned_stretch_ = true;
     }
   /* one entry per pair, the same whichever rank found it first */
-  std::sort(breaks_.begin(), breaks_.end(), by_tags_kind_point);
-  breaks_.erase(std::unique(breaks_.begin(), breaks_.end(),
-                            [](const Event &p, const Event &q) { return !by_tags(p, q) && !by_tags(q, p); }),
-                breaks_.end());
+  meltable::one_break_per_pair(breaks_);
 
   /* break the copies still bonded (their loads this step were computed with
    * the bond; from the next step on every copy agrees) */
@@ -257,7 +238,7 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       Event key;
       key.tag_lo = std::min(tag[i], tag[j]);
       key.tag_hi = std::max(tag[i], tag[j]);
-      if (!std::binary_search(breaks_.begin(), breaks_.end(), key, by_tags)) continue;
+      if (!std::binary_search(breaks_.begin(), breaks_.end(), key, meltable::pair_order)) continue;
       /* as a break in the loop (the springs' energy becomes heat) */
       double slots[hs::COUNT] = {};
       load_record(slots, rec);
@@ -389,7 +370,7 @@ void MeltableBonds::write_step_events()
   if (comm->me != 0 || !events_fp_) return;
   if (breaks_step_ == update->ntimestep) all.insert(all.end(), breaks_.begin(), breaks_.end());
   if (all.empty()) return;
-  std::sort(all.begin(), all.end(), by_tags_kind_point);
+  std::sort(all.begin(), all.end(), meltable::event_order);
   static const char *const names[4] = {"formed", "melted", "tension", "shear"};
   const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
   for (const Event &e : all)

@@ -32,6 +32,7 @@
 #include "atom.h"
 #include "fix_meltable_bond_store.h"
 #include "lmptype.h"
+#include "meltable_bond_events.h"
 #include "meltable_heat_kernel.h"
 #include "meltable_history.h"
 #include "pointers.h"
@@ -50,14 +51,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
  public:
   /* kinds of bond event (the order is the event file's tie-break) */
   enum EventKind { FORMED = 0, MELTED = 1, BROKEN_TENSION = 2, BROKEN_SHEAR = 3 };
-  struct Event {
-    int tag_lo, tag_hi, kind;
-    double x[3];            /* contact point (contact::contact_point) */
-    /* breaks: Eq. 3's elastic energy the break removed, U(delta_s, delta_b)
-     * - U(delta_s, 0) (negative for a compressed bond): a ledger item */
-    double normal_energy;
-    int stretched;          /* broken by the stretch limit (gap > half the skin) */
-  };
+  typedef meltable::BondEvent Event;   /* meltable_bond_events.h */
   /* a bit of the contact flag (unused by LIGGGHTS): the pair holds bond
    * state, so the pair loop evaluates it also when apart */
   static const int kBondFlag = 1 << 20;
