@@ -291,6 +291,21 @@ def classify(melt, tn, labels, n_events: int, melting_rows, th: Thresholds, melt
     return regime, reasons
 
 
+def cooling_efold(rows) -> float | None:
+    """The median e-folding time, in t_gamma, of theta_hat from the end of a melting slip to its
+    lowest value before the next slip: (t_next - t_end) / ln(theta_after/theta_min), over the
+    intervals where theta_hat falls (None where none does)."""
+    vals = []
+    for r in rows:
+        if not r["melts"] or r["to_next_t_gamma"] is None:
+            continue
+        th0, th1 = r["theta_hat_after"], r["theta_hat_min_before_next"]
+        span = r["to_next_t_gamma"] - (r["t_end_t_gamma"] - r["t_start_t_gamma"])
+        if th1 > 0 and th0 > th1 and span > 0:
+            vals.append(span / math.log(th0 / th1))
+    return _f(np.median(vals)) if vals else None
+
+
 def run_summary(regime, reasons, rows, labels, melts, series, tn, t_gamma, noise, th, melted_through) -> dict:
     """summary.json's fields of meltable_post.regime (module doc)."""
     def median(key, only_melting):
@@ -314,6 +329,8 @@ def run_summary(regime, reasons, rows, labels, melts, series, tn, t_gamma, noise
         "gap_drift_per_cycle": (_f((rows[-1]["gap_before"] - rows[0]["gap_before"]) / (len(rows) - 1))
                                 if len(rows) >= 2 else None),
         "granular_noise": noise,
+        # how fast the fault cools after a melting slip (compare the model's t_c, section 8)
+        "cooling_efold_t_gamma": cooling_efold(rows),
         "t_gamma": float(t_gamma),
         "duration_t_gamma": float(tn[-1] - tn[0]),
         "first_step": int(step[0]), "last_step": int(step[-1]),

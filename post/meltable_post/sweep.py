@@ -575,7 +575,8 @@ exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str
 
 TABLE_FIELDS = ["point", "G", "M", "h_over_delta", "regime", "predicted_regime", "predicted_regime_measured_v",
                 "agrees", "line_distance", "events", "melting_events", "recurrence_t_gamma", "v_star_over_v_D",
-                "stress_drop_over_sigma", "max_melt_fraction", "duration_t_gamma", "status", "wall_s", "replica",
+                "stress_drop_over_sigma", "max_melt_fraction", "cooling_efold_t_gamma", "t_c_t_gamma",
+                "heat_loss_ratio", "slips_starting_welded", "duration_t_gamma", "status", "wall_s", "replica",
                 "dt_factor", "packing_seed", "cell", "np", "core_s", "reasons"]
 MAJORITY_FIELDS = ["G", "M", "h_over_delta", "replicas", "regimes", "majority", "majority_count", "predicted_regime",
                    "agrees", "line_distance"]
@@ -592,6 +593,7 @@ def table(sweep_dir: Path) -> list[dict]:
         row["point"] = sj.parent.name
         row["reasons"] = "; ".join(s.get("reasons") or [])
         row["line_distance"] = c.get("line_distance")
+        row["t_c_t_gamma"] = s["G"] / s["M"] if s.get("G") and s.get("M") else None    # t_c = (G/M) t_gamma
         row["agrees"] = s.get("regime") == s.get("predicted_regime")
         settings = json.loads((sj.parent / "params.json").read_text())["settings"] \
             if (sj.parent / "params.json").exists() else {}

@@ -248,3 +248,19 @@ def test_cell_fields_by_hand():
     assert cell_fields({"gap": series["gap"]}, dict(p, periodic=1), [])["cell"] == "periodic"
     bare = cell_fields({"gap": series["gap"]}, p, [])
     assert bare["height_min_ratio"] == 4.5 / 6.2 and bare["lost_atoms"] is None and bare["theta_min"] is None
+
+
+def test_cooling_efold_of_constructed_intervals():
+    """theta_hat falls from 0.8 to 0.8/e^2 over 6 t_gamma (to_next 7, slip 1): e-fold 3; the
+    other melting interval from 0.9 to 0.9/e over 5: 5; the median of 3 and 5 is 4. A
+    non-melting slip, a last slip and an interval that warms are left out."""
+    from meltable_post.regime import cooling_efold
+    import math as _m
+
+    def row(melts, after, low, to_next, t0=0.0, t1=1.0):
+        return {"melts": melts, "theta_hat_after": after, "theta_hat_min_before_next": low,
+                "to_next_t_gamma": to_next, "t_start_t_gamma": t0, "t_end_t_gamma": t1}
+    rows = [row(True, 0.8, 0.8 / _m.e ** 2, 7.0), row(False, 0.5, 0.1, 4.0), row(True, 0.9, 0.9 / _m.e, 6.0),
+            row(True, 0.2, 0.3, 5.0), row(True, 0.9, 0.1, None)]
+    assert cooling_efold(rows) == pytest.approx(4.0, rel=1e-12)
+    assert cooling_efold([row(True, 0.2, 0.3, 5.0)]) is None
