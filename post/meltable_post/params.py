@@ -83,7 +83,9 @@ class CellOptions:
     bond_springs: "on" (paper) gives bonds shear, bending and twisting springs; "off" keeps Eq. 3's
     bonded branch alone.
     broken_bond: pair keyword (frozen_reference | hertz); heat_loss_temperature: fix wall/shear/spring
-    keyword (mean | face | layer); edge_contact_heat: fix melt/layer keyword (inside | split);
+    keyword (mean | face | layer); heat_loss_from: fix shear/periodic/spring keyword (faces: the
+    grains touching the cut, the paper's faces | layer: every grain by its own excess, the loss of
+    a well-mixed layer); edge_contact_heat: fix melt/layer keyword (inside | split);
     wall_contain: fix wall/shear/spring keyword contain (no | yes: the walls' centre planes hold
     the solid cores of molten grains, docs/model.md 10.21).
     heat_every: fix melt/layer keyword every (heat integrated every N steps; 1 = every step,
@@ -110,6 +112,7 @@ class CellOptions:
     bond_springs: str = "on"
     broken_bond: str = BROKEN_BOND
     heat_loss_temperature: str = "mean"
+    heat_loss_from: str = "faces"
     edge_contact_heat: str = "inside"
     wall_contain: str = "no"
     heat_every: int = 1
@@ -120,6 +123,7 @@ class CellOptions:
         """ValueError naming the first bad option."""
         for name, allowed in (("bond_springs", ("on", "off")), ("broken_bond", ("frozen_reference", "hertz")),
                               ("heat_loss_temperature", ("mean", "face", "layer")),
+                              ("heat_loss_from", ("faces", "layer")),
                               ("edge_contact_heat", ("inside", "split")), ("wall_contain", ("no", "yes")),
                               ("ledger", ("no", "yes"))):
             if getattr(self, name) not in allowed:
@@ -197,7 +201,8 @@ def shear_cell_params(G: float, M: float, h_over_delta: float, h: float = 8.0, v
         "latent": o.latent_factor * cp * o.dtheta_m, "max_melt_depth": o.max_melt_depth,
         "sigma_u": bond_strength(o, sigma), "melt_modulus": o.melt_modulus_fraction * o.E,
         "bond_springs": o.bond_springs, "broken_bond": o.broken_bond,
-        "heat_loss_temperature": o.heat_loss_temperature, "edge_contact_heat": o.edge_contact_heat,
+        "heat_loss_temperature": o.heat_loss_temperature, "heat_loss_from": o.heat_loss_from,
+        "edge_contact_heat": o.edge_contact_heat,
         "wall_contain": o.wall_contain, "heat_every": o.heat_every, "ledger": o.ledger,
         "sigma": sigma, "kd": kd, "vd": vd, "etad": 0.1 * math.sqrt(kd) if o.etad is None else o.etad,
         "dt": dt,
@@ -220,6 +225,7 @@ def periodic_cell_params(h: float, area: float, E: float = 1.0e4, sigma: float =
 
 # deck variables that are words (index style), with the default a parameter file without them gets
 WORD_VARIABLES = {"bond_springs": "on", "broken_bond": BROKEN_BOND, "heat_loss_temperature": "mean",
+                  "heat_loss_from": "faces",
                   "edge_contact_heat": "inside", "wall_contain": "no", "heat_every": 1, "ledger": LEDGER}
 
 
@@ -300,6 +306,9 @@ def main(argv=None):
     ap.add_argument("--eta", type=float, default=None, help="melt viscosity (overrides --viscous-number)")
     ap.add_argument("--tau-p-over-sigma", type=float, default=TAU_P_OVER_SIGMA,
                     help="the one peak stress tau_p/sigma: K_D = tau_p/Delta (default %(default)g, measured)")
+    ap.add_argument("--heat-loss-from", choices=("faces", "layer"), default="faces",
+                    help="periodic cell: which grains give q_b (fix shear/periodic/spring heat_loss_from; "
+                         "faces: those touching the cut, the paper's, default; layer: every grain)")
     ap.add_argument("--heat-loss-temperature", choices=("mean", "face", "layer"), default="mean",
                     help="wall loss of the fault mean from the face grains (paper's q_b, default), of the face "
                          "grains' own temperatures, or from the whole layer (fix wall/shear/spring)")
@@ -335,6 +344,7 @@ def main(argv=None):
                               bond_strength_fraction=a.bond_strength, bond_springs=a.bond_springs,
                               broken_bond=a.broken_bond, viscous_number=a.viscous_number, eta=a.eta,
                               tau_p_over_sigma=a.tau_p_over_sigma, heat_loss_temperature=a.heat_loss_temperature,
+                              heat_loss_from=a.heat_loss_from,
                               edge_contact_heat=a.edge_contact_heat, wall_contain=a.wall_contain,
                               dt_fraction=a.dt_fraction, heat_every=a.heat_every, ledger=a.ledger,
                               melt_modulus_fraction=a.melt_modulus)
