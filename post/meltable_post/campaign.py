@@ -118,7 +118,8 @@ def publish(sweep_dir: Path, dest: Path) -> list[str]:
 
 def cycle_times(events: list[dict], series: dict, G: float, M: float) -> dict | None:
     """The four times the paper marks on a cyclic run (its Fig. 3b), in t_gamma, for the
-    first melting slip that has a next slip (else None):
+    first melting slip that has a next slip, after the run's first slip where there is one (the
+    first starts from the unsheared packing), else None:
 
         t_slip      the slip's duration (events.csv: t_start_t_gamma to t_end_t_gamma)
         t_theta_m   from the slip's start to the first row where theta_hat reaches 1 within
@@ -128,7 +129,9 @@ def cycle_times(events: list[dict], series: dict, G: float, M: float) -> dict | 
 
     with the start times (slip_start, slip_end, next_start) that place them."""
     t, theta = series["t_over_t_gamma"], series["theta_hat"]
-    for k, ev in enumerate(events[:-1]):
+    order = list(range(1, len(events) - 1)) + [0]
+    for k in order[:max(0, len(events) - 1)]:
+        ev = events[k]
         if str(ev.get("melts")) not in ("True", "1", "true"):
             continue
         t0, t1 = float(ev["t_start_t_gamma"]), float(ev["t_end_t_gamma"])

@@ -100,3 +100,8 @@ def test_cycle_times_of_a_constructed_cycle():
     assert cycle_times(events, series(t, theta2), 2.0, 0.5)["t_theta_m"] == 1.0
     # no melting slip with a next one
     assert cycle_times(events[:2], series(t, theta), 2.0, 0.5) is None
+    # the first slip only where no later one will do
+    first = [dict(events[1], event="1"), dict(events[2], event="2", melts="False"), dict(events[2], event="3")]
+    assert cycle_times(first, series(t, theta), 2.0, 0.5)["event"] == 1
+    later = [dict(events[1], event="1"), dict(events[1], event="2"), dict(events[2], event="3")]
+    assert cycle_times(later, series(t, theta), 2.0, 0.5)["event"] == 2
