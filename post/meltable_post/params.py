@@ -270,19 +270,8 @@ def read_params(path) -> dict:
     return out
 
 
-def main(argv=None):
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.params",
-                        description="shear-cell deck variables from G, M, h/Delta (the paper preset; "
-                                    "docs/shear-cell.md), printed as LIGGGHTS variable lines, then C1-C3 as "
-                                    "comments",
-                        epilog="example: meltable params --G 1 --M 0.3 --h-over-delta 0.1 --h 6.6 > params.in")
-    ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number sigma v_D h/(k_s dtheta_m)")
-    ap.add_argument("--M", type=float, required=True, help="meltability sigma/(rho c_p dtheta_m)")
-    ap.add_argument("--h-over-delta", type=float, required=True,
-                    help="gouge thickness over the slip of a full stress drop, Delta = tau_p/K_D")
-    ap.add_argument("--h", type=float, default=8.0, help="gouge thickness in grain diameters (default 8)")
-    ap.add_argument("--vd", type=float, default=0.1, help="driver velocity v_D (default 0.1)")
+def _model_args(ap):
+    """The model options of the CLI (CellOptions)."""
     ap.add_argument("--latent-factor", type=float, default=1.0,
                     help="L_m = factor * c_p dtheta_m (paper: 1)")
     ap.add_argument("--max-melt-depth", type=float, default=MAX_MELT_DEPTH,
@@ -326,6 +315,22 @@ def main(argv=None):
     ap.add_argument("--dt-fraction", type=float, default=DT_FRACTION,
                     help="time step as a fraction of the Hertz collision time of two unit grains at unit "
                          "speed, capped by the conduction bound (default %(default)g; docs/model.md 10.28)")
+
+
+def build_parser():
+    from .cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.params",
+                        description="shear-cell deck variables from G, M, h/Delta (the paper preset; "
+                                    "docs/shear-cell.md), printed as LIGGGHTS variable lines, then C1-C3 as "
+                                    "comments",
+                        epilog="example: meltable params --G 1 --M 0.3 --h-over-delta 0.1 --h 6.6 > params.in")
+    ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number sigma v_D h/(k_s dtheta_m)")
+    ap.add_argument("--M", type=float, required=True, help="meltability sigma/(rho c_p dtheta_m)")
+    ap.add_argument("--h-over-delta", type=float, required=True,
+                    help="gouge thickness over the slip of a full stress drop, Delta = tau_p/K_D")
+    ap.add_argument("--h", type=float, default=8.0, help="gouge thickness in grain diameters (default 8)")
+    ap.add_argument("--vd", type=float, default=0.1, help="driver velocity v_D (default 0.1)")
+    _model_args(ap)
     ap.add_argument("--cell", choices=CELLS, default="periodic",
                     help="the paper's periodic cell (fix shear/periodic/spring, default; its packing from "
                          "examples/shear_cell/in.prepare_periodic) or the walled one (fix wall/shear/spring)")
@@ -334,6 +339,11 @@ def main(argv=None):
     ap.add_argument("--nsteps", type=int, default=100000, help="steps of the shear run (default 100000)")
     ap.add_argument("--thermo-every", type=int, default=1000, help="thermo interval in steps (default 1000)")
     ap.add_argument("--dump-every", type=int, default=100000, help="grain dump interval in steps (default 100000)")
+    return ap
+
+
+def main(argv=None):
+    ap = build_parser()
     a = ap.parse_args(argv)
     for name in ("nsteps", "thermo_every", "dump_every"):
         if getattr(a, name) < 1:
