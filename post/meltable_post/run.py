@@ -236,9 +236,8 @@ def stop(proc, grace: float = 10.0):
         proc.wait()
 
 
-def main(argv=None):
+def build_parser():
     from .cliutil import ArgumentParser
-    from .params import read_params
     ap = ArgumentParser(prog="python -m meltable_post.run",
                         description="run one LIGGGHTS deck with lmp_meltable under MPI, printing a progress "
                                     "line (step, t/t_gamma, tau/sigma, melt fraction, ETA) every few seconds",
@@ -259,6 +258,23 @@ def main(argv=None):
     ap.add_argument("--every", type=float, default=10.0, help="seconds between progress lines (default 10)")
     ap.add_argument("--quiet", action="store_true", help="no progress lines")
     ap.add_argument("--lmp", help="executable (default $MELTABLE_LMP, else build/lmp_meltable)")
+    return ap
+
+
+def progress_params(a, variables: dict, wdir: Path) -> dict:
+    """The parameter file's values (nsteps, vd) for the progress line: --params, else --var params."""
+    from .params import read_params
+    params_file = a.params or variables.get("params")
+    if not params_file:
+        return {}
+    path = Path(params_file) if Path(params_file).is_absolute() or a.params else wdir / params_file
+    if not path.is_file():
+        raise FileNotFoundError(f"parameter file {path} not found")
+    return read_params(path)
+
+
+def main(argv=None):
+    ap = build_parser()
     a = ap.parse_args(argv)
     if a.np < 1:
         raise ValueError(f"--np must be >= 1 (got {a.np})")
@@ -274,13 +290,7 @@ def main(argv=None):
     if not (Path(exe).is_file() or shutil.which(exe)):
         raise FileNotFoundError(f"--lmp {exe}: executable not found")
     variables = dict(a.var)
-    params_file = a.params or variables.get("params")
-    p = {}
-    if params_file:
-        path = Path(params_file) if Path(params_file).is_absolute() or a.params else wdir / params_file
-        if not path.is_file():
-            raise FileNotFoundError(f"parameter file {path} not found")
-        p = read_params(path)
+    p = progress_params(a, variables, wdir)
     nsteps = a.nsteps or (int(p["nsteps"]) if "nsteps" in p else None)
     cmd = launcher(a.np) + [exe, "-in", str(deck), "-log", a.log, "-screen", "none"]
     for k, v in a.var:
