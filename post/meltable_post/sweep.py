@@ -80,6 +80,7 @@ from .run import Progress, mpi_env, periodic_prepare_variables, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
 from .campaign import cycle_times, point_series, publish
+from .cost import estimate_lines, point_core_seconds
 from .logfile import loop_core_seconds
 
 REPO = Path(__file__).resolve().parents[2]
@@ -328,10 +329,10 @@ def steps_for_length(length_t_gamma: float, t_gamma: float, dt: float) -> int:
     return max(10000, int(-(-(length_t_gamma * t_gamma / dt) // 10000)) * 10000)
 
 
-def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None,
-               length_t_gamma: float | None = None) -> Path:
-    """Write the point's folder (params.json, params.in, in.cell, in.resume); returns it.
-    replica > 0: its time step times replica_dt_factor(replica), in a folder of its own.
+def plan_point(G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None,
+               length_t_gamma: float | None = None) -> tuple[dict, dict, object]:
+    """A point's deck variables, settings and C1-C3, written nowhere (make_point writes them).
+    replica > 0: its time step times replica_dt_factor(replica).
     geometry: cell_geometry of the point's cell (a.cell) and size.
     length_t_gamma: the run's length in t_gamma (a --points row), instead of --nsteps or the default."""
     cell = getattr(a, "cell", "walls")
@@ -365,7 +366,16 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
     seed = getattr(a, "packing_seed", None)
     if seed is not None:
         settings["packing_seed"] = seed
-    pdir = sweep_dir / point_name(G, M, r, replica, seed)
+    return p, settings, c
+
+
+def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int = 0, geometry: dict | None = None,
+               length_t_gamma: float | None = None) -> Path:
+    """Write the point's folder (params.json, params.in, in.cell, in.resume) as plan_point
+    plans it; returns it.  A folder made with other settings is refused."""
+    p, settings, c = plan_point(G, M, r, a, overrides, variables, replica, geometry, length_t_gamma)
+    nsteps = settings["nsteps"]
+    pdir = sweep_dir / point_name(G, M, r, replica, settings.get("packing_seed"))
     pj = pdir / "params.json"
     if pj.exists():
         old = json.loads(pj.read_text())
@@ -862,6 +872,8 @@ def _run_args(r):
                                                     "(its points are folders ..._seed<N>: replicas on other packings)")
     r.add_argument("--deck", default=str(DECK), help="shear-cell deck (default examples/shear_cell/in.shear_cell)")
     r.add_argument("--slurm", action="store_true", help="write DIR/sweep.slurm (job array) and submit nothing")
+    r.add_argument("--estimate", action="store_true",
+                   help="print the predicted core-hours of each point and of the sweep, and run nothing")
     r.add_argument("--slurm-time", default="24:00:00", help="time limit per task (default %(default)s)")
     r.add_argument("--slurm-option", action="append", default=[], metavar="OPT",
                    help="extra #SBATCH option, e.g. --slurm-option=--partition=compute")
@@ -939,7 +951,7 @@ def check_run_args(a):
         raise SweepError("sweep run: --prepared and --packing-seed: give one (a packing, or the seed of one to prepare)")
     if a.prepared and not Path(a.prepared).is_file():
         raise SweepError(f"sweep run: --prepared {a.prepared}: no such file")
-    if not a.slurm and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
+    if not (a.slurm or a.estimate) and not (Path(a.lmp).is_file() or shutil_which(a.lmp)):
         raise SweepError(f"sweep run: --lmp {a.lmp}: executable not found (build first, or set MELTABLE_LMP)")
 
 
@@ -978,8 +990,34 @@ def run_points(points: list[Path], cfg: dict, jobs: int) -> list[str]:
     return failures
 
 
+# the prepared packings' geometry (h, L_x L_z), for --estimate before a packing exists
+NOMINAL_GEOMETRY = {("periodic", "quick"): {"h": 6.58, "area": 50.0},
+                    ("periodic", "paper"): {"h": 16.79, "area": 288.0}}
+
+
+def estimate(a) -> list[str]:
+    """--estimate: the predicted core-hours of each point and of the sweep (meltable_post.cost),
+    from its plan alone: nothing is prepared, written or run."""
+    overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
+    pack = Path(a.prepared) if a.prepared else packing_dir(Path(a.out), a.size, a.cell, a.packing_seed) / "prepared.data"
+    if a.cell == "periodic":
+        geometry = cell_geometry(a.cell, a.size, pack) if pack.is_file() else NOMINAL_GEOMETRY[(a.cell, a.size)]
+    else:
+        geometry = cell_geometry(a.cell, a.size, None)
+    rows = []
+    for hd, G, M, length in sweep_points(a):
+        for k in range(a.replicas):
+            p, settings, c = plan_point(G, M, hd, a, overrides, variables, k, geometry, length)
+            core = point_core_seconds(settings["nsteps"], a.cell, a.size, c.predicted)
+            rows.append((point_name(G, M, hd, k, a.packing_seed), settings["nsteps"], c.predicted, core))
+    return estimate_lines(rows)
+
+
 def cmd_run(a, cfg):
     check_run_args(a)
+    if a.estimate:
+        print("\n".join(estimate(a)))
+        return
     out, points = make_points(a, cfg)
     todo = [p for p in points if not (p / "summary.json").exists()]
     if a.slurm:

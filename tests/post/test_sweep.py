@@ -343,3 +343,20 @@ def test_packing_seed_runs_the_point_on_another_packing_as_a_replica(tmp_path):
     assert seeds == ["", "7"]
     r = sweep(out, "--packing-seed", "7", "--prepared", str(out / "packing_quick" / "prepared.data"), M=("0.5",))
     assert r.returncode != 0 and "--prepared and --packing-seed" in r.stderr
+
+
+def test_estimate_predicts_core_hours_and_runs_nothing(tmp_path):
+    """--estimate: per point, steps x grains x the loading cost per grain-step x the predicted
+    regime's factor (604 grains of the walled quick cell, 203 ns; cyclic 1.3, fully melting 1.8),
+    and the sum; no folder is made and nothing runs."""
+    out = tmp_path / "sw"
+    n = 20_000_000                                  # (the last --nsteps given wins)
+    p = sweep(out, "--estimate", "--nsteps", str(n), M=("0.5", "0.05"))
+    assert p.returncode == 0, p.stderr
+    assert not out.exists() and not calls(tmp_path)
+    lines = p.stdout.splitlines()
+    want = {"G1_M0.5_r0.1": n * 604 * 203e-9 * 1.3, "G1_M0.05_r0.1": n * 604 * 203e-9 * 1.8}
+    for name, core in want.items():
+        row = [ln for ln in lines if ln.startswith(name)][0].split()
+        assert int(row[1]) == n and float(row[3]) == pytest.approx(core / 3600, abs=0.005) and core > 3000
+    assert lines[-1].startswith(f"2 points: {sum(want.values()) / 3600:.2f} core-hours predicted")
