@@ -4,7 +4,7 @@ invariants of bench/soak_check.py and the whole energy ledger (docs/model.md
 section 4.5; docs/reliability.md, "Soak").
 
 The three points of the paper preset at h/Delta = 0.1 on the 604-grain packing of the quick
-example (docs/phase-diagram.md): non-melting (G = 0.02, M = 0.8), cyclic (G = 1, M = 0.8) and
+example (bench/records/2026-12-17-phase-diagram-walls.md): non-melting (G = 0.02, M = 0.8), cyclic (G = 1, M = 0.8) and
 fully melting (G = 30, M = 0.3, with `contain yes` so that the molten gouge keeps its gap).  Each
 runs examples/shear_cell/in.shear_cell with the ledger's extra outputs (tests/decks/shear_cell.py
 ledger_deck: the contacts dumped at the first and last step, every cumulative item in the thermo),

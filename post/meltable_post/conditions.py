@@ -64,7 +64,7 @@ class Conditions:
     predicted: str
     ambiguous: bool
     warnings: list = field(default_factory=list)
-    # the fault's heating time (docs/phase-diagram.md), not part of C1-C3: the drive's work, at most
+    # the fault's heating time (bench/records/2026-12-17-phase-diagram-walls.md), not part of C1-C3: the drive's work, at most
     # tau_p v_D per unit wall area, heats the gouge by dtheta_m in no less than sigma/(tau_p M) t_gamma
     heating_time_t_gamma: float = math.nan
 

@@ -764,9 +764,9 @@ def read_events(pdir: Path) -> list[dict]:
 
 def mark_cycle(axes, times: dict, col):
     """Fig. 3b's marks on a cyclic run: t_slip, t_theta_m, t_stick and t_c as bars with labels."""
-    spans = (("t_slip", times["slip_start"], times["t_slip"], 1.25), ("t_theta_m", times["slip_start"],
-             times["t_theta_m"], 1.12), ("t_stick", times["slip_end"], times["t_stick"], 1.25),
-             ("t_c", times["slip_end"], times["t_c"], 1.12))
+    spans = (("t_slip", times["slip_start"], times["t_slip"], 1.3), ("t_theta_m", times["slip_start"],
+             times["t_theta_m"], 1.55), ("t_stick", times["slip_end"], times["t_stick"], 1.3),
+             ("t_c", times["slip_end"], times["t_c"], 1.8))
     for name, t0, length, y in spans:
         axes[1].annotate("", xy=(t0 + length, y), xytext=(t0, y),
                          arrowprops=dict(arrowstyle="<->", color=col, lw=0.9))
