@@ -170,7 +170,37 @@ def chunked_run(final: str) -> list[str]:
             "run             ${sweep_end} upto",
             "variable        sweep_now equal step",
             f"write_restart   {RESTART_PREFIX}.${{sweep_now}}",
+            # its checksum, written once the file is whole (restart_problem checks it before a resume)
+            f"shell           {CHECKSUM_TOOL} {RESTART_PREFIX}.${{sweep_now}} > {RESTART_PREFIX}.${{sweep_now}}{CHECKSUM_SUFFIX}",
             f'if              "${{sweep_now}} < {final}" then "jump SELF sweep_chunk"']
+
+
+CHECKSUM_TOOL = "sha256sum"
+CHECKSUM_SUFFIX = ".sha256"
+
+
+def restart_problem(rfile: Path) -> str | None:
+    """Why a restart file must not be read (None: it is whole). The chunked run writes each
+    restart file's checksum beside it once the file is written (chunked_run); a point whose
+    deck predates the checksums is not checked."""
+    import hashlib
+    deck = rfile.parent / "in.cell"
+    if deck.is_file() and CHECKSUM_TOOL not in deck.read_text():
+        return None
+    side = rfile.with_name(rfile.name + CHECKSUM_SUFFIX)
+    words = side.read_text().split() if side.is_file() else []
+    if not words:
+        return "it has no checksum: the run stopped while writing it"
+    if hashlib.sha256(rfile.read_bytes()).hexdigest() != words[0]:
+        return f"its content differs from the checksum written with it ({side.name}): cut short or corrupted"
+    return None
+
+
+def set_aside(rfile: Path):
+    """Rename an unreadable restart file (and its checksum) to *.bad."""
+    for f in (rfile, rfile.with_name(rfile.name + CHECKSUM_SUFFIX)):
+        if f.exists():
+            f.replace(f.with_name(f.name + ".bad"))
 
 
 def restart_deck(deck_text: str) -> str:
@@ -458,6 +488,11 @@ def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str 
         except RegimeError:
             logged = -1
         candidates = [c for c in restart_files(pdir) if c[0] <= logged]
+        problems = [(rf, restart_problem(rf)) for _, rf in candidates[:1]]
+        if problems and problems[0][1]:
+            print(f"{pdir.name}: {problems[0][0].name} refused: {problems[0][1]}", flush=True)
+            set_aside(problems[0][0])
+            continue
         if not candidates:
             for f in pdir.glob("log.resume*"):
                 f.unlink()
@@ -477,7 +512,7 @@ def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str 
         monitor = Progress(pdir / log, nsteps, pj["deck_variables"].get("vd"), upto=resumed_from is not None)
         rc, error = _run(cmd, pdir, log, progress=(pdir.name, monitor, cfg.get("progress_every", 0)))
         if resumed_from is not None and rc != 0 and error and "restart" in error.lower():
-            rfile.replace(rfile.with_name(rfile.name + ".bad"))      # unreadable: try the next older one
+            set_aside(rfile)                                          # unreadable: try the next older one
             (pdir / log).unlink(missing_ok=True)
             continue
         break
@@ -519,6 +554,7 @@ def run_point(pdir: Path, cfg: dict) -> dict:
     s = analyse_point(pdir, logs, extra, cfg.get("thresholds"))
     for step, f in restart_files(pdir)[1:]:            # keep the newest restart file only
         f.unlink()
+        f.with_name(f.name + CHECKSUM_SUFFIX).unlink(missing_ok=True)
     rec = s.get("recurrence_t_gamma")
     line = (f"{'ERROR' if error else 'done'} in {wall:.0f} s ({how}): {s['regime']} (predicted {s['predicted_regime']}), "
             f"{s['events']} slip events, recurrence {'-' if rec is None else f'{rec:.3g}'} t_gamma"

@@ -17,6 +17,7 @@ is killed (SIGKILL) once at that step (marker file .died); FAKE_LMP_ERROR_POINT
 + FAKE_LMP_ERROR_AT_STEP: that point stops with a LIGGGHTS-like ERROR line;
 FAKE_LMP_CALLS: a file that gets one line per invocation (cwd and deck).
 """
+import hashlib
 import os
 import re
 import signal
@@ -112,7 +113,11 @@ def main(argv):
                 log.flush()
                 time.sleep(float(os.environ["FAKE_LMP_ROW_SECONDS"]))
         if r_every and step > start and (step % r_every == 0 or step == final):
-            Path(r_prefix.replace("*", str(step))).write_text(f"{step}\n")
+            rf = Path(r_prefix.replace("*", str(step)))
+            rf.write_text(f"{step}\n")
+            if "sha256sum" in deck:                              # the chunked run's checksum line
+                digest = hashlib.sha256(rf.read_bytes()).hexdigest()
+                rf.with_name(rf.name + ".sha256").write_text(f"{digest}  {rf.name}\n")
         if die and step == int(os.environ["FAKE_LMP_DIE_AT_STEP"]):
             (cwd / ".died").write_text("")
             log.flush()
