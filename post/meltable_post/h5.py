@@ -334,6 +334,21 @@ def _write(tmp, run_dir, kinds, logs, grains, local, thermo, p, params_in, steps
                     d.attrs["output"] = names[name]
 
 
+def read_dumps(paths, quiet=False) -> tuple[dict, dict]:
+    """Grain snapshots by step and local dumps by file and step (a later file wins a step)."""
+    grains: dict[int, dump_mod.Snapshot] = {}
+    local: dict[str, dict[int, dump_mod.Snapshot]] = {}
+    bar = Bar(len(paths), "reading dumps", quiet)
+    for k, path in enumerate(paths):
+        for s in dump_mod.read_dump(path):
+            if s.kind == "ATOMS":
+                grains[s.step] = s.sorted_by("id") if "id" in s else s
+            else:
+                local.setdefault(path.name, {})[s.step] = s
+        bar.update(k + 1)
+    return grains, local
+
+
 def convert(run_dir, out=None, logs=None, cluster_column=None, quiet=False) -> tuple[Path, Path]:
     """Write RUN_DIR's HDF5 file and its XDMF file; returns their paths."""
     import h5py  # noqa: F401  (fails early, before any reading, when h5py is missing)
@@ -356,17 +371,7 @@ def convert(run_dir, out=None, logs=None, cluster_column=None, quiet=False) -> t
     if not kinds["dump"] and not logs:
         raise H5Error(f"{run_dir}: no dump, no log with thermo: nothing to convert")
 
-    # grains and local dumps, by step (a later file wins a step)
-    grains: dict[int, dump_mod.Snapshot] = {}
-    local: dict[str, dict[int, dump_mod.Snapshot]] = {}
-    bar = Bar(len(kinds["dump"]), "reading dumps", quiet)
-    for k, path in enumerate(kinds["dump"]):
-        for s in dump_mod.read_dump(path):
-            if s.kind == "ATOMS":
-                grains[s.step] = s.sorted_by("id") if "id" in s else s
-            else:
-                local.setdefault(path.name, {})[s.step] = s
-        bar.update(k + 1)
+    grains, local = read_dumps(kinds["dump"], quiet)
     thermo = join_thermo(logs) if logs else {}
     p = {}
     params_in = run_dir / "params.in"
