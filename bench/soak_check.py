@@ -28,14 +28,14 @@ from meltable_post.logfile import join_blocks, read_thermo  # noqa: E402
 from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
 from meltable_post.params import read_params  # noqa: E402
 from meltable_post.regime import MELT_THROUGH_ERRORS  # noqa: E402
-from meltable_post.sweep import point_logs  # noqa: E402
+from meltable_post.campaign import run_logs  # noqa: E402
 
 HEAT, WALL = MELT_LAYER.of("heat"), WALL_SHEAR_SPRING.of("wall")
 WALL_GRAIN_DIAMETER = 1.0        # meltable_post.packing's wall grains
 
 
 def check(pdir: Path) -> dict:
-    logs = point_logs(pdir)
+    logs = run_logs(pdir)
     text = "\n".join(p.read_text(errors="replace") for p in logs)
     th = join_blocks([b for p in logs for b in read_thermo(str(p))])
     p = read_params(pdir / "params.in")

@@ -19,8 +19,10 @@ leaves whole files only.
 """
 from __future__ import annotations
 
+import csv
 import json
 import math
+import re
 import shutil
 from pathlib import Path
 
@@ -32,6 +34,24 @@ from .regime import RegimeError, read_series
 POINT_FILES = ("events.csv", "params.json")
 SERIES_COLUMNS = ("t_over_t_gamma", "tau_over_sigma", "theta_hat", "melt_fraction", "gap")
 MAX_SERIES_ROWS = 1500
+
+
+def run_logs(run_dir: Path) -> list[Path]:
+    """A run's logs in order: log.cell, then its continuations log.resume<k> by k."""
+    run_dir = Path(run_dir)
+    logs = [run_dir / "log.cell"] if (run_dir / "log.cell").exists() else []
+    resumes = sorted((int(m.group(1)), f) for f in run_dir.glob("log.resume*")
+                     if (m := re.fullmatch(r"log\.resume(\d+)", f.name)))
+    return logs + [f for _, f in resumes]
+
+
+def read_events(run_dir: Path) -> list[dict]:
+    """A run's events.csv (meltable_post.regime) as rows of strings; [] without one."""
+    f = Path(run_dir) / "events.csv"
+    if not f.is_file():
+        return []
+    with open(f) as fh:
+        return list(csv.DictReader(fh))
 
 
 def _atomic_write(path: Path, text: str):

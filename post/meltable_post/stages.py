@@ -25,7 +25,6 @@ events.csv (a sweep point's folder, or a run analysed by `meltable regime`).
 """
 from __future__ import annotations
 
-import csv
 import sys
 from pathlib import Path
 
@@ -87,13 +86,9 @@ def cluster_sizes(cluster_id: np.ndarray) -> np.ndarray:
     return counts[inverse]
 
 
-def read_events(path: Path) -> list[dict]:
-    with open(path) as fh:
-        return list(csv.DictReader(fh))
-
-
 def load_run(run_dir: Path):
     """events, the melt series (steps, fraction), the dumps by step, and theta_0, dtheta_m of a run."""
+    from .campaign import read_events, run_logs
     from .dump import read_dump
     from .params import read_params
     from .regime import RegimeError, read_series
@@ -102,9 +97,8 @@ def load_run(run_dir: Path):
         if not (run_dir / name).is_file():
             raise StageError(f"stages: {run_dir / name} not found (a run folder holds log.cell, params.in, "
                              "cell.grains and events.csv)")
-    logs = [run_dir / "log.cell"] + sorted(run_dir.glob("log.resume*"), key=lambda f: f.name)
     try:
-        series = read_series([f for f in logs if f.suffix != ".out" and f.is_file()])
+        series = read_series(run_logs(run_dir))
     except RegimeError as err:
         raise StageError(f"stages: {err}")
     snaps = {s.step: s for s in read_dump(run_dir / "cell.grains")}
@@ -113,7 +107,7 @@ def load_run(run_dir: Path):
             if col not in s:
                 raise StageError(f"stages: {run_dir / 'cell.grains'} has no column {col} (in.shear_cell dumps it)")
     p = read_params(run_dir / "params.in")
-    return read_events(run_dir / "events.csv"), series, snaps, float(p["theta0"]), float(p["theta_m"]) - float(p["theta0"])
+    return read_events(run_dir), series, snaps, float(p["theta0"]), float(p["theta_m"]) - float(p["theta0"])
 
 
 def _spheres(snap, mask):

@@ -79,7 +79,7 @@ from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
 from .run import Progress, mpi_env, periodic_prepare_variables, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
-from .campaign import cycle_times, point_series, publish
+from .campaign import cycle_times, point_series, publish, read_events, run_logs
 from .cost import estimate_lines, point_core_seconds
 from .logfile import loop_core_seconds
 
@@ -250,11 +250,6 @@ def restart_files(pdir: Path) -> list[tuple[int, Path]]:
     return sorted(out, reverse=True)
 
 
-def point_logs(pdir: Path) -> list[Path]:
-    logs = [pdir / "log.cell"] if (pdir / "log.cell").exists() else []
-    resumes = sorted((int(m.group(1)), f) for f in pdir.glob("log.resume*")
-                     if (m := re.fullmatch(r"log\.resume(\d+)", f.name)))
-    return logs + [f for _, f in resumes]
 
 
 # ---------------------------------------------------------------- running
@@ -484,7 +479,7 @@ def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str 
     while True:
         # continue from the newest restart file the logs reach (rows after it are run again)
         try:
-            logged = int(read_series(point_logs(pdir))["step"][-1])
+            logged = int(read_series(run_logs(pdir))["step"][-1])
         except RegimeError:
             logged = -1
         candidates = [c for c in restart_files(pdir) if c[0] <= logged]
@@ -501,7 +496,7 @@ def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str 
             resumed_from = None
         else:
             step, rfile = candidates[0]
-            k = len(point_logs(pdir))            # log.cell counts: the first continuation is log.resume1
+            k = len(run_logs(pdir))            # log.cell counts: the first continuation is log.resume1
             log = f"log.resume{k}"
             cmd = base + ["-in", "in.resume", "-log", log] + common + ["-var", "restart_file", rfile.name,
                                                                        "-var", "restart_step", str(step),
@@ -536,7 +531,7 @@ def run_point(pdir: Path, cfg: dict) -> dict:
     t0 = time.time()
     rc, error, how = run_legs(pdir, pj, cfg, prepared)
     wall = time.time() - t0
-    logs = point_logs(pdir)
+    logs = run_logs(pdir)
     last_step = None
     try:
         last_step = int(read_series(logs)["step"][-1])
@@ -588,7 +583,7 @@ def reanalyse(sweep_dir: Path) -> int:
     n = 0
     for sj in sorted(sweep_dir.glob("*/summary.json")):
         old = json.loads(sj.read_text())
-        analyse_point(sj.parent, [sj.parent / f for f in old.get("logs", [])] or point_logs(sj.parent),
+        analyse_point(sj.parent, [sj.parent / f for f in old.get("logs", [])] or run_logs(sj.parent),
                       {k: old[k] for k in SWEEP_FIELDS if k in old})
         n += 1
     return n
@@ -647,8 +642,12 @@ def table(sweep_dir: Path) -> list[dict]:
         row["dt_factor"] = settings.get("dt_factor", 1.0)
         row["packing_seed"] = settings.get("packing_seed")
         rows.append(row)
-    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0, r["replica"],
-                                       -1 if r.get("packing_seed") is None else r["packing_seed"]))
+    return sorted(rows, key=lambda r: (r["h_over_delta"] or 0, r["G"] or 0, r["M"] or 0, r["replica"], seed_key(r)))
+
+
+def seed_key(row) -> int:
+    """A row's packing seed for sorting (-1: the size's own packing)."""
+    return -1 if row.get("packing_seed") is None else row["packing_seed"]
 
 
 def has_replicas(rows) -> bool:
@@ -664,7 +663,7 @@ def by_majority(rows) -> list[dict]:
         groups.setdefault((r["h_over_delta"], r["G"], r["M"]), []).append(r)
     out = []
     for (hd, G, M), reps in sorted(groups.items(), key=lambda kv: tuple(v or 0 for v in kv[0])):
-        reps = sorted(reps, key=lambda r: (r["replica"], -1 if r.get("packing_seed") is None else r["packing_seed"]))
+        reps = sorted(reps, key=lambda r: (r["replica"], seed_key(r)))
         regimes = [str(r["regime"]) for r in reps]
         top = max(sorted(set(regimes)), key=regimes.count)
         count = regimes.count(top)
@@ -792,12 +791,6 @@ def plot_phase_diagram(rows, png, v_ratio=V_RATIO_PAPER):
 TYPICAL = ("fully_melting", "cyclic", "non_melting")      # the paper's Fig. 3b, in its order
 
 
-def read_events(pdir: Path) -> list[dict]:
-    import csv
-    f = Path(pdir) / "events.csv"
-    return list(csv.DictReader(f.open())) if f.is_file() else []
-
-
 def mark_cycle(axes, times: dict, col):
     """Fig. 3b's marks on a cyclic run: t_slip, t_theta_m, t_stick and t_c as bars with labels."""
     spans = (("t_slip", times["slip_start"], times["t_slip"], 1.3), ("t_theta_m", times["slip_start"],
@@ -856,7 +849,7 @@ def status_lines(sweep_dir: Path) -> list[str]:
             out.append(f"{pdir.name}: {s.get('status')} {s.get('regime')} (predicted {s.get('predicted_regime')})")
             continue
         try:
-            step = int(read_series(point_logs(pdir))["step"][-1])
+            step = int(read_series(run_logs(pdir))["step"][-1])
             out.append(f"{pdir.name}: step {step} of {settings['nsteps']} ({100 * step / settings['nsteps']:.0f} %)")
         except RegimeError:
             out.append(f"{pdir.name}: not started")

@@ -79,54 +79,56 @@ def test_resume_skips_finished_and_restarts_killed(tmp_path):
         "cell.restart.2000", "cell.restart.2000.sha256"]
 
 
+def resumed_after(tmp_path, damage):
+    """Kill the point G1_M0.05_r0.1 at step 1200 (restart files at 500 and 1000), apply
+    damage(point folder), run the sweep again; returns (point folder, the second run)."""
+    out = tmp_path / "sw"
+    sweep(out, env=KILL, M=("0.05",))
+    point = out / "G1_M0.05_r0.1"
+    damage(point)
+    p = sweep(out, env=KILL, M=("0.05",))
+    assert p.returncode == 0, p.stderr
+    assert "resumed from step 500" in p.stdout
+    np.testing.assert_array_equal(read_series([point / "log.cell", point / "log.resume1"])["step"],
+                                  np.arange(NSTEPS + 1))
+    return point, p
+
+
+def cut_in_half(point):
+    newest = point / "cell.restart.1000"
+    assert (point / "cell.restart.1000.sha256").read_text().split()[1] == "cell.restart.1000"
+    newest.write_bytes(newest.read_bytes()[:2])
+
+
+def drop_checksum_lines(point):
+    """As a point made before the checksums, with its newest restart file unreadable."""
+    for name in ("in.cell", "in.resume"):
+        f = point / name
+        f.write_text("\n".join(l for l in f.read_text().splitlines() if "sha256sum" not in l) + "\n")
+    (point / "cell.restart.1000").write_text("half a file")
+
+
 def test_cut_restart_is_refused_by_its_checksum_and_an_older_one_read(tmp_path):
     """The newest restart file cut to half: its checksum (written by the chunked run) no
     longer matches, so it is refused with its name and the reason, set aside with its
     checksum, and the point resumes from the one before; the run is whole."""
-    out = tmp_path / "sw"
-    sweep(out, env=KILL, M=("0.05",))
-    point = out / "G1_M0.05_r0.1"
-    newest = point / "cell.restart.1000"
-    assert (point / "cell.restart.1000.sha256").read_text().split()[1] == "cell.restart.1000"
-    newest.write_bytes(newest.read_bytes()[:2])
-    p = sweep(out, env=KILL, M=("0.05",))
-    assert p.returncode == 0, p.stderr
+    point, p = resumed_after(tmp_path, cut_in_half)
     assert ("G1_M0.05_r0.1: cell.restart.1000 refused: its content differs from the checksum written "
             "with it (cell.restart.1000.sha256): cut short or corrupted") in p.stdout
-    assert "resumed from step 500" in p.stdout
     assert (point / "cell.restart.1000.bad").exists() and (point / "cell.restart.1000.sha256.bad").exists()
-    np.testing.assert_array_equal(read_series([point / "log.cell", point / "log.resume1"])["step"],
-                                  np.arange(NSTEPS + 1))
 
 
 def test_restart_without_its_checksum_is_refused(tmp_path):
     """A kill while the restart file was written leaves it without its checksum: refused."""
-    out = tmp_path / "sw"
-    sweep(out, env=KILL, M=("0.05",))
-    point = out / "G1_M0.05_r0.1"
-    (point / "cell.restart.1000.sha256").unlink()
-    p = sweep(out, env=KILL, M=("0.05",))
-    assert p.returncode == 0, p.stderr
+    point, p = resumed_after(tmp_path, lambda point: (point / "cell.restart.1000.sha256").unlink())
     assert "cell.restart.1000 refused: it has no checksum: the run stopped while writing it" in p.stdout
-    assert "resumed from step 500" in p.stdout
 
 
 def test_unreadable_restart_of_a_deck_without_checksums_falls_back(tmp_path):
     """A point made before the checksums (no sha256sum line in its in.cell) is not checked;
     LIGGGHTS's own restart error sets the file aside and an older one is read."""
-    out = tmp_path / "sw"
-    sweep(out, env=KILL, M=("0.05",))
-    point = out / "G1_M0.05_r0.1"
-    for name in ("in.cell", "in.resume"):
-        f = point / name
-        f.write_text("\n".join(l for l in f.read_text().splitlines() if "sha256sum" not in l) + "\n")
-    (point / "cell.restart.1000").write_text("half a file")
-    p = sweep(out, env=KILL, M=("0.05",))
-    assert p.returncode == 0, p.stderr
-    assert "refused" not in p.stdout and "resumed from step 500" in p.stdout
-    assert (point / "cell.restart.1000.bad").exists()
-    np.testing.assert_array_equal(read_series([point / "log.cell", point / "log.resume1"])["step"],
-                                  np.arange(NSTEPS + 1))
+    point, p = resumed_after(tmp_path, drop_checksum_lines)
+    assert "refused" not in p.stdout and (point / "cell.restart.1000.bad").exists()
 
 
 def test_resume_from_a_restart_the_log_reaches(tmp_path):
