@@ -1,0 +1,24 @@
+"""Predicted core-hours (meltable_post.cost) of the paper's 24 points at 10,000 grains:
+the sweep's plan of docs/data/paper_campaign_points.csv with the paper-size cell's
+footprint (24 x 12) made 10,000/7,371 times as high.
+
+    .venv/bin/python bench/paper_projection.py
+"""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
+from meltable_post import cost, params, sweep  # noqa: E402
+from meltable_post.conditions import conditions  # noqa: E402
+
+GRAINS = 10_000
+HEIGHT = sweep.NOMINAL_GEOMETRY[("periodic", "paper")]["h"] * GRAINS / cost.GRAINS[("periodic", "paper")]
+
+rows = []
+for hd, G, M, _ in sweep.read_points(Path(__file__).resolve().parents[1] / "docs/data/paper_campaign_points.csv"):
+    p = params.shear_cell_params(G, M, hd, h=HEIGHT, dt_fraction=0.065)
+    n = sweep.default_nsteps(sweep.PERIODIC_SIZES["paper"]["nsteps"], hd, p["t_gamma"], p["dt"])
+    predicted = conditions(G, M, hd).predicted
+    rows.append((sweep.point_name(G, M, hd), n, predicted,
+                 cost.point_core_seconds(n, "periodic", "paper", predicted, grains=GRAINS)))
+print("\n".join(cost.estimate_lines(rows)))
