@@ -254,6 +254,12 @@ def restart_files(pdir: Path) -> list[tuple[int, Path]]:
 
 # ---------------------------------------------------------------- running
 
+def executable(lmp: str) -> str:
+    """--lmp as every point folder sees it: a path (it names a folder) made absolute,
+    since each point runs in its own folder; a bare name is left to PATH."""
+    return str(Path(lmp).resolve()) if os.sep in lmp else lmp
+
+
 def launcher(template: str, np_: int) -> list[str]:
     if template.strip() == "none":
         if np_ != 1:
@@ -1081,7 +1087,7 @@ def dispatch(a):
         return
     if a.np < 1:
         raise SweepError(f"sweep {a.cmd}: --np must be >= 1 (got {a.np})")
-    cfg = {"lmp": a.lmp, "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
+    cfg = {"lmp": executable(a.lmp), "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
     if a.cmd == "point":
         res = run_point(Path(a.point_dir), cfg)
         print(f"{Path(a.point_dir).name}: {res['line']}", flush=True)

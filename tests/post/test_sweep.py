@@ -27,12 +27,12 @@ FAKE = HERE / "fake_lmp.py"
 NSTEPS = 2000
 
 
-def sweep(out, *args, env=None, G=("1",), M=("0.5", "0.05")):
+def sweep(out, *args, env=None, G=("1",), M=("0.5", "0.05"), cwd=None):
     cmd = [sys.executable, "-m", "meltable_post.sweep", "run", "--G", *G, "--M", *M, "--out", str(out),
            "--lmp", str(FAKE), "--mpirun", "none", "--nsteps", str(NSTEPS), "--thermo-every", "1",
            "--restart-every", "500", "--cell", "walls", *args]     # the fake writes no box
     e = dict(os.environ, PYTHONPATH=str(POST), FAKE_LMP_CALLS=str(Path(out).parent / "calls"), **(env or {}))
-    return subprocess.run(cmd, capture_output=True, text=True, env=e, timeout=120)
+    return subprocess.run(cmd, capture_output=True, text=True, env=e, timeout=120, cwd=cwd)
 
 
 def calls(tmp_path):
@@ -142,6 +142,16 @@ def test_resume_from_a_restart_the_log_reaches(tmp_path):
     assert "resumed from step 500" in p.stdout                           # not 1000: rows 801-999 would be missing
     np.testing.assert_array_equal(read_series([point / "log.cell", point / "log.resume1"])["step"],
                                   np.arange(NSTEPS + 1))
+
+
+def test_relative_lmp_path_runs_in_every_point_folder(tmp_path):
+    # each point runs in its own folder, so a path relative to where the sweep
+    # started must still find the executable there
+    out = tmp_path / "sw"
+    p = sweep(out, "--lmp", "./fake_lmp.py", M=("0.5",), cwd=HERE)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert json.loads((out / "G1_M0.5_r0.1" / "summary.json").read_text())["status"] == "ok"
+    assert calls(tmp_path)[-1] == "G1_M0.5_r0.1 in.cell"
 
 
 def test_error_run_is_summarised_not_retried(tmp_path):
