@@ -23,10 +23,11 @@ import csv
 import json
 import math
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
+
+from . import atomic
 
 from .logfile import loop_core_seconds
 from .regime import RegimeError, read_series
@@ -52,18 +53,6 @@ def read_events(run_dir: Path) -> list[dict]:
         return []
     with open(f) as fh:
         return list(csv.DictReader(fh))
-
-
-def _atomic_write(path: Path, text: str):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
-
-
-def _atomic_copy(src: Path, dst: Path):
-    tmp = dst.with_name(dst.name + ".tmp")
-    shutil.copyfile(src, tmp)
-    tmp.replace(dst)
 
 
 def series_table(series: dict, vd: float) -> dict:
@@ -118,9 +107,9 @@ def publish_point(pdir: Path, dest: Path) -> Path:
         summary["core_s"] = sum(loop_core_seconds(str(f)) for f in logs)
     for name in POINT_FILES:
         if (pdir / name).is_file():
-            _atomic_copy(pdir / name, out / name)
-    _atomic_write(out / "series.csv", series_csv(point_series(pdir)))
-    _atomic_write(out / "summary.json", json.dumps(summary, indent=1) + "\n")   # last: marks it published
+            atomic.copy(pdir / name, out / name)
+    atomic.write_text(out / "series.csv", series_csv(point_series(pdir)))
+    atomic.write_text(out / "summary.json", json.dumps(summary, indent=1) + "\n")   # last: marks it published
     return out
 
 

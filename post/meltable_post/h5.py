@@ -51,7 +51,6 @@ by radius) and colour by temperature.
 from __future__ import annotations
 
 import json
-import os
 import re
 import subprocess
 import sys
@@ -61,6 +60,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from . import atomic
 from . import dump as dump_mod
 from .logfile import join_blocks, read_thermo
 from .outputs import STYLE_TABLES
@@ -386,19 +386,12 @@ def convert(run_dir, out=None, logs=None, cluster_column=None, quiet=False) -> t
     else:
         times = steps.astype(float)
 
-    tmp = out.with_name(out.name + ".part")
     liggghts = open(logs[0], errors="replace").readline().strip() if logs else ""
-    try:
+    with atomic.replacing(out, out.name + ".part") as tmp:
         _write(tmp, run_dir, kinds, logs, grains, local, thermo, p, params_in, steps, times, liggghts,
                cluster_column, quiet)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    os.replace(tmp, out)
     xmf = out.with_suffix(".xmf")
-    tmp = xmf.with_name(xmf.name + ".part")
-    tmp.write_text(xdmf(out))
-    os.replace(tmp, xmf)
+    atomic.write_text(xmf, xdmf(out))
     return out, xmf
 
 

@@ -63,6 +63,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .atomic import replacing, write_text
 from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
@@ -403,15 +404,13 @@ def write_outputs(result: dict, out_dir, extra: dict | None = None) -> dict:
     """events.csv and summary.json in out_dir; returns the summary written."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "events.csv", "w", newline="") as fh:
+    with replacing(out / "events.csv") as tmp, open(tmp, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=EVENT_FIELDS)
         w.writeheader()
         for row in result["events"]:
             w.writerow({k: ("" if row[k] is None else row[k]) for k in EVENT_FIELDS})
     summary = dict(extra or {}, **result["summary"])
-    tmp = out / "summary.json.tmp"
-    tmp.write_text(json.dumps(summary, indent=1) + "\n")
-    tmp.replace(out / "summary.json")            # a summary.json is always complete
+    write_text(out / "summary.json", json.dumps(summary, indent=1) + "\n")   # last, and whole
     return summary
 
 

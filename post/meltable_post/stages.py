@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import atomic
+
 STAGES = ("stick", "crushing", "melting", "refreezing")
 WELDED_MIN = 10        # a slip begins welded: a cluster of at least this many grains at its stress peak
 
@@ -165,10 +167,11 @@ def render(snaps: dict, theta0: float, dtheta_m: float, titles: dict, png: Path)
         plotter.camera.zoom(1.35)
     png = Path(png)
     png.parent.mkdir(parents=True, exist_ok=True)
-    tmp = png.with_name(png.stem + ".tmp.png")
-    plotter.screenshot(str(tmp))
-    plotter.close()
-    tmp.replace(png)
+    with atomic.replacing(png, png.stem + ".tmp.png") as tmp:      # the suffix gives the format
+        try:
+            plotter.screenshot(str(tmp))
+        finally:
+            plotter.close()
 
 
 def main(argv=None):

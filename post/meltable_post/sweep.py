@@ -74,6 +74,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from . import atomic
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
 from .run import Progress, mpi_env, periodic_prepare_variables, watch
@@ -421,12 +422,10 @@ def make_point(sweep_dir: Path, G, M, r, a, overrides, variables, replica: int =
     (pdir / "in.cell").write_text(deck_text)
     (pdir / "in.resume").write_text(resume_deck(deck_text))
     (pdir / "params.in").write_text(params_mod.deck_variables(p, nsteps, a.thermo_every, a.dump_every or nsteps))
-    tmp = pdir / "params.json.tmp"
-    tmp.write_text(json.dumps({"settings": settings, "deck_variables": p, "conditions": c.as_dict(),
-                               "predicted_regime": c.predicted,
-                               "prepared": (str(Path(a.prepared).resolve()) if a.prepared else None)},
-                              indent=1) + "\n")
-    tmp.replace(pj)
+    atomic.write_text(pj, json.dumps({"settings": settings, "deck_variables": p, "conditions": c.as_dict(),
+                                      "predicted_regime": c.predicted,
+                                      "prepared": (str(Path(a.prepared).resolve()) if a.prepared else None)},
+                                     indent=1) + "\n")
     return pdir
 
 
@@ -685,13 +684,11 @@ def by_majority(rows) -> list[dict]:
 def write_csv(path: Path, fields: list[str], rows):
     """rows (dicts) as a CSV file with the columns `fields`; None as an empty cell."""
     import csv
-    tmp = Path(path).with_name(Path(path).name + ".tmp")
-    with open(tmp, "w", newline="") as fh:
+    with atomic.replacing(path) as tmp, open(tmp, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=fields)
         w.writeheader()
         for r in rows:
             w.writerow({k: ("" if r[k] is None else r[k]) for k in fields})
-    tmp.replace(path)
 
 
 def write_majority_table(rows, sweep_dir: Path):
