@@ -519,6 +519,11 @@ def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str 
     return rc, error, how
 
 
+# LIGGGHTS's errors about a file it cannot open or write (a full disk, an
+# unwritable folder: cmake/liggghts-fixes.cmake, fix 4)
+FILE_ERROR = re.compile(r"Cannot (open|write) \w+ file")
+
+
 def run_point(pdir: Path, cfg: dict) -> dict:
     """Run, continue or skip one point; returns {"status": ..., "line": progress text, ...}."""
     pdir = Path(pdir).resolve()
@@ -544,6 +549,9 @@ def run_point(pdir: Path, cfg: dict) -> dict:
         pass
     if rc != 0 and not error:
         return {"status": "interrupted", "line": f"interrupted (rc={rc}) at step {last_step}; run again to continue"}
+    if error and FILE_ERROR.search(error):       # the machine's fault, not the point's: nothing is summarised
+        return {"status": "interrupted", "line": f"stopped at step {last_step}: {error}; "
+                                                 "make room or fix the path, then run again to continue"}
     if rc == 0 and last_step != nsteps:
         error = f"the run ended at step {last_step}, not {nsteps}"
     extra = {"G": settings["G"], "M": settings["M"], "h_over_delta": settings["h_over_delta"],

@@ -15,6 +15,9 @@ constructed cyclic series (synthetic.py) as the thermo of the log.
 Environment: FAKE_LMP_DIE_POINT (folder name) + FAKE_LMP_DIE_AT_STEP: that point
 is killed (SIGKILL) once at that step (marker file .died); FAKE_LMP_ERROR_POINT
 + FAKE_LMP_ERROR_AT_STEP: that point stops with a LIGGGHTS-like ERROR line;
+FAKE_LMP_FULL_DISK_POINT + FAKE_LMP_FULL_DISK_AT_STEP (a restart step): the disk
+fills once while that restart file is written: it is left short, with no checksum,
+and the run stops with fix 4's ERROR line (marker file .full);
 FAKE_LMP_CALLS: a file that gets one line per invocation (cwd and deck).
 """
 import hashlib
@@ -105,6 +108,7 @@ def main(argv):
     cols = synthetic.series("cyclic", final + 1, float(var["kd"]), float(var["vd"]))
     die = os.environ.get("FAKE_LMP_DIE_POINT") == cwd.name and not (cwd / ".died").exists()
     err = os.environ.get("FAKE_LMP_ERROR_POINT") == cwd.name
+    full = os.environ.get("FAKE_LMP_FULL_DISK_POINT") == cwd.name and not (cwd / ".full").exists()
     log.write(synthetic.log_text(cols, rows=[]).split("\nLoop")[0] + "\n")
     for step in range(start, final + 1):
         if step % every == 0:
@@ -114,6 +118,12 @@ def main(argv):
                 time.sleep(float(os.environ["FAKE_LMP_ROW_SECONDS"]))
         if r_every and step > start and (step % r_every == 0 or step == final):
             rf = Path(r_prefix.replace("*", str(step)))
+            if full and step == int(os.environ["FAKE_LMP_FULL_DISK_AT_STEP"]):
+                (cwd / ".full").write_text("")
+                rf.write_text(f"{step}"[:1])
+                log.write(f"ERROR on proc 0: Cannot write restart file {rf.name}: the disk is full or the file "
+                          "cannot be written (fake_lmp)\n")
+                return 1
             rf.write_text(f"{step}\n")
             if "sha256sum" in deck:                              # the chunked run's checksum line
                 digest = hashlib.sha256(rf.read_bytes()).hexdigest()

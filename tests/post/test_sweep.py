@@ -154,6 +154,23 @@ def test_relative_lmp_path_runs_in_every_point_folder(tmp_path):
     assert calls(tmp_path)[-1] == "G1_M0.5_r0.1 in.cell"
 
 
+def test_full_disk_stops_the_point_unsummarised_and_it_resumes_from_a_whole_restart(tmp_path):
+    out = tmp_path / "sw"
+    full = {"FAKE_LMP_FULL_DISK_POINT": "G1_M0.5_r0.1", "FAKE_LMP_FULL_DISK_AT_STEP": "1000"}
+    p = sweep(out, env=full, M=("0.5",))
+    point = out / "G1_M0.5_r0.1"
+    assert p.returncode != 0 and not (point / "summary.json").exists()
+    assert re.search(r"G1_M0.5_r0.1: stopped at step 1000: ERROR on proc 0: Cannot write restart file "
+                     r"cell.restart.1000: the disk is full .*run again to continue", p.stdout), p.stdout
+    p = sweep(out, env=full, M=("0.5",))
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "cell.restart.1000 refused: it has no checksum" in p.stdout
+    assert "resumes from step 500 (cell.restart.500)" in p.stdout
+    s = json.loads((point / "summary.json").read_text())
+    assert s["status"] == "ok" and s["error"] is None
+    np.testing.assert_array_equal(read_series([point / f for f in s["logs"]])["step"], np.arange(NSTEPS + 1))
+
+
 def test_error_run_is_summarised_not_retried(tmp_path):
     out = tmp_path / "sw"
     err = {"FAKE_LMP_ERROR_POINT": "G1_M0.5_r0.1", "FAKE_LMP_ERROR_AT_STEP": "1500"}
