@@ -3,16 +3,21 @@
 invariants of bench/soak_check.py and the whole energy ledger (docs/model.md
 section 4.5; docs/reliability.md, "Soak").
 
-The three points of the paper preset at h/Delta = 0.1 on the 604-grain packing of the quick
-example (bench/records/2026-12-17-phase-diagram-walls.md): non-melting (G = 0.02, M = 0.8), cyclic (G = 1, M = 0.8) and
-fully melting (G = 30, M = 0.3, with `contain yes` so that the molten gouge keeps its gap).  Each
+The three points of the paper preset at h/Delta = 0.1 in either cell (--cell):
+- periodic (the default): the quick example's 495-grain packing; non-melting (G = 0.03,
+  M = 0.8), cyclic (G = 1, M = 0.3) and fully melting (G = 30, M = 0.3), as the campaign of
+  docs/phase-diagram.md classifies them;
+- walls: the 604-grain packing (bench/records/2026-12-17-phase-diagram-walls.md):
+  non-melting (G = 0.02, M = 0.8), cyclic (G = 1, M = 0.8) and fully melting (G = 30,
+  M = 0.3, with `contain yes` so that the molten gouge keeps its gap).
+Each
 runs examples/shear_cell/in.shear_cell with the ledger's extra outputs (tests/decks/shear_cell.py
 ledger_deck: the contacts dumped at the first and last step, every cumulative item in the thermo),
 one point after the other, one rank each unless --np; a point with its result file is not run
 again (resumable).  Prints one table of invariants and one of ledger terms.
 
-    python bench/soak.py [--nsteps 1000000] [--out /tmp/meltable-soak] [--points cyclic ...]
-    python bench/soak.py --points nonmelting --nsteps 200000 --dt-factor 0.5 --out DIR   # first order in dt
+    python bench/soak.py [--cell periodic] [--nsteps 1000000] [--out /tmp/meltable-soak] [--points cyclic ...]
+    python bench/soak.py --cell walls --points nonmelting --nsteps 200000 --dt-factor 0.5 --out DIR   # first order in dt
 """
 from __future__ import annotations
 
@@ -28,28 +33,43 @@ sys.path.insert(0, str(HERE.parent / "tests" / "decks"))
 sys.path.insert(0, str(HERE))
 
 from meltable_post.logfile import read_thermo  # noqa: E402
-from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
-from meltable_post.run import lmp_executable, prepare_shear_cell, run_deck  # noqa: E402
+from meltable_post.params import deck_variables, periodic_cell_params, shear_cell_params  # noqa: E402
+from meltable_post.run import lmp_executable, prepare_periodic_cell, prepare_shear_cell, run_deck  # noqa: E402
 from shear_cell import DECK, cell_ledger, ledger_deck  # noqa: E402
 from soak_check import check  # noqa: E402
 
+# each cell's three points at h/Delta = 0.1, classified as named by the campaigns
+# (docs/phase-diagram.md for the periodic cell)
 POINTS = {
-    "nonmelting": dict(G=0.02, M=0.8),
-    "cyclic": dict(G=1.0, M=0.8),
-    "fully": dict(G=30.0, M=0.3, wall_contain="yes"),
+    "walls": {"nonmelting": dict(G=0.02, M=0.8), "cyclic": dict(G=1.0, M=0.8),
+              "fully": dict(G=30.0, M=0.3, wall_contain="yes")},
+    "periodic": {"nonmelting": dict(G=0.03, M=0.8), "cyclic": dict(G=1.0, M=0.3),
+                 "fully": dict(G=30.0, M=0.3)},
 }
 THERMO_EVERY = 1000
 RUN_TIMEOUT_S = 12 * 3600     # a 10^6-step point takes 5-20 min on one core
 
 
-def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_factor: float = 1.0) -> dict:
-    pdir = root / f"G{POINTS[name]['G']:g}_M{POINTS[name]['M']:g}_r0.1"
+def cell_params(pdir: Path, cell: str, point: dict, lmp: str) -> tuple[dict, dict]:
+    """Prepare the cell's packing (seed 3, the quick example's) in pdir; (geometry, deck variables)."""
+    if cell == "periodic":
+        geo = prepare_periodic_cell(pdir, seed=3, lmp=lmp)
+        p = shear_cell_params(h_over_delta=0.1, h=geo["h"], **point)
+        p.update(periodic_cell_params(geo["h"], geo["area"], p["E"], p["sigma"]))
+        return geo, p
+    geo, _ = prepare_shear_cell(pdir, seed=3, lmp=lmp)
+    return geo, shear_cell_params(h_over_delta=0.1, h=6.6, **point)
+
+
+def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_factor: float = 1.0,
+              cell: str = "walls") -> dict:
+    point = POINTS[cell][name]
+    pdir = root / f"{cell}_G{point['G']:g}_M{point['M']:g}_r0.1"
     result = pdir / "soak.json"
     if result.exists():
         return json.loads(result.read_text())
     pdir.mkdir(parents=True, exist_ok=True)
-    geo, _ = prepare_shear_cell(pdir, seed=3, lmp=lmp)
-    p = shear_cell_params(h_over_delta=0.1, h=6.6, **POINTS[name])
+    geo, p = cell_params(pdir, cell, point, lmp)
     p["dt"] *= dt_factor
     (pdir / "params.in").write_text(deck_variables(p, nsteps, THERMO_EVERY, nsteps))
     (pdir / "in.ledger").write_text(ledger_deck(DECK.read_text()))
@@ -60,7 +80,7 @@ def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_fact
                 timeout=RUN_TIMEOUT_S)
     except Exception as e:          # a named stop of the wall fix is a result, checked below
         print(f"{name}: the run stopped: {str(e)[-300:]}", file=sys.stderr)
-    out = {**check(pdir), "regime": name, "wall_s": round(time.time() - t0, 1)}
+    out = {**check(pdir), "regime": name, "cell": cell, "wall_s": round(time.time() - t0, 1)}
     th = read_thermo(str(pdir / "log.cell"))[-1]
     if out["complete"]:
         out["ledger"] = {k: float(v) for k, v in cell_ledger(pdir, geo, p, th, 0, nsteps).items()}
@@ -73,13 +93,14 @@ def main():
     ap.add_argument("--nsteps", type=int, default=1_000_000)
     ap.add_argument("--out", default="/tmp/meltable-soak")
     ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--points", nargs="+", choices=sorted(POINTS), default=list(POINTS))
+    ap.add_argument("--cell", choices=sorted(POINTS), default="periodic")
+    ap.add_argument("--points", nargs="+", choices=sorted(POINTS["periodic"]), default=list(POINTS["periodic"]))
     ap.add_argument("--dt-factor", type=float, default=1.0,
                     help="time step times this (the ledger's mismatch is first order in dt)")
     ap.add_argument("--lmp", default=None)
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
-    rows = [run_point(Path(a.out), name, a.nsteps, a.np, lmp, a.dt_factor) for name in a.points]
+    rows = [run_point(Path(a.out), name, a.nsteps, a.np, lmp, a.dt_factor, a.cell) for name in a.points]
     print("| point | steps | wall s | ended | finite | lost atoms | min gap | melt in [0, f R] | min T - theta_0 |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:

@@ -91,10 +91,14 @@ def cell_ledger(wd, geo, p, th, first, last):
     k0, k1 = int(np.flatnonzero(steps == first)[0]), int(np.flatnonzero(steps == last)[-1])
     atoms = read_atoms(wd / "prepared.data")
     m_wall = sum(r[3] * math.pi / 6 * r[2] ** 3 for r in atoms.values() if r[1] == 3)
+    periodic = bool(p.get("periodic"))     # the top: the fix's mass moving in x (its height is a servo)
 
     def mech(k):
         ke = th["ke_gouge"][k] + th["erot"][k]
-        ke_wall = 0.5 * m_wall * (th[WALL("wall_vx")][k] ** 2 + th[WALL("wall_vy")][k] ** 2)
+        if periodic:
+            ke_wall = 0.5 * p["mass"] * th[WALL("wall_vx")][k] ** 2
+        else:
+            ke_wall = 0.5 * m_wall * (th[WALL("wall_vx")][k] ** 2 + th[WALL("wall_vy")][k] ** 2)
         spring = 0.5 * geo["area"] * p["kd"] * (th[WALL("driver_x")][k] - th[WALL("wall_x")][k]) ** 2
         return ke + ke_wall + spring
 

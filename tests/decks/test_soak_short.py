@@ -1,7 +1,8 @@
 """The soak's shortened CI variant (bench/soak.py; docs/reliability.md, "Soak"): two of its regime
-points of the paper preset (cyclic G = 1, M = 0.8; fully melting G = 30, M = 0.3 with contain
-yes; the non-melting point differs from the cyclic one only in its thermal constants, which do not
-act on the grains before melting) for 20,000 steps each instead of 10^6, with the same checks:
+points of the paper preset in the walled cell (cyclic G = 1, M = 0.8; fully melting G = 30,
+M = 0.3 with contain yes) and the periodic cell's cyclic point (G = 1, M = 0.3) (the non-melting
+points differ from the cyclic ones only in constants that do not act on the grains before
+melting) for 20,000 steps each instead of 10^6, with the same checks:
 every thermo value finite, no lost grain, the run complete, melt thickness in [0, f R], no grain
 below theta_0, the heat content never rising by more than the heat generated, no negative heat power at
 any thermo row, and the whole energy ledger (tests/decks/
@@ -22,9 +23,9 @@ from soak import run_point  # noqa: E402
 STEPS = 20000
 
 
-@pytest.mark.parametrize("name", ["cyclic", "fully"])
-def test_short_soak(name):
-    r = run_point(workdir(f"soak.{name}"), name, STEPS, 1, lmp_executable())
+@pytest.mark.parametrize("cell,name", [("walls", "cyclic"), ("walls", "fully"), ("periodic", "cyclic")])
+def test_short_soak(cell, name):
+    r = run_point(workdir(f"soak.{cell}.{name}"), name, STEPS, 1, lmp_executable(), cell=cell)
     assert r["complete"] and r["finite"] and not r["lost"], r
     assert r["melt_in_range"] and r["dump_finite"] and r["heat_bounded"], r
     assert r["temp_min_minus_theta0"] >= -1e-12, r
