@@ -1,6 +1,6 @@
 """docs/errors.md: the catalogue of refused inputs, generated from the tables
 the bad-input tests iterate over (test_bad_input.py, test_melt_layer_bad_input.py,
-test_wall_bad_input.py: each module's catalogue()).
+test_wall_bad_input.py, test_periodic_bad_input.py: each module's catalogue()).
 
     python tests/decks/errors_catalogue.py --run     # runs every case, rewrites docs/errors.md
 
@@ -21,13 +21,14 @@ sys.path.insert(0, str(HERE))
 
 import test_bad_input  # noqa: E402
 import test_melt_layer_bad_input  # noqa: E402
+import test_periodic_bad_input  # noqa: E402
 import test_wall_bad_input  # noqa: E402
 from lmprun import first_error  # noqa: E402
 from meltable_post.run import REPO  # noqa: E402
 
 DOC = REPO / "docs" / "errors.md"
 BEGIN, END = "<!-- catalogue begin (tests/decks/errors_catalogue.py --run) -->", "<!-- catalogue end -->"
-MODULES = (test_bad_input, test_melt_layer_bad_input, test_wall_bad_input)
+MODULES = (test_bad_input, test_melt_layer_bad_input, test_wall_bad_input, test_periodic_bad_input)
 
 
 def entries() -> list[dict]:

@@ -89,6 +89,13 @@ def test_error(name):
     expect_error(f"bad_input/{name}", BASE.format(**dict(GOOD, **changes)), expected)
 
 
+# the melt volume's property (meltModulus, docs/model.md 10.17) is refused on every rank count
+@pytest.mark.parametrize("name", ["negative_melt_modulus", "melt_modulus_scalar"])
+def test_melt_volume_error_on_2_ranks(name):
+    changes, expected = CASES[name]
+    expect_error(f"bad_input/{name}.np2", BASE.format(**dict(GOOD, **changes)), expected, nranks=2)
+
+
 def test_good_deck_runs():
     expect_good_deck_runs("bad_input/good", BASE.format(**GOOD), 10)
 

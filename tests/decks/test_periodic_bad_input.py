@@ -21,6 +21,7 @@ CASES = {
     "bad_number": (GOOD.replace("vd 0.1", "vd fast"), ["vd 'fast' is not a number"]),
     "bad_heat_loss": (GOOD + " heat_loss maybe", ["heat_loss 'maybe'", "allowed: yes, no"]),
     "negative_ks": (GOOD + " ks -1", ["ks", "allowed: >= 0"]),
+    "bad_heat_loss_from": (GOOD + " heat_loss_from walls", [STYLE, "heat_loss_from 'walls'", "allowed: faces, layer"]),
     "heat_loss_without_heat_fix": (GOOD + " heat_loss yes", ["heat_loss yes needs fix melt/layer"]),
 }
 
@@ -34,6 +35,23 @@ def deck(args, box="prism 0 ${L} 0 ${L} 0 ${L} 0 0 0", group="all", extra=""):
 
 
 VARS = dict(n=4, spring=1, nsteps=10, thermo_every=10)
+ORTHOGONAL = [STYLE, "needs a triclinic box periodic in x, y and z"]
+GROUP = [STYLE, "group 'few'", "allowed: all"]
+DEFORM = [STYLE, "fix deform 'other' changes the box too"]
+
+
+def catalogue():
+    """The cases for docs/errors.md (tests/decks/errors_catalogue.py)."""
+    good = deck(GOOD)
+    for name in sorted(CASES):
+        args, expected = CASES[name]
+        yield dict(command=STYLE, case=name, deck=deck(args), good=good, expected=expected, variables=VARS,
+                   setup=None)
+    others = {"orthogonal_box": (deck(GOOD, box="block 0 ${L} 0 ${L} 0 ${L}"), ORTHOGONAL),
+              "group_not_all": (deck(GOOD, group="few", extra='group few id 1:10" "'), GROUP),
+              "with_fix_deform": (deck(GOOD, extra='fix other all deform 1 xy erate 0.1" "'), DEFORM)}
+    for name, (text, expected) in others.items():
+        yield dict(command=STYLE, case=name, deck=text, good=good, expected=expected, variables=VARS, setup=None)
 
 
 @pytest.mark.parametrize("nranks", [1, 2])
@@ -46,17 +64,16 @@ def test_bad_keyword(name, nranks):
 @pytest.mark.parametrize("nranks", [1, 2])
 def test_orthogonal_box_refused(nranks):
     expect_error(f"periodic_bad_input/orthogonal.{nranks}", deck(GOOD, box="block 0 ${L} 0 ${L} 0 ${L}"),
-                 [STYLE, "needs a triclinic box periodic in x, y and z"], VARS, nranks=nranks)
+                 ORTHOGONAL, VARS, nranks=nranks)
 
 
 def test_group_other_than_all_refused():
-    expect_error("periodic_bad_input/group", deck(GOOD, group="few", extra='group few id 1:10" "'),
-                 [STYLE, "group 'few'", "allowed: all"], VARS)
+    expect_error("periodic_bad_input/group", deck(GOOD, group="few", extra='group few id 1:10" "'), GROUP, VARS)
 
 
 def test_with_fix_deform_refused():
     expect_error("periodic_bad_input/deform", deck(GOOD, extra='fix other all deform 1 xy erate 0.1" "'),
-                 [STYLE, "fix deform 'other' changes the box too"], VARS)
+                 DEFORM, VARS)
 
 
 def test_good_deck_runs():
