@@ -438,7 +438,10 @@ void FixMeltLayer::end_of_step()
     pending[i] += (conduction[i] + power[i] + source[i]) * dt;
     if (sink[i] > 0.) sink_pending[i] += sink[i] * dt;
     sink[i] = 0.;
-    if (heat_step) heat_removed += apply_pending_heat(i, grains);
+    if (heat_step) {
+      heat_removed += apply_pending_heat(i, grains);
+      check_grain(i);
+    }
     heat_generated += power[i] * dt;
     if (source[i] > 0.) heat_added += source[i] * dt;
     else heat_removed -= source[i] * dt;
@@ -449,7 +452,6 @@ void FixMeltLayer::end_of_step()
   heat_added_ = heat_added;
   heat_removed_ = heat_removed;
   if (heat_step) {
-    check_grains();
     comm->forward_comm_fix(this);
     /* Eq. 5 and the elastic energy it frees where a melt layer changed */
     if (melt_changed_here()) follow_melt_pass();
@@ -464,33 +466,31 @@ void FixMeltLayer::end_of_step()
   reduced_step_ = -1;
 }
 
-/* Every grain of the group: finite velocity and temperature, and a travel
- * per step within the bound of meltable::timestep::grain_fault; the first
- * fault stops the run naming the grain, the step and the quantity. */
-void FixMeltLayer::check_grains()
+/* Grain i of the group, once its heat is applied: finite velocity and
+ * temperature, and a travel per step within the bound of
+ * meltable::timestep::grain_fault; a fault stops the run naming the grain,
+ * the step and the quantity. */
+void FixMeltLayer::check_grain(int i) const
 {
   namespace mt = meltable::timestep;
-  const double *T = fix_temp_->vector_atom;
+  const double T = fix_temp_->vector_atom[i];
   const double dt = update->dt;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const double *v = atom->v[i];
-    const mt::GrainFault fault = mt::grain_fault(v, T[i], atom->radius[i], dt);
-    if (fault == mt::GrainFault::NONE) continue;
-    char buf[512];
-    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (fault == mt::GrainFault::TOO_FAST)
-      snprintf(buf, sizeof(buf), "fix melt/layer: atom %ld at step %ld: speed %g moves it %g of its radius per "
-               "step (allowed: at most %g; the time step is too large or a force blew up)",
-               static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), speed,
-               speed * dt / atom->radius[i], mt::kMaxTravel);
-    else
-      snprintf(buf, sizeof(buf), "fix melt/layer: atom %ld at step %ld: %s %g (allowed: finite)",
-               static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep),
-               fault == mt::GrainFault::VELOCITY_NOT_FINITE ? "velocity" : "temperature",
-               fault == mt::GrainFault::VELOCITY_NOT_FINITE ? speed : T[i]);
-    meltable::stop_one(lmp, FLERR, buf);
-  }
+  const double *v = atom->v[i];
+  const mt::GrainFault fault = mt::grain_fault(v, T, atom->radius[i], dt);
+  if (fault == mt::GrainFault::NONE) return;
+  char buf[512];
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (fault == mt::GrainFault::TOO_FAST)
+    snprintf(buf, sizeof(buf), "fix melt/layer: atom %ld at step %ld: speed %g moves it %g of its radius per "
+             "step (allowed: at most %g; the time step is too large or a force blew up)",
+             static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), speed,
+             speed * dt / atom->radius[i], mt::kMaxTravel);
+  else
+    snprintf(buf, sizeof(buf), "fix melt/layer: atom %ld at step %ld: %s %g (allowed: finite)",
+             static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep),
+             fault == mt::GrainFault::VELOCITY_NOT_FINITE ? "velocity" : "temperature",
+             fault == mt::GrainFault::VELOCITY_NOT_FINITE ? speed : T);
+  meltable::stop_one(lmp, FLERR, buf);
 }
 
 FixMeltLayer::GrainHeatArrays FixMeltLayer::grain_heat_arrays() const

@@ -74,7 +74,7 @@ class FixMeltLayer : public Fix {
   void for_each_contact(Wanted wanted, Visit visit);
   void keep_contacts_of_next_heat_step();
   void follow_melt_pass();
-  void check_grains();
+  void check_grain(int i) const;
   void count_contacts();
   /* a pair seen from both grains' ranks is reported by one copy only: the
    * one whose j is local, or whose i has the smaller tag */
