@@ -14,7 +14,6 @@
 #include "meltable_heat_kernel.h"
 #include "neigh_list.h"
 #include "pair_gran.h"
-#include "pair_gran_meltable.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -198,7 +197,7 @@ std::vector<int> MeltableBonds::listed_grains_of_breaks(const NeighList *list) c
  * a periodic image) see the same loads up to the last bits of the ghost
  * positions, so a bond right at its strength could otherwise break one step
  * later on one side. */
-void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pair, double *power_atom)
+void MeltableBonds::synchronise_breaks(PairGran *pg, const BondOwner &pair, double *power_atom)
 {
   breaks_step_ = update->ntimestep;
   breaks_ = allgather(my_breaks_);
@@ -246,7 +245,7 @@ void MeltableBonds::synchronise_breaks(PairGran *pg, const GranularMeltable &pai
       store_record(i, j, flag, rec, slots, copies_this_step_);
       if (history_output) first_hist[i][dnum * jj + history_offset + hs::DISSIPATED_POWER] += heat / dt;
       /* (share_i is 0, 1/2 or 1: share_i (heat / dt) is (share_i heat) / dt to the bit) */
-      GranularMeltable::tally_contact_heat(power_atom, i, j, nlocal, pair.heat_share_of_i(i, j), heat / dt);
+      meltable::heat::tally_contact_heat(power_atom, i, j, nlocal, pair.heat_share_of_i(i, j), heat / dt);
     }
   }
 }

@@ -45,7 +45,20 @@ class NeighList;
 namespace LIGGGHTS {
 namespace PairStyles {
 
-class GranularMeltable;
+/* What the bonds need of the pair style that holds them (GranularMeltable)
+ * when another rank's break reaches a copy: where the bond records sit in
+ * the pair's history, the style's rule for a broken bond, and how a pair's
+ * heat is split between its grains. */
+class BondOwner {
+ public:
+  virtual ~BondOwner() {}
+  virtual int history_offset() const = 0;
+  virtual int history_slots() const = 0;
+  /* removes the bond of the copy (slots: its history) and returns the
+   * energy that becomes heat */
+  virtual double break_copy(int i, int j, double *slots) const = 0;
+  virtual double heat_share_of_i(int i, int j) const = 0;
+};
 
 class MeltableBonds : protected LAMMPS_NS::Pointers {
  public:
@@ -164,7 +177,7 @@ class MeltableBonds : protected LAMMPS_NS::Pointers {
   void record_break(int i, int j, int kind, double normal_energy, int stretched);
   /* after the pair loop of a real step (collective): every rank learns every
    * break; copies still bonded are broken (spring energy to heat) */
-  void synchronise_breaks(LAMMPS_NS::PairGran *pg, const GranularMeltable &pair, double *power_atom);
+  void synchronise_breaks(LAMMPS_NS::PairGran *pg, const BondOwner &pair, double *power_atom);
   /* breaks of step breaks_step(), the same list on every rank, sorted by
    * (tag_lo, tag_hi), one entry per pair */
   const std::vector<Event> &breaks() const { return breaks_; }

@@ -250,16 +250,19 @@ inline double melt_change_elastic_release(double e_star, const MeltChange &c, do
  * continuous in delta and S: the cores, once touching, take the load with
  * no work (the melt film between them is squeezed out), and a weld that
  * freezes there is not pulled apart by the shells. */
+
 /* F_m of a pair whose shells hold the cores apart, from its total contact
  * radius a = sqrt(R* delta) (ContactGeometry::a) */
 inline double melt_shell_force_of_radius(double e_melt, double a, double delta) { return e_melt * a * delta; }
 
+/* F_m of a pair from its overlap delta and shell sum S = melt_sum: the law above */
 inline double melt_shell_force(double e_melt, double reff, double delta, double melt_sum)
 {
   if (!(e_melt > 0. && delta > 0. && delta <= melt_sum)) return 0.;
   return melt_shell_force_of_radius(e_melt, std::sqrt(reff * delta), delta);
 }
 
+/* U_m of the law above, the shells' share of the ledger's elastic energy */
 inline double melt_shell_energy(double e_melt, double reff, double delta, double melt_sum)
 {
   if (!(e_melt > 0. && delta > 0. && melt_sum > 0.)) return 0.;

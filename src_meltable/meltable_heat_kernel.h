@@ -172,6 +172,19 @@ inline bool face_sides(int cell_i, int cell_j, int &side_i, int &side_j)
   return side_i != 0;
 }
 
+/* A contact's power into the per-grain heat tally (dissipatedPower):
+ * share_i of it to grain i, the rest to j if j is local (a ghost's share
+ * is tallied by its own rank's copy of the pair). */
+inline void tally_contact_heat(double *power_atom, int i, int j, int nlocal, double share_i, double power)
+{
+  power_atom[i] += share_i * power;
+  if (j < nlocal) power_atom[j] += (1. - share_i) * power;
+}
+
+/* the part of a contact's heat that tally_contact_heat books on this
+ * rank's grains: all of it, or grain i's share when j is a ghost */
+inline double share_on_this_rank(int j, int nlocal, double share_i) { return j < nlocal ? 1. : share_i; }
+
 }  // namespace heat
 }  // namespace meltable
 

@@ -806,7 +806,7 @@ void GranularMeltable::release_close_pair(const StepData &s, int i, int j, int *
   double &kt = stored[history_slots_ == hs::COUNT ? int(hs::TANGENTIAL_STIFFNESS) : hs::CONTACT_STORED - 1];
   const double energy = mm::clear_close_pair_spring(stored + hs::SHEAR_X, kt);
   if (!(s.update_history && energy != 0.)) return;
-  tally_contact_heat(s.power_atom, i, j, s.nlocal, heat_share_of_i(i, j), energy / s.dt);
+  mh::tally_contact_heat(s.power_atom, i, j, s.nlocal, heat_share_of_i(i, j), energy / s.dt);
 }
 
 /* Conduction Q_ij = 2 a k_s (theta_j - theta_i) (docs/model.md 4.1) over a
@@ -922,9 +922,9 @@ void GranularMeltable::compute_pair(PairGran *pg, const StepData &s, int i, int 
     const bool i_in = s.heat_group_read && (s.mask[i] & heat_group_bit_);
     const bool j_in = s.heat_group_read && (s.mask[j] & heat_group_bit_);
     const double share_i = mm::heat_share_of_i(i_in, j_in, edge_heat_inside_);
-    tally_contact_heat(s.power_atom, i, j, s.nlocal, share_i, load.power);
+    mh::tally_contact_heat(s.power_atom, i, j, s.nlocal, share_i, load.power);
     /* the melt drag's heat that lands on this rank's grains (fix melt/layer output 20) */
-    if (!kDry && load.viscous_power != 0.) viscous_power_step_ += load.viscous_power * (j < s.nlocal ? 1. : share_i);
+    if (!kDry && load.viscous_power != 0.) viscous_power_step_ += load.viscous_power * mh::share_on_this_rank(j, s.nlocal, share_i);
     /* a wet pair without bond has no spring whose stiffness changes, and
      * without the ledger nothing is computed: their +0 left out (the
      * tallies start at +0, so adding +0 changes no bit) */

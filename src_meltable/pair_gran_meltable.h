@@ -40,7 +40,7 @@ class FixPropertyGlobal;
 namespace LIGGGHTS {
 namespace PairStyles {
 
-class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle {
+class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle, public BondOwner {
  public:
   enum ViscosityLaw { VISCOSITY_CONSTANT = 0, VISCOSITY_ARRHENIUS = 1 };
 
@@ -68,8 +68,8 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
   /* first slot of this style's history in a contact's history array, and
    * how many slots of the table it holds (CONTACT_STORED, or COUNT with
    * contact_output yes) */
-  int history_offset() const { return history_offset_; }
-  int history_slots() const { return history_slots_; }
+  int history_offset() const override { return history_offset_; }
+  int history_slots() const override { return history_slots_; }
   /* E* = 4/3 Y_eff of a type pair (Eq. 4), valid after init */
   double effective_modulus(int itype, int jtype) const
   {
@@ -115,15 +115,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * the ledger computed; the table's heat fields follow (set_heat_fields:
    * the registry that tabulate_pair_params reads may be gone at teardown) */
   void clear_heat_model();
-  double heat_share_of_i(int i, int j) const;
-  /* a contact's dissipated power into the per-grain heat tally
-   * (dissipatedPower): share_i of it to grain i, the rest to j if j is
-   * local (a ghost's share is tallied by its own rank's copy of the pair) */
-  static void tally_contact_heat(double *power_atom, int i, int j, int nlocal, double share_i, double power)
-  {
-    power_atom[i] += share_i * power;
-    if (j < nlocal) power_atom[j] += (1. - share_i) * power;
-  }
+  double heat_share_of_i(int i, int j) const override;
   /* melt viscosity of a grain of this type at temperature theta (the
    * type's meltViscosity, or its Arrhenius value under viscosity
    * arrhenius), and the factor c_vis of zeta = c_vis 6 pi eta R* */
@@ -133,7 +125,7 @@ class GranularMeltable : private LAMMPS_NS::Pointers, public IGranularPairStyle 
    * synchronise_breaks): removes the bond by this style's rule and returns
    * the energy that becomes heat (springs, and the tension a frozen
    * reference frees) */
-  double break_copy(int i, int j, double *slots) const;
+  double break_copy(int i, int j, double *slots) const override;
 
   /* The neighbour-list entries the pair loop of one step evaluated
    * (touching, or holding bond state), in the list's order: kept on the

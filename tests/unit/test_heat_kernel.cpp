@@ -629,3 +629,19 @@ TEST(BondOverlap, BrokenBondWithFrozenReference)
   EXPECT_EQ(mh::bond_overlap_update(-2e-4, 0., 0., 1e-3), -2e-4);
   EXPECT_EQ(mh::bond_overlap_update(-2e-4, -1e-4, 0., 1e-4), -2e-4);
 }
+
+TEST(ContactHeatTally, SplitAndWhatLandsOnThisRank)
+{
+  /* grains 0 and 1 local, grain 2 a ghost (nlocal = 2): a local pair books
+   * share_i and 1 - share_i of the power, a pair with a ghost only grain
+   * i's share; share_on_this_rank is the booked sum over the power */
+  for (const double share : {0., 0.5, 1.}) {
+    for (const int j : {1, 2}) {
+      double power[3] = {0., 0., 0.};
+      mh::tally_contact_heat(power, 0, j, 2, share, 8.);
+      EXPECT_EQ(power[0], share * 8.);
+      EXPECT_EQ(power[j], j == 1 ? (1. - share) * 8. : 0.);
+      EXPECT_EQ(power[0] + power[1], 8. * mh::share_on_this_rank(j, 2, share));
+    }
+  }
+}
