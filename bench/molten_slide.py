@@ -25,8 +25,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
-from meltable_post.params import read_params  # noqa: E402
-from meltable_post.plot_cell import series  # noqa: E402
+from meltable_post.paramfile import read_params  # noqa: E402
+from meltable_post.series import series  # noqa: E402
 
 HEAT, WALL = MELT_LAYER.of("heat"), WALL_SHEAR_SPRING.of("wall")
 

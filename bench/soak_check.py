@@ -26,7 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 from meltable_post.dump import read_steps  # noqa: E402
 from meltable_post.logfile import join_blocks, read_thermo  # noqa: E402
 from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
-from meltable_post.params import read_params  # noqa: E402
+from meltable_post.paramfile import read_params  # noqa: E402
 from meltable_post.regime import MELT_THROUGH_ERRORS  # noqa: E402
 from meltable_post.campaign import run_logs  # noqa: E402
 

@@ -18,6 +18,7 @@ import importlib
 import sys
 
 from . import cliutil
+from .version import version
 
 # sub-command -> (module, one-line description)
 SUBCOMMANDS = {
@@ -42,14 +43,6 @@ def usage() -> str:
     lines += [f"  {name:{width}s}  {desc}" for name, (_, desc) in SUBCOMMANDS.items()]
     lines += ["", "meltable --version prints the package version."]
     return "\n".join(lines) + "\n"
-
-
-def version() -> str:
-    try:
-        from importlib.metadata import version as dist_version
-        return dist_version("meltable-post")
-    except Exception:                      # not installed: running from the source tree
-        return "0.1.0 (source tree)"
 
 
 def main(argv=None) -> None:

@@ -31,13 +31,17 @@ import sys
 from dataclasses import asdict, dataclass, field
 
 from .cliutil import ArgumentParser
-from .params import TAU_P_OVER_SIGMA
 
 NON_MELTING = "non_melting"
 CYCLIC = "cyclic"
 FULLY_MELTING = "fully_melting"
 INTERMEDIATE = "intermediate"          # observed only (meltable_post.regime): t_c ~ t_stick
 REGIMES = (NON_MELTING, CYCLIC, FULLY_MELTING, INTERMEDIATE)
+
+# the one tau_p of the model and of the paper preset (meltable_post.params): K_D = tau_p/Delta, so the
+# h/Delta of a point is the h/Delta of C1-C3 (the paper's Eqs. 6-8); measured peak shear stress of the
+# dry gouge at its first slip, 0.438-0.449 sigma (docs/shear-cell.md)
+TAU_P_OVER_SIGMA = 0.44
 
 V_RATIO_PAPER = 10.0                   # v*/v_D of the paper's natural faults (section 5)
 BAND_DECADES = 1.0                     # the paper's Fig. 3a shades one order about each line

@@ -74,8 +74,8 @@ def main(argv=None):
     from pathlib import Path
 
     from .cliutil import ArgumentParser
-    from .params import read_params
-    from .plot_cell import WALL, series
+    from .paramfile import read_params
+    from .series import WALL, series
     ap = ArgumentParser(prog="python -m meltable_post.events",
                         description="slip events of a shear-cell run (examples/shear_cell/in.shear_cell), "
                                     "one line each; the regime of the run: meltable regime",

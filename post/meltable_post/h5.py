@@ -132,7 +132,7 @@ def code_version() -> str:
                 return "git " + out.stdout.strip()
         except (OSError, subprocess.SubprocessError):
             pass
-    from .cli import version
+    from .version import version
     return "meltable-post " + version()
 
 
@@ -376,7 +376,7 @@ def convert(run_dir, out=None, logs=None, cluster_column=None, quiet=False) -> t
     p = {}
     params_in = run_dir / "params.in"
     if params_in.is_file():
-        from .params import read_params
+        from .paramfile import read_params
         p = read_params(params_in)
     steps = np.array(sorted(grains), dtype=np.int64)
     if thermo and "Time" in thermo and len(thermo["Step"]) > 1:

@@ -17,17 +17,16 @@ preset (constants below, each traced in docs/shear-cell.md).
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, fields, replace
+
+from .conditions import TAU_P_OVER_SIGMA, V_RATIO_PAPER, conditions, describe
 from .packing import CELLS, D_MIN
 
 
 # ---- the paper preset (docs/shear-cell.md "The paper preset"; docs/model.md section 10) --------------
 # Every default below is the paper's setting or a measured property of the cell; the other choices are
-# named options (the CLI's --help says what each does).
-TAU_P_OVER_SIGMA = 0.44      # the one tau_p: K_D = tau_p/Delta, so the h/Delta given here is the h/Delta
-                             # of C1-C3 (the paper's Eqs. 6-8); measured peak shear stress of the dry
-                             # gouge at its first slip, 0.438-0.449 sigma (docs/shear-cell.md)
+# named options (the CLI's --help says what each does).  The one tau_p, TAU_P_OVER_SIGMA, is that of
+# C1-C3 (meltable_post.conditions).
 BULK_MODULUS_OVER_SIGMA = 130.0  # Young's modulus of the prepared 604-grain packing at sigma = 1, grain
                              # E = 1e4 sigma, from an oedometric loading (docs/shear-cell.md)
 BULK_MODULUS_GRAIN_E = 1.0e4     # the grain modulus of that measurement (E_bulk ~ E^(2/3), Hertz packings)
@@ -244,32 +243,6 @@ def deck_variables(p: dict, nsteps: int, thermo_every: int = 1000, dump_every: i
     return "\n".join(lines) + "\n"
 
 
-def read_point(path) -> dict:
-    """The point a parameter file was written for, from the header line of
-    deck_variables ("# shear cell: G = 1, M = 0.5, h/Delta = 0.1, ..."):
-    {"G": .., "M": .., "h_over_delta": .., "t_gamma": .., "Delta": .., "tau_p_over_sigma": ..}."""
-    head = open(path).readline()
-    if not head.startswith("# shear cell:"):
-        raise ValueError(f"{path}: no '# shear cell:' header (not written by meltable_post.params)")
-    names = {"h/Delta": "h_over_delta", "tau_p/sigma": "tau_p_over_sigma"}
-    pairs = (part.strip().split(" = ") for part in head.split(":", 1)[1].split(","))
-    return {names.get(k, k): float(v) for k, v in pairs}
-
-
-def read_params(path) -> dict:
-    """The numeric `variable NAME index|equal VALUE` lines of a parameter file
-    written by deck_variables: {NAME: float(VALUE)} (word values are left out)."""
-    out = {}
-    for line in open(path):
-        m = re.match(r"\s*variable\s+(\w+)\s+(?:equal|index)\s+(\S+)", line)
-        if m:
-            try:
-                out[m.group(1)] = float(m.group(2))
-            except ValueError:
-                continue
-    return out
-
-
 def _model_args(ap):
     """The model options of the CLI (CellOptions)."""
     ap.add_argument("--latent-factor", type=float, default=1.0,
@@ -370,7 +343,6 @@ def main(argv=None):
 # printed by the CLI as deck comments, the cell's warnings also on stderr.
 def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
     import sys
-    from .conditions import V_RATIO_PAPER, conditions, describe
     c = conditions(p["G"], p["M"], p["h_over_delta"], V_RATIO_PAPER if v_ratio is None else v_ratio)
     for w in c.warnings:
         print(f"meltable_post.params: warning: {w}", file=sys.stderr)

@@ -68,8 +68,8 @@ from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
 from .logfile import read_thermo
 from .outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
-from .params import TAU_P_OVER_SIGMA
-from .plot_cell import read_params
+from .conditions import TAU_P_OVER_SIGMA
+from .paramfile import read_params
 from .cliutil import ArgumentParser
 
 UNDETERMINED = "undetermined"

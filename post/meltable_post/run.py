@@ -169,7 +169,7 @@ class Progress:
         self.start_step = None       # first step of the log
 
     def line(self) -> str | None:
-        from .plot_cell import HEAT, WALL
+        from .series import HEAT, WALL
         if not self.log.exists():
             return None
         blocks = [b for b in read_thermo(str(self.log)) if "Step" in b and b.nrows]
@@ -263,7 +263,7 @@ def build_parser():
 
 def progress_params(a, variables: dict, wdir: Path) -> dict:
     """The parameter file's values (nsteps, vd) for the progress line: --params, else --var params."""
-    from .params import read_params
+    from .paramfile import read_params
     params_file = a.params or variables.get("params")
     if not params_file:
         return {}

@@ -92,7 +92,7 @@ def load_run(run_dir: Path):
     """events, the melt series (steps, fraction), the dumps by step, and theta_0, dtheta_m of a run."""
     from .campaign import read_events, run_logs
     from .dump import read_dump
-    from .params import read_params
+    from .paramfile import read_params
     from .regime import RegimeError, read_series
     run_dir = Path(run_dir)
     for name in ("events.csv", "params.in", "cell.grains"):

@@ -27,8 +27,9 @@ import pytest
 
 from lmprun import workdir
 from meltable_post.outputs import CLUSTER_BOND
-from meltable_post.params import read_params
-from meltable_post.plot_cell import HEAT, WALL, series, slip_events
+from meltable_post.paramfile import read_params
+from meltable_post.series import HEAT, WALL, series
+from meltable_post.plot_cell import slip_events
 from meltable_post.run import REPO, lmp_executable, mpi_env
 
 SETTINGS = REPO / "examples" / "quick" / "settings.sh"

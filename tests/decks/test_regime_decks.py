@@ -7,8 +7,8 @@ import subprocess
 import pytest
 
 from lmprun import workdir
-from meltable_post.params import read_params
-from meltable_post.plot_cell import series
+from meltable_post.paramfile import read_params
+from meltable_post.series import series
 from meltable_post.run import REPO, lmp_executable, mpi_env
 
 TARGETS = {"cyclic": (1, 0.5), "fully_melting": (20, 0.5), "non_melting": (0.25, 0.05)}

@@ -87,7 +87,7 @@ def test_ledger_is_written_and_checked():
 
 def test_read_point_reads_what_deck_variables_writes(tmp_path):
     """The header line of a parameter file gives back the point it was written for."""
-    from meltable_post.params import read_point
+    from meltable_post.paramfile import read_point
     p = shear_cell_params(G=2.0, M=0.3, h_over_delta=0.03, h=6.6)
     (tmp_path / "params.in").write_text(deck_variables(p, 100))
     point = read_point(tmp_path / "params.in")
