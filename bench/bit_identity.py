@@ -24,9 +24,9 @@ import os
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "post"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 
+from meltable_post.launch import REPO  # noqa: E402
 from meltable_post.run import run_deck  # noqa: E402
 from meltable_post.packing import shear_cell  # noqa: E402
 from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402

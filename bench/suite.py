@@ -60,9 +60,10 @@ from meltable_post.contacts import touching_pairs  # noqa: E402
 from meltable_post.dump import read_steps  # noqa: E402
 from meltable_post.outputs import MELT_LAYER  # noqa: E402
 from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
-from meltable_post.run import STOCK_SHEAR, lmp_executable, prepare_shear_cell, read_thermo, run_deck  # noqa: E402
+from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck  # noqa: E402
+from meltable_post.launch import REPO, lmp_executable  # noqa: E402
+from meltable_post.logfile import read_thermo  # noqa: E402
 
-REPO = Path(__file__).resolve().parents[1]
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
 PEAK_RSS = REPO / "bench" / "peak_rss.py"
 # packings (meltable_post.packing.shear_cell): 604, 2,668, 8,356 and 28,310 grains (walls included)

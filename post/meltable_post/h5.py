@@ -62,6 +62,7 @@ import numpy as np
 
 from . import atomic
 from . import dump as dump_mod
+from .launch import REPO
 from .logfile import join_blocks, read_thermo
 from .outputs import STYLE_TABLES
 
@@ -123,10 +124,9 @@ def run_logs(run_dir: Path, found: list[Path]) -> list[Path]:
 
 def code_version() -> str:
     """git describe of the repository holding this package, else its version."""
-    repo = Path(__file__).resolve().parents[2]
-    if (repo / ".git").exists():
+    if (REPO / ".git").exists():
         try:
-            out = subprocess.run(["git", "-C", str(repo), "describe", "--always", "--dirty", "--tags"],
+            out = subprocess.run(["git", "-C", str(REPO), "describe", "--always", "--dirty", "--tags"],
                                  capture_output=True, text=True, timeout=20)
             if out.returncode == 0 and out.stdout.strip():
                 return "git " + out.stdout.strip()

@@ -1,19 +1,7 @@
 """Run lmp_meltable decks under MPI from Python: the one run driver of the
 tests, the benchmarks and the examples.
 
-Environment:
-  MELTABLE_LMP      the executable (default <repository>/build/lmp_meltable)
-  MELTABLE_MPIRUN   the launcher prefix, `{np}` replaced by the rank count,
-                    e.g. "mpirun -np {np}", "srun", "srun -n {np}"; "none"
-                    runs the executable directly (one process).  Without
-                    `{np}` the prefix is used as given (it fixes the ranks):
-                    `meltable run` and the examples take it so, while
-                    run_deck (the tests, which need their rank counts) uses
-                    it only when it holds `{np}`.
-  MELTABLE_MPIEXEC  else the MPI launcher given `-np N` (default mpirun on PATH)
-
-Open MPI is allowed to run as root and to start more ranks than cores
-(mpi_env) unless the environment says otherwise.
+The executable, the MPI launcher and the run's environment: meltable_post.launch.
 
 The command line (`meltable run`) runs one deck and prints a progress line
 every few seconds (step, t/t_gamma, tau/sigma, melt fraction, ETA) read by
@@ -24,67 +12,22 @@ name from the thermo of its log:
 """
 from __future__ import annotations
 
-import os
 import shlex
 import shutil
 import subprocess
 import time
 from pathlib import Path
 
+from .launch import REPO, launcher, lmp_executable, mpi_env
 from .logfile import read_thermo
 from .packing import periodic_cell, shear_cell
 
-REPO = Path(__file__).resolve().parents[2]
 STOCK_SHEAR = REPO / "examples" / "stock_shear"
 SHEAR_CELL = REPO / "examples" / "shear_cell"
 
 
 class LammpsError(RuntimeError):
     pass
-
-
-def lmp_executable() -> str:
-    """The lmp_meltable to run: MELTABLE_LMP, else the build folder's."""
-    exe = os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable")
-    if not Path(exe).is_file():
-        raise FileNotFoundError(f"lmp_meltable not found at {exe}; build first (scripts/setup.sh)")
-    return exe
-
-
-def mpiexec() -> str:
-    """The MPI launcher: MELTABLE_MPIEXEC, else mpirun."""
-    return os.environ.get("MELTABLE_MPIEXEC") or shutil.which("mpirun") or "mpirun"
-
-
-def launcher(nranks: int, fixed_ok: bool = True) -> list[str]:
-    """The launcher prefix for `nranks` ranks: MELTABLE_MPIRUN ({np} replaced;
-    "none" = no launcher, one process), else MELTABLE_MPIEXEC -np N.  With
-    fixed_ok=False a MELTABLE_MPIRUN without {np} is passed over (the rank
-    count must be honoured)."""
-    template = os.environ.get("MELTABLE_MPIRUN", "").strip()
-    if template == "none":
-        if nranks != 1:
-            raise ValueError(f"MELTABLE_MPIRUN=none runs one process; {nranks} ranks asked for")
-        return []
-    if template and ("{np}" in template or fixed_ok):
-        return shlex.split(template.replace("{np}", str(nranks)))
-    return [mpiexec(), "-np", str(nranks)]
-
-
-def mpi_env() -> dict:
-    """The environment for an MPI run: Open MPI allowed as root and to
-    oversubscribe, and not binding ranks to cores.  Open MPI binds the ranks of
-    a run of one or two ranks to cores counted from core 0, so two such runs
-    started side by side (a sweep, ctest -j) share the same core at half speed
-    each; with the policy `none` the kernel spreads them.  Each setting can be
-    overridden from the environment (e.g. OMPI_MCA_hwloc_base_binding_policy=core
-    for a benchmark that owns the machine)."""
-    env = dict(os.environ)
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
-    env.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
-    return env
 
 
 def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None = None,

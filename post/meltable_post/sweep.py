@@ -77,14 +77,14 @@ from pathlib import Path
 from . import atomic
 from . import params as params_mod
 from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
-from .run import Progress, mpi_env, periodic_prepare_variables, watch
+from .launch import POST, REPO, default_lmp, launcher, mpi_env
+from .run import Progress, periodic_prepare_variables, watch
 from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
 from .cliutil import ArgumentParser
 from .campaign import cycle_times, point_series, publish, read_events, run_logs
 from .cost import estimate_lines, point_core_seconds
 from .logfile import loop_core_seconds
 
-REPO = Path(__file__).resolve().parents[2]
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
 PREPARE_DECK = REPO / "examples" / "stock_shear" / "in.prepare"
 
@@ -261,12 +261,12 @@ def executable(lmp: str) -> str:
     return str(Path(lmp).resolve()) if os.sep in lmp else lmp
 
 
-def launcher(template: str, np_: int) -> list[str]:
-    if template.strip() == "none":
-        if np_ != 1:
-            raise SweepError("sweep: --mpirun none runs one process; use --np 1")
-        return []
-    return shlex.split(template.replace("{np}", str(np_)))
+def point_launcher(cfg: dict) -> list[str]:
+    """The launcher prefix of a point's runs: cfg's --mpirun template for cfg's --np ranks."""
+    try:
+        return launcher(cfg["np"], cfg["mpirun"])
+    except ValueError:
+        raise SweepError("sweep: --mpirun none runs one process; use --np 1") from None
 
 
 def _run(cmd, cwd, log_path, timeout=None, progress=None):
@@ -309,7 +309,7 @@ def prepare_packing(sweep_dir: Path, size: str, cfg: dict, cell: str = "walls", 
         if prepared.exists():
             return prepared
         deck, variables = packing_deck(pack, size, cell, seed)
-        cmd = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"], "-in", str(deck), "-log", "log.prepare",
+        cmd = point_launcher(cfg) + [cfg["lmp"], "-in", str(deck), "-log", "log.prepare",
                                                     "-screen", "none"]
         for k, v in variables.items():
             cmd += ["-var", k, str(v)]
@@ -477,7 +477,7 @@ def run_legs(pdir: Path, pj: dict, cfg: dict, prepared: Path) -> tuple[int, str 
     """Run a point from its start or from its newest restart file that the logs reach, and
     again from an older one where a restart file is unreadable; returns (rc, ERROR line, how)."""
     settings, nsteps = pj["settings"], pj["settings"]["nsteps"]
-    base = launcher(cfg["mpirun"], cfg["np"]) + [cfg["lmp"]]
+    base = point_launcher(cfg) + [cfg["lmp"]]
     common = ["-screen", "none", "-var", "params", "params.in", "-var", "restart_every",
               str(settings["restart_every"])]
     how = "ran"
@@ -605,7 +605,6 @@ def reanalyse(sweep_dir: Path) -> int:
 # ---------------------------------------------------------------- slurm
 
 def slurm_script(sweep_dir: Path, names: list[str], cfg: dict, a) -> str:
-    post = Path(__file__).resolve().parents[1]
     arr = " ".join(shlex.quote(n) for n in names)
     opts = "".join(f"#SBATCH {o}\n" for o in a.slurm_option)
     return f"""#!/bin/bash
@@ -619,7 +618,7 @@ def slurm_script(sweep_dir: Path, names: list[str], cfg: dict, a) -> str:
 {opts}set -euo pipefail
 points=({arr})
 point="${{points[$SLURM_ARRAY_TASK_ID]}}"
-export PYTHONPATH={shlex.quote(str(post))}${{PYTHONPATH:+:$PYTHONPATH}}
+export PYTHONPATH={shlex.quote(str(POST))}${{PYTHONPATH:+:$PYTHONPATH}}
 exec {shlex.quote(sys.executable)} -m meltable_post.sweep point {shlex.quote(str(sweep_dir))}/"$point" \\
   --lmp {shlex.quote(cfg['lmp'])} --mpirun srun --np {cfg['np']}
 """
@@ -870,7 +869,7 @@ def status_lines(sweep_dir: Path) -> list[str]:
 # ---------------------------------------------------------------- CLI
 
 def _exe_args(p):
-    p.add_argument("--lmp", default=os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable"),
+    p.add_argument("--lmp", default=default_lmp(),
                    help="LIGGGHTS executable (default $MELTABLE_LMP, else build/lmp_meltable)")
     p.add_argument("--mpirun", default=os.environ.get("MELTABLE_MPIRUN") or "mpirun -np {np}",
                    help="launcher template, {np} = ranks ('none': run the executable directly)")

@@ -8,7 +8,8 @@ import signal
 import time
 from pathlib import Path
 
-from meltable_post.run import REPO, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import run_deck
 
 
 # The start of the bad-input decks: two touching unit grains in a bounded

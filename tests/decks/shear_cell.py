@@ -5,7 +5,8 @@ from pathlib import Path
 from lmprun import workdir
 from meltable_post.params import deck_variables, shear_cell_params
 from meltable_post.series import HEAT, WALL  # noqa: F401  (the outputs of the deck's fixes)
-from meltable_post.run import REPO, prepare_shear_cell, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import prepare_shear_cell, run_deck
 
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
 

@@ -38,7 +38,8 @@ from meltable_post.dump import read_steps
 from meltable_post.h5 import read_bond_events
 from meltable_post.outputs import MELT_LAYER
 from meltable_post.packing import Grain, write_data
-from meltable_post.run import REPO, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.bond"
 CONTACTS = deck_keywords(DECK)      # compute pair/gran/local of in.bond's dump local

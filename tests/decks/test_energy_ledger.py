@@ -42,7 +42,8 @@ from lmprun import workdir
 from meltable_post.contacts import deck_keywords, read_contact_steps
 from meltable_post.dump import read_steps
 from meltable_post.outputs import MELT_LAYER
-from meltable_post.run import REPO, STOCK_SHEAR, prepare_shear_cell, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.ledger"
 CONTACTS = deck_keywords(STOCK_SHEAR / "in.common")   # the compute of in.ledger's dump local

@@ -26,7 +26,8 @@ import pytest
 from lmprun import workdir
 from meltable_post.outputs import MELT_LAYER
 from meltable_post.packing import Grain
-from meltable_post.run import REPO, prepare_shear_cell, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import prepare_shear_cell, run_deck
 from thermal import run_thermal
 
 import test_phase_change as pc

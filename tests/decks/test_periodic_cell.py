@@ -26,7 +26,8 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.run import REPO, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.periodic_lattice"
 E, NU = 1.0e4, 0.3

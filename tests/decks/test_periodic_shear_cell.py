@@ -17,7 +17,8 @@ import pytest
 from lmprun import workdir
 from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING
 from meltable_post.params import deck_variables, periodic_cell_params, shear_cell_params
-from meltable_post.run import REPO, prepare_periodic_cell, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import prepare_periodic_cell, run_deck
 
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
 WALL, HEAT = WALL_SHEAR_SPRING.of("wall"), MELT_LAYER.of("heat")

@@ -30,7 +30,7 @@ from meltable_post.outputs import CLUSTER_BOND
 from meltable_post.paramfile import read_params
 from meltable_post.series import HEAT, WALL, series
 from meltable_post.plot_cell import slip_events
-from meltable_post.run import REPO, lmp_executable, mpi_env
+from meltable_post.launch import REPO, lmp_executable, mpi_env
 
 SETTINGS = REPO / "examples" / "quick" / "settings.sh"
 CLUSTERS = CLUSTER_BOND.of("cl")         # compute cluster/bond of in.shear_cell

@@ -9,7 +9,7 @@ import pytest
 from lmprun import workdir
 from meltable_post.paramfile import read_params
 from meltable_post.series import series
-from meltable_post.run import REPO, lmp_executable, mpi_env
+from meltable_post.launch import REPO, lmp_executable, mpi_env
 
 TARGETS = {"cyclic": (1, 0.5), "fully_melting": (20, 0.5), "non_melting": (0.25, 0.05)}
 

@@ -21,7 +21,8 @@ import pytest
 from lmprun import workdir
 from meltable_post.dump import read_last
 from meltable_post.outputs import MELT_LAYER
-from meltable_post.run import REPO, prepare_shear_cell, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import prepare_shear_cell, run_deck
 
 HERE = REPO / "tests" / "decks"
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.restart_setup

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from lmprun import kill_session, workdir
-from meltable_post.run import REPO, lmp_executable, mpi_env
+from meltable_post.launch import REPO, lmp_executable, mpi_env
 from meltable_post.regime import COLUMNS, read_series
 
 NSTEPS, RESTART_EVERY = 12000, 3000

@@ -4,7 +4,8 @@ from pathlib import Path
 
 from meltable_post.dump import read_dump
 from meltable_post.packing import write_data
-from meltable_post.run import REPO, run_deck
+from meltable_post.launch import REPO
+from meltable_post.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.thermal"
 

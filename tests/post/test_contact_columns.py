@@ -3,15 +3,14 @@ src_meltable/meltable_history.h (name for name, in slot order), the column
 layout of compute pair/gran/local follows its keywords, and a dump local is
 read by meaning."""
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from meltable_post.launch import REPO
 from meltable_post import contacts
 from meltable_post.contacts import HISTORY, HISTORY_TANGENTIAL, columns, deck_keywords, read_contacts, read_last_contacts
 
-REPO = Path(__file__).resolve().parents[2]
 
 
 def test_history_is_the_cpp_table():

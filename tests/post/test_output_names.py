@@ -4,14 +4,13 @@ for each fix style, the names and 1-based indices equal those of its
 enum value v -> f_ID[v + 1]).  Adding, removing or reordering an enum value
 without updating the table fails this test."""
 import re
-from pathlib import Path
 
 import pytest
 
+from meltable_post.launch import REPO
 from meltable_post import outputs
 from meltable_post.outputs import CLUSTER_BOND, CLUSTER_HISTOGRAM_BINS, FIX_STYLES, MELT_LAYER, WALL_SHEAR_SPRING
 
-REPO = Path(__file__).resolve().parents[2]
 
 
 def parse_output_enum(text):

@@ -7,7 +7,9 @@ from pathlib import Path
 
 import pytest
 
-PEAK_RSS = Path(__file__).resolve().parents[2] / "bench" / "peak_rss.py"
+from meltable_post.launch import REPO
+
+PEAK_RSS = REPO / "bench" / "peak_rss.py"
 sys.path.insert(0, str(PEAK_RSS.parent))
 from peak_rss import RANK_VARIABLES  # noqa: E402
 MIB = 1024  # KiB
