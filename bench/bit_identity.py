@@ -26,10 +26,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 
-from meltable_post.launch import REPO  # noqa: E402
-from meltable_post.run import run_deck  # noqa: E402
-from meltable_post.packing import shear_cell  # noqa: E402
-from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
+from meltable_post.base.launch import REPO  # noqa: E402
+from meltable_post.drivers.run import run_deck  # noqa: E402
+from meltable_post.drivers.packing import shear_cell  # noqa: E402
+from meltable_post.drivers.params import deck_variables, shear_cell_params  # noqa: E402
 
 STOCK = REPO / "examples" / "stock_shear"
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"

@@ -24,9 +24,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
-from meltable_post.paramfile import read_params  # noqa: E402
-from meltable_post.series import series  # noqa: E402
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
+from meltable_post.readers.paramfile import read_params  # noqa: E402
+from meltable_post.readers.series import series  # noqa: E402
 
 HEAT, WALL = MELT_LAYER.of("heat"), WALL_SHEAR_SPRING.of("wall")
 

@@ -18,8 +18,8 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
-from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck  # noqa: E402
-from meltable_post.launch import lmp_executable  # noqa: E402
+from meltable_post.drivers.run import STOCK_SHEAR, prepare_shear_cell, run_deck  # noqa: E402
+from meltable_post.base.launch import lmp_executable  # noqa: E402
 
 
 def timings(text):

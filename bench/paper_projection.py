@@ -1,4 +1,4 @@
-"""Predicted core-hours (meltable_post.cost) of the paper's 24 points at 10,000 grains:
+"""Predicted core-hours (meltable_post.analysis.cost) of the paper's 24 points at 10,000 grains:
 the sweep's plan of docs/data/paper_campaign_points.csv with the paper-size cell's
 footprint (24 x 12) made 10,000/7,371 times as high.
 
@@ -8,8 +8,10 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
-from meltable_post import cost, params, sweep  # noqa: E402
-from meltable_post.conditions import conditions  # noqa: E402
+from meltable_post.analysis import cost  # noqa: E402
+from meltable_post.drivers import params  # noqa: E402
+from meltable_post import sweep  # noqa: E402
+from meltable_post.analysis.conditions import conditions  # noqa: E402
 
 GRAINS = 10_000
 HEIGHT = sweep.NOMINAL_GEOMETRY[("periodic", "paper")]["h"] * GRAINS / cost.GRAINS[("periodic", "paper")]

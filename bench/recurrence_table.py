@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
-from meltable_post.paramfile import read_point  # noqa: E402
+from meltable_post.readers.paramfile import read_point  # noqa: E402
 
 FIELDS = ["h_over_delta", "G", "M", "recurrence_t_gamma", "t_stick_t_gamma", "slips"]
 

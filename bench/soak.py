@@ -32,10 +32,10 @@ sys.path.insert(0, str(HERE.parent / "post"))
 sys.path.insert(0, str(HERE.parent / "tests" / "decks"))
 sys.path.insert(0, str(HERE))
 
-from meltable_post.logfile import read_thermo  # noqa: E402
-from meltable_post.params import deck_variables, periodic_cell_params, shear_cell_params  # noqa: E402
-from meltable_post.launch import lmp_executable  # noqa: E402
-from meltable_post.run import prepare_periodic_cell, prepare_shear_cell, run_deck  # noqa: E402
+from meltable_post.readers.logfile import read_thermo  # noqa: E402
+from meltable_post.drivers.params import deck_variables, periodic_cell_params, shear_cell_params  # noqa: E402
+from meltable_post.base.launch import lmp_executable  # noqa: E402
+from meltable_post.drivers.run import prepare_periodic_cell, prepare_shear_cell, run_deck  # noqa: E402
 from shear_cell import DECK, cell_ledger, ledger_deck  # noqa: E402
 from soak_check import check  # noqa: E402
 

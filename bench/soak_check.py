@@ -3,7 +3,7 @@ run folder of `meltable sweep` (log.cell [+ log.resumeN], params.in, cell.grains
 
 - every thermo value finite (no NaN, no inf), no "Lost atoms";
 - the run reached its final step, or stopped with one of the wall fix's named
-  errors (meltable_post.regime.MELT_THROUGH_ERRORS);
+  errors (meltable_post.analysis.regime.MELT_THROUGH_ERRORS);
 - the gap between the walls' centre planes stayed above one wall-grain diameter
   (the wall fix's own limit) over the run;
 - in the last grain dump: melt thickness in [0, max_melt_depth R], temperatures at
@@ -23,15 +23,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 
-from meltable_post.dump import read_steps  # noqa: E402
-from meltable_post.logfile import join_blocks, read_thermo  # noqa: E402
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
-from meltable_post.paramfile import read_params  # noqa: E402
-from meltable_post.regime import MELT_THROUGH_ERRORS  # noqa: E402
-from meltable_post.campaign import run_logs  # noqa: E402
+from meltable_post.readers.dump import read_steps  # noqa: E402
+from meltable_post.readers.logfile import join_blocks, read_thermo  # noqa: E402
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
+from meltable_post.readers.paramfile import read_params  # noqa: E402
+from meltable_post.analysis.regime import MELT_THROUGH_ERRORS  # noqa: E402
+from meltable_post.drivers.campaign import run_logs  # noqa: E402
 
 HEAT, WALL = MELT_LAYER.of("heat"), WALL_SHEAR_SPRING.of("wall")
-WALL_GRAIN_DIAMETER = 1.0        # meltable_post.packing's wall grains
+WALL_GRAIN_DIAMETER = 1.0        # meltable_post.drivers.packing's wall grains
 
 
 def check(pdir: Path) -> dict:

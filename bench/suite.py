@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark suite (issue 13; docs/performance.md): every figure side by side in one invocation.
 
-On one prepared packing per size (meltable_post.packing, compressed by examples/stock_shear/
+On one prepared packing per size (meltable_post.drivers.packing, compressed by examples/stock_shear/
 in.prepare), with the same number of steps each, alternating the cases `--repeats` times:
 
   stock         examples/stock_shear/in.shear, `gran model hertz tangential history`
@@ -19,7 +19,7 @@ each on the rank counts of --ranks (default 1 and 2).  With --heat-every N cell 
 two slip cases run also with fix melt/layer `every N` (the deck's heat_every: heat, melt and Eq. 5
 every N steps; with the main executable only).  Prints, per case: the cost per atom-step of the
 whole loop in ns (loop time x ranks / (atoms x steps), median), the ratio to stock of
-the same size and rank count, the touching pairs per atom (meltable_post.contacts.touching_pairs,
+the same size and rank count, the touching pairs per atom (meltable_post.readers.contacts.touching_pairs,
 the mean of the run's first and last step, from its dump; of each rank count's first repeat) and
 the ratio to stock per contact (the cost per contact-step over stock's: a case with more contacts
 costs more per atom-step at the same price per contact), the speed-up over 1 rank (a
@@ -56,17 +56,17 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
-from meltable_post.contacts import touching_pairs  # noqa: E402
-from meltable_post.dump import read_steps  # noqa: E402
-from meltable_post.outputs import MELT_LAYER  # noqa: E402
-from meltable_post.params import deck_variables, shear_cell_params  # noqa: E402
-from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck  # noqa: E402
-from meltable_post.launch import REPO, lmp_executable  # noqa: E402
-from meltable_post.logfile import read_thermo  # noqa: E402
+from meltable_post.readers.contacts import touching_pairs  # noqa: E402
+from meltable_post.readers.dump import read_steps  # noqa: E402
+from meltable_post.readers.outputs import MELT_LAYER  # noqa: E402
+from meltable_post.drivers.params import deck_variables, shear_cell_params  # noqa: E402
+from meltable_post.drivers.run import STOCK_SHEAR, prepare_shear_cell, run_deck  # noqa: E402
+from meltable_post.base.launch import REPO, lmp_executable  # noqa: E402
+from meltable_post.readers.logfile import read_thermo  # noqa: E402
 
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
 PEAK_RSS = REPO / "bench" / "peak_rss.py"
-# packings (meltable_post.packing.shear_cell): 604, 2,668, 8,356 and 28,310 grains (walls included)
+# packings (meltable_post.drivers.packing.shear_cell): 604, 2,668, 8,356 and 28,310 grains (walls included)
 SIZES = {"small": {"seed": 3}, "large": {"seed": 1, "nx": 20, "nz": 10, "layers": 14},
          "8k": {"seed": 1, "nx": 34, "nz": 17, "layers": 16}, "30k": {"seed": 1, "nx": 66, "nz": 33, "layers": 14}}
 SLIP_SEARCH_STEPS, SLIP_RESTART_EVERY = 700_000, 10_000
@@ -209,7 +209,7 @@ def record(path: Path, table: list[str], notes: list[str], version: str = "unkno
     if RECORD_BEGIN not in text or RECORD_END not in text:
         raise SystemExit(f"--record: {path} has no '{RECORD_BEGIN}' ... '{RECORD_END}' block")
     cmd = "python3 bench/suite.py " + " ".join(shlex.quote(x) for x in sys.argv[1:])
-    binding = os.environ.get("OMPI_MCA_hwloc_base_binding_policy", "none (meltable_post.run default)")
+    binding = os.environ.get("OMPI_MCA_hwloc_base_binding_policy", "none (meltable_post.drivers.run default)")
     block = [RECORD_BEGIN, "",
              f"Recorded by `bench/suite.py --record` on {datetime.date.today().isoformat()}, machine "
              f"{machine()}, commit {commit()}, executable {version}, Open MPI binding {binding}:", "",

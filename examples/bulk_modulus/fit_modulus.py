@@ -3,7 +3,7 @@ fix ave/time file, read by its column names), the Young's modulus E_bulk of the 
 bond strengths of the paper's range; writes modulus.png.  See docs/shear-cell.md "Bulk modulus"."""
 import numpy as np, matplotlib; matplotlib.use("Agg"); import matplotlib.pyplot as plt
 
-from meltable_post.avetime import read_ave_time
+from meltable_post.readers.avetime import read_ave_time
 
 d = read_ave_time("levels.dat")
 sig, gap, pxx, pyy, pzz = d["v_sig"], d["v_gap"], d["v_pxx"], d["v_pyy"], d["v_pzz"]

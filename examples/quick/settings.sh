@@ -1,5 +1,5 @@
 # Settings of the quick example (sourced by run.sh and by tests/decks/test_quick_example.py).
-# Cyclic-melting regime with the paper preset of meltable_post.params (docs/shear-cell.md), in the
+# Cyclic-melting regime with the paper preset of meltable_post.drivers.params (docs/shear-cell.md), in the
 # paper's fully periodic cell: G = 1, M = 0.5, h/Delta = 0.1 (C1 x2.5, C2 x10, C3 x5 inside the
 # cyclic region).
 QUICK_SEED=3

@@ -1,18 +1,32 @@
 """meltable_post: post-processing for the meltable LIGGGHTS package.
 
-Modules:
-  logfile    - read thermo blocks of a LIGGGHTS log into numpy arrays
-  avetime    - read a fix ave/time file by the names of its header
-  outputs    - the names of the fixes' global outputs (thermo columns by name)
-  dump       - read dump custom / dump local files by column name
-  contacts   - dump local of compute pair/gran/local by the meaning of its columns
-  packing    - write rank-independent LIGGGHTS data files (shear cells, pairs), read them back
-  params     - shear-cell deck variables from G, M, h/Delta; read a parameter file
-  run        - run lmp_meltable decks under MPI (launcher MELTABLE_MPIRUN), progress lines
-  events     - stick-slip events of a shear-cell series
-  regime, conditions, field, sweep - regimes, C1-C3, real faults, (G, M) sweeps
-  h5         - one HDF5 file (+ XDMF for ParaView) of a run folder
-  plot_cell, plot_thermo - plots
-  cli        - the `meltable` command (pip install -e ./post); cliutil: its parser and errors
+The package is layered; a module imports only from its own layer or from
+the layers below it, and the modules of one layer import each other
+without a cycle (tests/post/test_layers.py checks both):
+
+  base      what every layer shares: cliutil (the command lines' parser and
+            errors), atomic (result files written whole), launch (the
+            repository root REPO, the executable, the MPI launcher and the
+            environment of a run), version
+  readers   the files LIGGGHTS and the tools write, by name: logfile (thermo
+            blocks), avetime (fix ave/time), outputs (the fixes' global
+            outputs), dump (dump custom / local), contacts (compute
+            pair/gran/local by meaning), paramfile (a params.in), series (the
+            shear cell's thermo and the names of its fixes)
+  analysis  what a run means: events (slip events), regime (a run's regime),
+            conditions (C1-C3 and the predicted regime), field (a real fault),
+            cost (a sweep point's core-hours)
+  drivers   what makes and runs decks and exports results: packing, params
+            (deck variables from G, M, h/Delta), run (lmp_meltable under MPI,
+            progress lines), campaign (publishing a sweep's points), h5 (HDF5
+            + XDMF of a run)
+  plots     figures: plot_cell, plot_thermo, stages (the four stages of a
+            slip)
+
+On top, beside this file: cli (the `meltable` command, pip install -e
+./post) and sweep (the (G, M) sweeps and their command line).
 """
-__all__ = ["avetime", "contacts", "dump", "events", "h5", "logfile", "outputs", "packing", "params", "run"]
+# the layers, bottom first: the subpackages of the same names
+LAYERS = ("base", "readers", "analysis", "drivers", "plots")
+
+__all__ = ["analysis", "base", "drivers", "plots", "readers"]

@@ -5,10 +5,10 @@
 Each sub-command is the command line of one module, which also runs as
 `python -m meltable_post.<module>`:
 
-    packing  -> packing      params -> params      run    -> run
-    events   -> events       regime -> regime      sweep  -> sweep
-    field    -> field        h5     -> h5          plot   -> plot_cell
-    conditions -> conditions      stages -> stages
+    packing    -> drivers.packing      params -> drivers.params      run   -> drivers.run
+    events     -> analysis.events      regime -> analysis.regime     sweep -> sweep
+    field      -> analysis.field       h5     -> drivers.h5          plot  -> plots.plot_cell
+    conditions -> analysis.conditions  stages -> plots.stages
 
 Bad input stops with one line on stderr, `meltable SUB: error: ...`.
 """
@@ -17,22 +17,22 @@ from __future__ import annotations
 import importlib
 import sys
 
-from . import cliutil
-from .version import version
+from .base import cliutil
+from .base.version import version
 
 # sub-command -> (module, one-line description)
 SUBCOMMANDS = {
-    "packing": ("packing", "write a shear-cell packing (LIGGGHTS data file)"),
-    "params": ("params", "shear-cell deck variables from G, M, h/Delta (with C1-C3)"),
-    "run": ("run", "run a deck under MPI with progress lines (step, t/t_gamma, tau/sigma, melt, ETA)"),
-    "events": ("events", "slip events of a shear-cell run"),
-    "regime": ("regime", "slip events and regime class of a run (events.csv, summary.json)"),
+    "packing": ("drivers.packing", "write a shear-cell packing (LIGGGHTS data file)"),
+    "params": ("drivers.params", "shear-cell deck variables from G, M, h/Delta (with C1-C3)"),
+    "run": ("drivers.run", "run a deck under MPI with progress lines (step, t/t_gamma, tau/sigma, melt, ETA)"),
+    "events": ("analysis.events", "slip events of a shear-cell run"),
+    "regime": ("analysis.regime", "slip events and regime class of a run (events.csv, summary.json)"),
     "sweep": ("sweep", "resumable (G, M) sweeps: run, point, status, collect (the phase diagram)"),
-    "field": ("field", "a real fault (Table 1 quantities) to G, M, h/Delta and a recurrence in years"),
-    "conditions": ("conditions", "C1-C3 and the predicted regime of a point (G, M, h/Delta)"),
-    "h5": ("h5", "one HDF5 file (+ XDMF for ParaView) of a run folder"),
-    "plot": ("plot_cell", "plot a shear-cell run: tau/sigma, theta, melt fraction against t/t_gamma"),
-    "stages": ("stages", "the four stages of one cyclic slip (the paper's Fig. 4), rendered offscreen"),
+    "field": ("analysis.field", "a real fault (Table 1 quantities) to G, M, h/Delta and a recurrence in years"),
+    "conditions": ("analysis.conditions", "C1-C3 and the predicted regime of a point (G, M, h/Delta)"),
+    "h5": ("drivers.h5", "one HDF5 file (+ XDMF for ParaView) of a run folder"),
+    "plot": ("plots.plot_cell", "plot a shear-cell run: tau/sigma, theta, melt fraction against t/t_gamma"),
+    "stages": ("plots.stages", "the four stages of one cyclic slip (the paper's Fig. 4), rendered offscreen"),
 }
 
 

@@ -9,10 +9,10 @@
 
 `run` makes one folder per point, DIR/G<g>_M<m>_r<h/Delta>/, holding
 params.json (the point, its deck variables, C1-C3), params.in (the deck
-variables, from meltable_post.params), in.cell (examples/shear_cell/in.shear_cell
+variables, from meltable_post.drivers.params), in.cell (examples/shear_cell/in.shear_cell
 with its final run split into chunks that each end with a restart file),
 the logs and, when the run has
-ended, events.csv and summary.json (meltable_post.regime).  A point with a
+ended, events.csv and summary.json (meltable_post.analysis.regime).  A point with a
 summary.json is skipped.  A point without one (killed half way) continues
 from its newest restart file cell.restart.<step>: in.resume reads it
 (read_restart, `newton off` again, reset_timestep to the restart's step so
@@ -25,11 +25,11 @@ holds status "error", the ERROR line and the classification of what ran.
 
 `--cell periodic` (the default) runs the paper's fully periodic cell
 (fix shear/periodic/spring); its packing is prepared once per size in
-DIR/packing_periodic_<size>/ (meltable_post.packing.periodic_cell, then
+DIR/packing_periodic_<size>/ (meltable_post.drivers.packing.periodic_cell, then
 examples/shear_cell/in.prepare_periodic), as examples/quick/run.sh does
 (size quick: 495 grains, h ~ 6.6; paper: 7,371 grains), and the
 points' h is the prepared packing's.  `--cell walls` runs the walled cell,
-its packing in DIR/packing_<size>/ (meltable_post.packing.shear_cell, then
+its packing in DIR/packing_<size>/ (meltable_post.drivers.packing.shear_cell, then
 examples/stock_shear/in.prepare; quick: 604 grains, h ~ 6.6; paper: about
 5,000 grains, h ~ 10, as examples/regimes/run.sh).
 
@@ -51,7 +51,7 @@ the regimes of its replicas and the majority (more than half of them; else
 "split"), which phase_diagram.png then shows, with the count of agreeing
 replicas beside each point.
 
-Model options go to meltable_post.params.shear_cell_params with
+Model options go to meltable_post.drivers.params.shear_cell_params with
 `--set NAME=VALUE` (e.g. --set bond_springs=on --set max_melt_depth=0.9);
 single deck variables can be overridden after it with `--var NAME=VALUE`.
 The executable is --lmp (default $MELTABLE_LMP, else build/lmp_meltable) and
@@ -74,28 +74,28 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from . import atomic
-from . import params as params_mod
-from .conditions import REGIMES, V_RATIO_PAPER, conditions, lines
-from .launch import POST, REPO, default_lmp, launcher, mpi_env
-from .run import Progress, periodic_prepare_variables, watch
-from .regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
-from .cliutil import ArgumentParser
-from .campaign import cycle_times, point_series, publish, read_events, run_logs
-from .cost import estimate_lines, point_core_seconds
-from .logfile import loop_core_seconds
+from .base import atomic
+from .drivers import params as params_mod
+from .analysis.conditions import REGIMES, V_RATIO_PAPER, conditions, lines
+from .base.launch import POST, REPO, default_lmp, launcher, mpi_env
+from .drivers.run import Progress, periodic_prepare_variables, watch
+from .analysis.regime import RegimeError, Thresholds, analyse_logs, read_series, write_outputs
+from .base.cliutil import ArgumentParser
+from .drivers.campaign import cycle_times, point_series, publish, read_events, run_logs
+from .analysis.cost import estimate_lines, point_core_seconds
+from .readers.logfile import loop_core_seconds
 
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
 PREPARE_DECK = REPO / "examples" / "stock_shear" / "in.prepare"
 
-# Packings: geometry for meltable_post.packing.shear_cell, preparation steps
+# Packings: geometry for meltable_post.drivers.packing.shear_cell, preparation steps
 # for in.prepare, the gap h used to set the deck variables, default length.
 SIZES = {
     "quick": {"packing": {"seed": 3}, "prepare": {}, "h": 6.6, "nsteps": 1_500_000},       # examples/quick
     "paper": {"packing": {"nx": 24, "nz": 12, "layers": 21, "seed": 11},                    # examples/regimes
               "prepare": {"ncompress": 30000, "nrelax": 15000}, "h": 10.0, "nsteps": 3_000_000},
 }
-# The periodic cell's packings (meltable_post.packing.periodic_cell, then
+# The periodic cell's packings (meltable_post.drivers.packing.periodic_cell, then
 # examples/shear_cell/in.prepare_periodic); h is the prepared packing's.
 PERIODIC_SIZES = {
     "quick": {"packing": {"seed": 3}, "prepare": {}, "nsteps": 1_500_000},                    # examples/quick
@@ -272,7 +272,7 @@ def point_launcher(cfg: dict) -> list[str]:
 def _run(cmd, cwd, log_path, timeout=None, progress=None):
     """Run LIGGGHTS; returns (rc, first ERROR line of the log or None).
 
-    progress: (label, meltable_post.run.Progress of the log, seconds): a progress line
+    progress: (label, meltable_post.drivers.run.Progress of the log, seconds): a progress line
     (step, t/t_gamma, tau/sigma, melt fraction, ETA) every that many seconds."""
     env = mpi_env()
     with open(Path(cwd) / (Path(log_path).name + ".out"), "w") as out:
@@ -323,7 +323,7 @@ def prepare_packing(sweep_dir: Path, size: str, cfg: dict, cell: str = "walls", 
 def packing_deck(pack: Path, size: str, cell: str, seed: int | None = None) -> tuple[Path, dict]:
     """Write the loose packing into pack (the size's, or with another seed); the preparation
     deck and its variables."""
-    from .packing import periodic_cell, shear_cell
+    from .drivers.packing import periodic_cell, shear_cell
     spec = CELL_SIZES[cell][size]["packing"]
     spec = dict(spec, seed=seed) if seed is not None else spec
     if cell == "periodic":
@@ -339,7 +339,7 @@ def cell_geometry(cell: str, size: str, prepared: Path | None) -> dict:
     """The gap h of the parameters and, for the periodic cell, its top's
     variables' area: the walled cell's nominal h (SIZES), the periodic
     cell's from its prepared packing's box."""
-    from .packing import read_box
+    from .drivers.packing import read_box
     if cell == "walls":
         return {"h": SIZES[size]["h"]}
     box = read_box(str(prepared))
@@ -571,7 +571,7 @@ def run_point(pdir: Path, cfg: dict) -> dict:
 
 
 def analyse_point(pdir: Path, logs: list[Path], extra: dict, thresholds=None) -> dict:
-    """The regime of a point from its logs (meltable_post.regime), written with `extra` (the
+    """The regime of a point from its logs (meltable_post.analysis.regime), written with `extra` (the
     sweep's own fields) to events.csv and summary.json; returns the summary."""
     extra = dict(extra)
     try:
@@ -586,7 +586,7 @@ def analyse_point(pdir: Path, logs: list[Path], extra: dict, thresholds=None) ->
     return write_outputs(result, pdir, extra)
 
 
-# the fields of a point's summary.json that the sweep writes (the rest comes from meltable_post.regime)
+# the fields of a point's summary.json that the sweep writes (the rest comes from meltable_post.analysis.regime)
 SWEEP_FIELDS = ("G", "M", "h_over_delta", "size", "nsteps", "predicted_regime", "conditions", "status", "error",
                 "logs", "wall_s", "np", "how", "core_s")
 
@@ -899,7 +899,7 @@ def _run_args(r):
     r.add_argument("--dump-every", type=int, help="grain dump interval (default: the first and the final state only)")
     r.add_argument("--restart-every", type=int, help="restart interval (default about nsteps/20)")
     r.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="keyword of meltable_post.params.shear_cell_params (the model options)")
+                   help="keyword of meltable_post.drivers.params.shear_cell_params (the model options)")
     r.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                    help="override one deck variable after the parameter helper")
     r.add_argument("--v-ratio", type=float, default=V_RATIO_PAPER, help="v*/v_D for the predicted C2")
@@ -1035,7 +1035,7 @@ NOMINAL_GEOMETRY = {("periodic", "quick"): {"h": 6.58, "area": 50.0},
 
 
 def estimate(a) -> list[str]:
-    """--estimate: the predicted core-hours of each point and of the sweep (meltable_post.cost),
+    """--estimate: the predicted core-hours of each point and of the sweep (meltable_post.analysis.cost),
     from its plan alone: nothing is prepared, written or run."""
     overrides, variables = _pairs(a.set, "--set"), _pairs(a.var, "--var")
     pack = Path(a.prepared) if a.prepared else packing_dir(Path(a.out), a.size, a.cell, a.packing_seed) / "prepared.data"

@@ -3,7 +3,7 @@ the contacts, from the dumped per-contact state (numpy, independent of the
 pair style's code).  Grains of E = 1e4, nu = 0.3 (the shear-cell decks).
 
 The contacts are a dump local of compute pair/gran/local ... id ...
-history, read by meaning (meltable_post.contacts): the tags id_i, id_j, the
+history, read by meaning (meltable_post.readers.contacts): the tags id_i, id_j, the
 tangential spring shear, delta_b (< 0: a broken bond's frozen reference)
 and delta_s; and, when the dump has them (in.ledger), the bond's shear,
 bending (bond_roll) and twisting springs.
@@ -28,7 +28,7 @@ def melt_shell_energy(c, atoms, e_melt):
 
 
 def elastic_energy(c, atoms, e_melt=0.0):
-    """Elastic energy of the contacts `c` (meltable_post.contacts.Contacts) between grains
+    """Elastic energy of the contacts `c` (meltable_post.readers.contacts.Contacts) between grains
     atoms = {id: (radius, melt thickness)}: Eq. 3 integrated over delta_s
     on the solid cores, the tangential springs k_t |xi|^2 / 2 (k_t = 8 G_eff
     a_s), the bond springs when dumped, and with e_melt > 0 the melt shells'."""

@@ -24,7 +24,7 @@ import test_melt_layer_bad_input  # noqa: E402
 import test_periodic_bad_input  # noqa: E402
 import test_wall_bad_input  # noqa: E402
 from lmprun import first_error  # noqa: E402
-from meltable_post.launch import REPO  # noqa: E402
+from meltable_post.base.launch import REPO  # noqa: E402
 
 DOC = REPO / "docs" / "errors.md"
 BEGIN, END = "<!-- catalogue begin (tests/decks/errors_catalogue.py --run) -->", "<!-- catalogue end -->"

@@ -1,4 +1,4 @@
-"""Deck-test helpers on top of meltable_post.run (the run driver): a fresh
+"""Deck-test helpers on top of meltable_post.drivers.run (the run driver): a fresh
 work folder per test, and the check of a deck that must fail."""
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import signal
 import time
 from pathlib import Path
 
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 
 # The start of the bad-input decks: two touching unit grains in a bounded

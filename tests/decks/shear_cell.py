@@ -3,10 +3,10 @@ parameter file, run examples/shear_cell/in.shear_cell."""
 from pathlib import Path
 
 from lmprun import workdir
-from meltable_post.params import deck_variables, shear_cell_params
-from meltable_post.series import HEAT, WALL  # noqa: F401  (the outputs of the deck's fixes)
-from meltable_post.launch import REPO
-from meltable_post.run import prepare_shear_cell, run_deck
+from meltable_post.drivers.params import deck_variables, shear_cell_params
+from meltable_post.readers.series import HEAT, WALL  # noqa: F401  (the outputs of the deck's fixes)
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import prepare_shear_cell, run_deck
 
 DECK = REPO / "examples" / "shear_cell" / "in.shear_cell"
 
@@ -84,9 +84,9 @@ def cell_ledger(wd, geo, p, th, first, last):
     import numpy as np
 
     from contact_energy import elastic_energy
-    from meltable_post.contacts import deck_keywords, read_contact_steps
-    from meltable_post.dump import read_steps
-    from meltable_post.packing import read_atoms
+    from meltable_post.readers.contacts import deck_keywords, read_contact_steps
+    from meltable_post.readers.dump import read_steps
+    from meltable_post.drivers.packing import read_atoms
 
     steps = np.asarray(th["Step"]).astype(int)
     k0, k1 = int(np.flatnonzero(steps == first)[0]), int(np.flatnonzero(steps == last)[-1])

@@ -7,8 +7,8 @@ from pathlib import Path
 
 from lmprun import workdir
 
-from meltable_post.launch import REPO, lmp_executable
-from meltable_post.run import run_deck
+from meltable_post.base.launch import REPO, lmp_executable
+from meltable_post.drivers.run import run_deck
 
 sys.path.insert(0, str(REPO / "bench"))
 from suite import banner  # noqa: E402

@@ -33,13 +33,13 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_contact_steps
-from meltable_post.dump import read_steps
-from meltable_post.h5 import read_bond_events
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.packing import Grain, write_data
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.readers.contacts import deck_keywords, read_contact_steps
+from meltable_post.readers.dump import read_steps
+from meltable_post.drivers.h5 import read_bond_events
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.bond"
 CONTACTS = deck_keywords(DECK)      # compute pair/gran/local of in.bond's dump local

@@ -15,9 +15,9 @@ import math
 import pytest
 
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_last_contacts
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.packing import Grain
+from meltable_post.readers.contacts import deck_keywords, read_last_contacts
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.packing import Grain
 from thermal import DECK, run_thermal
 
 R, DELTA, D0, E, NU = 0.5, 0.03, 0.02, 1.0e4, 0.3

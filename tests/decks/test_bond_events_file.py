@@ -9,9 +9,9 @@ after twice the freezing time; the sink again forms it anew."""
 import pytest
 
 from lmprun import TWO_GRAINS, workdir
-from meltable_post.h5 import read_bond_events
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.run import run_deck
+from meltable_post.drivers.h5 import read_bond_events
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.run import run_deck
 
 FORMED = MELT_LAYER.of("heat")("bonds_formed")
 

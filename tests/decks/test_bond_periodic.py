@@ -24,9 +24,9 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.dump import read_steps
-from meltable_post.packing import Grain, write_data
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_steps
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.drivers.run import run_deck
 from test_bond_breakage import D0, DECK, DELTA, DT, LOADS, MU, NFREEZE, R, SIGMA_U, read_events
 
 HALF_BOX = 5.0

@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 
 from lmprun import TWO_GRAINS, workdir
-from meltable_post.contacts import read_contact_steps
-from meltable_post.dump import read_steps
-from meltable_post.run import run_deck
+from meltable_post.readers.contacts import read_contact_steps
+from meltable_post.readers.dump import read_steps
+from meltable_post.drivers.run import run_deck
 
 DT = 1e-4
 DECK = TWO_GRAINS.format(newton="newton off").replace("-0.45 0 0", "-0.499 0 0").replace(

@@ -10,11 +10,11 @@ import networkx as nx
 import pytest
 
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_last_contacts
-from meltable_post.dump import read_last
-from meltable_post.outputs import CLUSTER_BOND
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.readers.contacts import deck_keywords, read_last_contacts
+from meltable_post.readers.dump import read_last
+from meltable_post.readers.outputs import CLUSTER_BOND
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 from test_restart_continuity import prepared  # noqa: F401  (fixture)
 
 HERE = REPO / "tests" / "decks"

@@ -30,10 +30,10 @@ import pytest
 
 from contact_energy import elastic_energy
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_contacts
-from meltable_post.packing import read_atoms
-from meltable_post.launch import REPO
-from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck
+from meltable_post.readers.contacts import deck_keywords, read_contacts
+from meltable_post.drivers.packing import read_atoms
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import STOCK_SHEAR, prepare_shear_cell, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.closure"
 CONTACTS = deck_keywords(STOCK_SHEAR / "in.common")   # the compute of in.closure's dump local

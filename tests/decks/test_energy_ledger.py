@@ -39,11 +39,11 @@ import pytest
 
 from contact_energy import elastic_energy, melt_shell_energy
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_contact_steps
-from meltable_post.dump import read_steps
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.launch import REPO
-from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck
+from meltable_post.readers.contacts import deck_keywords, read_contact_steps
+from meltable_post.readers.dump import read_steps
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import STOCK_SHEAR, prepare_shear_cell, run_deck
 
 DECK = REPO / "tests" / "decks" / "in.ledger"
 CONTACTS = deck_keywords(STOCK_SHEAR / "in.common")   # the compute of in.ledger's dump local

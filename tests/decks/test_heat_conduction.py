@@ -14,9 +14,9 @@ import math
 import pytest
 
 from lmprun import workdir
-from meltable_post.dump import read_last
-from meltable_post.packing import Grain, write_data
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_last
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.drivers.run import run_deck
 from thermal import DECK, run_thermal
 
 R1, R2, DELTA, RHO = 0.5, 0.4, 0.02, 1.0

@@ -24,10 +24,10 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.packing import Grain
-from meltable_post.launch import REPO
-from meltable_post.run import prepare_shear_cell, run_deck
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.packing import Grain
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import prepare_shear_cell, run_deck
 from thermal import run_thermal
 
 import test_phase_change as pc

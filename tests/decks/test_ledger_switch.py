@@ -10,8 +10,8 @@ that the switch had something to leave out) and the other run's per-grain stiffn
 import numpy as np
 import pytest
 
-from meltable_post.dump import read_last
-from meltable_post.outputs import MELT_LAYER
+from meltable_post.readers.dump import read_last
+from meltable_post.readers.outputs import MELT_LAYER
 from shear_cell import DECK, HEAT, prepare, run_cell, write_params
 
 STEPS = 2000

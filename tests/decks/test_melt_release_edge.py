@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.run import run_deck
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.run import run_deck
 
 HEAT = MELT_LAYER.of("heat")
 

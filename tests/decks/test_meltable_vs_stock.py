@@ -23,10 +23,10 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_last_contacts
-from meltable_post.dump import read_last
-from meltable_post.launch import REPO
-from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck
+from meltable_post.readers.contacts import deck_keywords, read_last_contacts
+from meltable_post.readers.dump import read_last
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import STOCK_SHEAR, prepare_shear_cell, run_deck
 
 FINAL = REPO / "tests" / "decks" / "in.final_state"
 # the compute whose ids and forces in.final_state dumps (in.shear includes in.common); only the

@@ -16,7 +16,7 @@ by hand) fails it.
 import numpy as np
 import pytest
 
-from meltable_post.dump import read_last
+from meltable_post.readers.dump import read_last
 from shear_cell import DECK, HEAT, prepare, run_cell, write_params
 
 STEPS = 2000

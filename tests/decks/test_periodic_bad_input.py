@@ -3,7 +3,7 @@ command, the keyword and what is allowed (1 and 2 ranks)."""
 import pytest
 
 from lmprun import expect_error, expect_good_deck_runs
-from meltable_post.launch import REPO
+from meltable_post.base.launch import REPO
 
 DECK = (REPO / "tests" / "decks" / "in.periodic_lattice").read_text()
 GOOD = "sigma 1 kd 1 vd 0.1 mass 1 response 1 modulus 100"

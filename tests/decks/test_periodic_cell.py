@@ -26,8 +26,8 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.periodic_lattice"
 E, NU = 1.0e4, 0.3
@@ -108,7 +108,7 @@ def test_restart_across_flips_is_continuous():
     common = dict(n=4, a=1.0, d=1.02, spring=1, drive_args=args, nsteps=6000, thermo_every=250, out="rr")
     whole, _, wd = run("restart", restart_at=3000, **common)
     assert whole[1]["flips"][0] >= 1 and whole[1]["flips"][-1] > whole[1]["flips"][0]   # flips after it too
-    from meltable_post.run import run_deck as again
+    from meltable_post.drivers.run import run_deck as again
     resumed, _, _ = again(DECK, 1, wd, dict(common, resume=1), log="log.resumed", timeout=300)
     (after,) = resumed
     for key in after:

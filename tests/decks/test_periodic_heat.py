@@ -22,8 +22,8 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.periodic_heat"
 N, L, D, K, CP, DT = 64, 4.0, 1.02, 0.5, 1.0, 1e-3

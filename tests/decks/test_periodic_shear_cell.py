@@ -1,5 +1,5 @@
 """The paper's periodic shear cell end to end (docs/shear-cell.md,
-"Periodic cell"): meltable_post.packing.periodic_cell, compressed by
+"Periodic cell"): meltable_post.drivers.packing.periodic_cell, compressed by
 examples/shear_cell/in.prepare_periodic, then sheared by
 examples/shear_cell/in.shear_cell -var periodic 1 with the helper's
 `--cell periodic` variables at the cyclic point, for a short loading.
@@ -15,10 +15,10 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING
-from meltable_post.params import deck_variables, periodic_cell_params, shear_cell_params
-from meltable_post.launch import REPO
-from meltable_post.run import prepare_periodic_cell, run_deck
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.drivers.params import deck_variables, periodic_cell_params, shear_cell_params
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import prepare_periodic_cell, run_deck
 
 CELL = REPO / "examples" / "shear_cell" / "in.shear_cell"
 WALL, HEAT = WALL_SHEAR_SPRING.of("wall"), MELT_LAYER.of("heat")
@@ -100,7 +100,7 @@ def test_restart_of_the_full_cell_across_flips(prepared):
 def test_1_2_and_4_ranks_agree_grain_by_grain(prepared):
     """The cyclic point's first 1,000 steps on 1, 2 and 4 ranks: every grain's
     position and velocity agree to 1e-10 (in d and d per time unit)."""
-    from meltable_post.dump import read_last
+    from meltable_post.readers.dump import read_last
     last = {}
     for n in (1, 2, 4):
         _, _, wd = shear(prepared, n, 1000, 100, name="ranks")

@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.dump import read_dump
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.packing import Grain, write_data
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_dump
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.drivers.run import run_deck
 from thermal import DECK as REPO_DECK, run_thermal
 
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.thermal

@@ -4,7 +4,7 @@ with melting in every slip, re-freezing between slips, and slips that begin
 by crushing the welds of the last stick (docs/model.md section 8, cyclic
 regime), on 2 ranks (rank-count invariance is tested on shorter decks).
 
-Slip events are detected by meltable_post.events.find_events: maximal
+Slip events are detected by meltable_post.analysis.events.find_events: maximal
 intervals where the top moves faster than 3 v_D, counted when the drop of
 the drive stress K_D (x_D - x_w) across the interval exceeds 3 times the
 granular noise.  Required, in the example's own run length:
@@ -26,11 +26,11 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.outputs import CLUSTER_BOND
-from meltable_post.paramfile import read_params
-from meltable_post.series import HEAT, WALL, series
-from meltable_post.plot_cell import slip_events
-from meltable_post.launch import REPO, lmp_executable, mpi_env
+from meltable_post.readers.outputs import CLUSTER_BOND
+from meltable_post.readers.paramfile import read_params
+from meltable_post.readers.series import HEAT, WALL, series
+from meltable_post.plots.plot_cell import slip_events
+from meltable_post.base.launch import REPO, lmp_executable, mpi_env
 
 SETTINGS = REPO / "examples" / "quick" / "settings.sh"
 CLUSTERS = CLUSTER_BOND.of("cl")         # compute cluster/bond of in.shear_cell

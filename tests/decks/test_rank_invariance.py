@@ -1,7 +1,7 @@
 """Rank-count invariance of the fault shear cell (examples/shear_cell/in.shear_cell,
-the paper preset of meltable_post.params with a low melting point so that the
+the paper preset of meltable_post.drivers.params with a low melting point so that the
 grains melt and weld early): the same run on 1, 2 and 4 MPI ranks (4 is
-oversubscribed on a 2-core machine; meltable_post.launch.mpi_env allows it).
+oversubscribed on a 2-core machine; meltable_post.base.launch.mpi_env allows it).
 The oracle of each rank count is the other rank counts.
 
 Why the runs differ at all: with `newton off` every rank sums the forces,
@@ -51,8 +51,8 @@ on idle cores).  docs/reliability.md has the measured numbers.
 import numpy as np
 import pytest
 
-from meltable_post.dump import read_last
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_last
+from meltable_post.drivers.run import run_deck
 from shear_cell import DECK, HEAT, WALL, prepare, write_params
 
 RANKS = (1, 2, 4)

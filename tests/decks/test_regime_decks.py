@@ -7,9 +7,9 @@ import subprocess
 import pytest
 
 from lmprun import workdir
-from meltable_post.paramfile import read_params
-from meltable_post.series import series
-from meltable_post.launch import REPO, lmp_executable, mpi_env
+from meltable_post.readers.paramfile import read_params
+from meltable_post.readers.series import series
+from meltable_post.base.launch import REPO, lmp_executable, mpi_env
 
 TARGETS = {"cyclic": (1, 0.5), "fully_melting": (20, 0.5), "non_melting": (0.25, 0.05)}
 
@@ -26,7 +26,7 @@ def test_regime_deck_runs(regime):
     natoms = int(proc.stdout.split(":")[1].split()[0])
     assert 4500 <= natoms <= 5500
     p = read_params(wd / "params.in")
-    # C1-C3 (the paper's Eqs. 6-8, meltable_post.conditions) put the deck's point in its regime
+    # C1-C3 (the paper's Eqs. 6-8, meltable_post.analysis.conditions) put the deck's point in its regime
     assert f"# predicted regime: {regime};" in (wd / "params.in").read_text()
     G, M = TARGETS[regime]
     h, vd = 10.0, p["vd"]

@@ -19,10 +19,10 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.dump import read_last
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.launch import REPO
-from meltable_post.run import prepare_shear_cell, run_deck
+from meltable_post.readers.dump import read_last
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import prepare_shear_cell, run_deck
 
 HERE = REPO / "tests" / "decks"
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.restart_setup

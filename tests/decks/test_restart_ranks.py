@@ -6,7 +6,7 @@ Runs B1, B2, B4 (1, 2, 4 ranks): read_restart, the same deck body, N2 steps.
 The deck body is the shipped examples/shear_cell/in.shear_cell after its
 read_data, up to its run (split_deck), with a thermo line that prints every
 global output of fix melt/layer and fix wall/shear/spring (by name,
-meltable_post.outputs) and the clusters of compute cluster/bond.  The run
+meltable_post.readers.outputs) and the clusters of compute cluster/bond.  The run
 melts and welds grains from step ~200 (theta_m - theta_0 = 0.01), so at the
 restart (N1 = 1,000) grains are hot and molten, 27 bonds hold in 7
 clusters, bonds have been formed, melted and broken, and the wall and
@@ -44,9 +44,9 @@ import re
 import numpy as np
 import pytest
 
-from meltable_post.dump import read_last
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_last
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.drivers.run import run_deck
 from shear_cell import DECK, HEAT, WALL, prepare, write_params
 from test_rank_invariance import state_differences
 

@@ -6,8 +6,8 @@ Run B: read_restart, the same deck body, n2 steps.  Final per-atom state
 and the wall's outputs must agree bit for bit on 1 rank."""
 import numpy as np
 
-from meltable_post.dump import read_last
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_last
+from meltable_post.drivers.run import run_deck
 from meltable_post.sweep import DECK_RUN_MARK
 from shear_cell import DECK, HEAT, WALL, prepare, write_params
 

@@ -15,9 +15,9 @@ import time
 
 import numpy as np
 
-from meltable_post.dump import read_dump
-from meltable_post.logfile import join_blocks, read_thermo
-from meltable_post.launch import launcher, lmp_executable, mpi_env
+from meltable_post.readers.dump import read_dump
+from meltable_post.readers.logfile import join_blocks, read_thermo
+from meltable_post.base.launch import launcher, lmp_executable, mpi_env
 from lmprun import kill_session
 from shear_cell import DECK, HEAT, prepare, run_cell, write_params
 

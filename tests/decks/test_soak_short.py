@@ -15,7 +15,7 @@ import sys
 import pytest
 
 from lmprun import workdir
-from meltable_post.launch import REPO, lmp_executable
+from meltable_post.base.launch import REPO, lmp_executable
 
 sys.path.insert(0, str(REPO / "bench"))
 from soak import run_point  # noqa: E402

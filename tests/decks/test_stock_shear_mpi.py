@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.run import STOCK_SHEAR, prepare_shear_cell, run_deck
+from meltable_post.drivers.run import STOCK_SHEAR, prepare_shear_cell, run_deck
 
 SIGMA = 1.0
 NSHEAR = 20000

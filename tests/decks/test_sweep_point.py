@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 
 from lmprun import kill_session, workdir
-from meltable_post.launch import REPO, lmp_executable, mpi_env
-from meltable_post.regime import COLUMNS, read_series
+from meltable_post.base.launch import REPO, lmp_executable, mpi_env
+from meltable_post.analysis.regime import COLUMNS, read_series
 
 NSTEPS, RESTART_EVERY = 12000, 3000
 POINT = "G1_M0.5_r0.1"

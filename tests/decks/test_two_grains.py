@@ -19,11 +19,11 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.contacts import deck_keywords, read_last_contacts
-from meltable_post.dump import read_last
-from meltable_post.packing import Grain, write_data
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.readers.contacts import deck_keywords, read_last_contacts
+from meltable_post.readers.dump import read_last
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.pairs"
 CONTACTS = deck_keywords(DECK)       # compute pair/gran/local of in.pairs

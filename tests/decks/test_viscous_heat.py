@@ -12,8 +12,8 @@ import math
 import pytest
 
 from lmprun import workdir
-from meltable_post.outputs import MELT_LAYER
-from meltable_post.packing import Grain
+from meltable_post.readers.outputs import MELT_LAYER
+from meltable_post.drivers.packing import Grain
 from thermal import run_thermal
 
 HEAT = MELT_LAYER.of("heat")         # fix melt/layer of in.thermal

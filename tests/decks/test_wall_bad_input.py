@@ -3,8 +3,8 @@ the keyword and what is allowed."""
 import pytest
 
 from lmprun import expect_error, workdir
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 from test_wall_spring import walls_only
 
 DECK_TMPL = (REPO / "tests" / "decks" / "in.wall_spring").read_text()

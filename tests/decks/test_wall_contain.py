@@ -17,11 +17,11 @@ import math
 import pytest
 
 from lmprun import expect_error, workdir
-from meltable_post.dump import read_last
-from meltable_post.outputs import WALL_SHEAR_SPRING
-from meltable_post.packing import Grain, write_data
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_last
+from meltable_post.readers.outputs import WALL_SHEAR_SPRING
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 from test_wall_spring import NX, NZ
 
 WALL = WALL_SHEAR_SPRING.of("wall")

@@ -28,8 +28,8 @@ import math
 import numpy as np
 import pytest
 
-from meltable_post.dump import read_last
-from meltable_post.packing import read_atoms
+from meltable_post.readers.dump import read_last
+from meltable_post.drivers.packing import read_atoms
 from shear_cell import DECK, HEAT, WALL, prepare, run_cell, write_params
 
 THETA1, KS, NSTEPS = 0.8, 0.5, 2000

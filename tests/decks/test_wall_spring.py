@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 
 from lmprun import workdir
-from meltable_post.outputs import WALL_SHEAR_SPRING
-from meltable_post.packing import Grain, write_data
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.readers.outputs import WALL_SHEAR_SPRING
+from meltable_post.drivers.packing import Grain, write_data
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.wall_spring"
 WALL = WALL_SHEAR_SPRING.of("wall")  # the fix of in.wall_spring

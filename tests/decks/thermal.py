@@ -2,10 +2,10 @@
 read its per-atom dumps."""
 from pathlib import Path
 
-from meltable_post.dump import read_dump
-from meltable_post.packing import write_data
-from meltable_post.launch import REPO
-from meltable_post.run import run_deck
+from meltable_post.readers.dump import read_dump
+from meltable_post.drivers.packing import write_data
+from meltable_post.base.launch import REPO
+from meltable_post.drivers.run import run_deck
 
 DECK = REPO / "tests" / "decks" / "in.thermal"
 

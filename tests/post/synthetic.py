@@ -13,7 +13,7 @@ After each slip the melt fraction jumps to `melt_peak` and relaxes toward
 from __future__ import annotations
 
 import numpy as np
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING
 
 W = WALL_SHEAR_SPRING.of("wall")         # the thermo names of examples/shear_cell/in.shear_cell
 H = MELT_LAYER.of("heat")

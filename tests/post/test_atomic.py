@@ -1,4 +1,4 @@
-"""Result files are whole or absent (meltable_post.atomic): a full disk
+"""Result files are whole or absent (meltable_post.base.atomic): a full disk
 (/dev/full, which refuses every write with ENOSPC) or an unwritable folder
 stops the writer with an error that names the file, and nothing half-written
 is left where a finished file is looked for."""
@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from meltable_post import atomic
-from meltable_post.regime import write_outputs
+from meltable_post.base import atomic
+from meltable_post.analysis.regime import write_outputs
 
 POST = Path(__file__).resolve().parents[2] / "post"
 FULL = Path("/dev/full")

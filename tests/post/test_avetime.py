@@ -1,8 +1,8 @@
-"""meltable_post.avetime: a fix ave/time file by the names of its header."""
+"""meltable_post.readers.avetime: a fix ave/time file by the names of its header."""
 import numpy as np
 import pytest
 
-from meltable_post.avetime import read_ave_time
+from meltable_post.readers.avetime import read_ave_time
 
 
 def test_columns_by_name(tmp_path):

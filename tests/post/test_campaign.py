@@ -1,4 +1,4 @@
-"""meltable_post.campaign: a sweep's finished points published as small files
+"""meltable_post.drivers.campaign: a sweep's finished points published as small files
 (summary, events, params, a thinned series) from which `sweep collect`
 redraws the tables and figures alone; the paper's Fig. 3b times of a cycle.
 tests/post/fake_lmp.py stands in for lmp_meltable."""
@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from meltable_post.campaign import MAX_SERIES_ROWS, cycle_times, read_series_csv
-from meltable_post.regime import read_series
+from meltable_post.drivers.campaign import MAX_SERIES_ROWS, cycle_times, read_series_csv
+from meltable_post.analysis.regime import read_series
 
 HERE = Path(__file__).resolve().parent
 POST = HERE.parents[1] / "post"

@@ -1,6 +1,6 @@
 """The `meltable` command (meltable_post.cli): every sub-command has --help,
 bad values stop with one line (no traceback, no usage block), `python -m
-meltable_post.packing --help` writes no file, pyproject.toml installs the
+meltable_post.drivers.packing --help` writes no file, pyproject.toml installs the
 command, and `meltable run` drives a deck (tests/post/fake_lmp.py stands in
 for lmp_meltable) with a progress line whose numbers are the log's last
 row, read here by header name."""
@@ -14,7 +14,7 @@ import pytest
 import synthetic
 from meltable_post.cli import SUBCOMMANDS
 from meltable_post.sweep import DECK
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 POST = HERE.parents[1] / "post"
@@ -64,7 +64,7 @@ def test_top_level_help_and_unknown_subcommand():
 
 
 def test_packing_help_writes_no_file(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "meltable_post.packing", "--help"], cwd=tmp_path,
+    proc = subprocess.run([sys.executable, "-m", "meltable_post.drivers.packing", "--help"], cwd=tmp_path,
                           capture_output=True, text=True, env=dict(os.environ, PYTHONPATH=str(POST)), timeout=60)
     assert proc.returncode == 0 and "DATA_FILE" in proc.stdout
     assert list(tmp_path.iterdir()) == []
@@ -102,7 +102,7 @@ def run_fake(tmp_path, **env):
 
 
 def test_run_prints_progress_from_the_log(tmp_path):
-    from meltable_post.logfile import read_thermo
+    from meltable_post.readers.logfile import read_thermo
     proc = run_fake(tmp_path)
     assert proc.returncode == 0, proc.stderr
     last = proc.stdout.strip().splitlines()[-1]

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from meltable_post.conditions import (CYCLIC, FULLY_MELTING, NON_MELTING, conditions, lines)
+from meltable_post.analysis.conditions import CYCLIC, FULLY_MELTING, NON_MELTING, conditions, lines
 
 POST = Path(__file__).resolve().parents[2] / "post"
 
@@ -69,7 +69,7 @@ def _cli(module, *args):
 
 
 def test_params_cli_prints_conditions_as_comments():
-    p = _cli("meltable_post.params", "--G", "1", "--M", "1.2", "--h-over-delta", "0.1")
+    p = _cli("meltable_post.drivers.params", "--G", "1", "--M", "1.2", "--h-over-delta", "0.1")
     assert p.returncode == 0
     comments = [l for l in p.stdout.splitlines() if l.startswith("# C") or l.startswith("# predicted")]
     assert len(comments) == 4 and "# predicted regime: cyclic" in p.stdout
@@ -79,7 +79,7 @@ def test_params_cli_prints_conditions_as_comments():
 
 
 def test_conditions_cli_bad_input_one_line():
-    p = _cli("meltable_post.conditions", "--G", "1", "--M", "-1", "--h-over-delta", "0.1")
+    p = _cli("meltable_post.analysis.conditions", "--G", "1", "--M", "-1", "--h-over-delta", "0.1")
     assert p.returncode != 0 and "Traceback" not in p.stderr
     assert p.stderr.strip().count("\n") == 0 and "M must be" in p.stderr
 

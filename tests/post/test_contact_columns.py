@@ -1,4 +1,4 @@
-"""meltable_post.contacts: the history slot names are those of
+"""meltable_post.readers.contacts: the history slot names are those of
 src_meltable/meltable_history.h (name for name, in slot order), the column
 layout of compute pair/gran/local follows its keywords, and a dump local is
 read by meaning."""
@@ -7,9 +7,9 @@ import re
 import numpy as np
 import pytest
 
-from meltable_post.launch import REPO
-from meltable_post import contacts
-from meltable_post.contacts import HISTORY, HISTORY_TANGENTIAL, columns, deck_keywords, read_contacts, read_last_contacts
+from meltable_post.base.launch import REPO
+from meltable_post.readers import contacts
+from meltable_post.readers.contacts import HISTORY, HISTORY_TANGENTIAL, columns, deck_keywords, read_contacts, read_last_contacts
 
 
 

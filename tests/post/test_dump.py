@@ -1,4 +1,4 @@
-"""meltable_post.dump reads dump custom and dump local text (plain and
+"""meltable_post.readers.dump reads dump custom and dump local text (plain and
 gzipped) by the column names of the ITEM header, on constructed files laid
 out as LIGGGHTS 3.8 writes them (dump_custom.cpp / dump_local.cpp
 header_item): an optional LABEL item, triclinic bounds, an empty dump local
@@ -8,7 +8,7 @@ import gzip
 import numpy as np
 import pytest
 
-from meltable_post.dump import parse_dump, read_dump, read_last, read_steps
+from meltable_post.readers.dump import parse_dump, read_dump, read_last, read_steps
 
 CUSTOM = """ITEM: TIMESTEP
 0

@@ -1,4 +1,4 @@
-"""meltable_post.field against hand computations: the paper's 10-year
+"""meltable_post.analysis.field against hand computations: the paper's 10-year
 example (v_D = 10 cm/yr, h = 1 cm, 100 t_gamma), its natural-fault h/Delta,
 and G, M of a Table 1 row (ref. [25]: H = 7 km, theta_0 = 210 C,
 theta_m = 1000 C, rho = 2700 kg/m^3, c_p = 1000 J/(kg C), k_s = 1.89 W/(m C))."""
@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from meltable_post.field import Fault, field_point, quantity
+from meltable_post.analysis.field import Fault, field_point, quantity
 
 POST = Path(__file__).resolve().parents[2] / "post"
 YEAR_S = 365.25 * 86400
@@ -68,7 +68,7 @@ def test_units():
 
 def _cli(*args):
     env = dict(os.environ, PYTHONPATH=str(POST))
-    return subprocess.run([sys.executable, "-m", "meltable_post.field", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "meltable_post.analysis.field", *args], capture_output=True, text=True,
                           env=env)
 
 

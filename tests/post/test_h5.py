@@ -16,9 +16,9 @@ import h5py
 import numpy as np
 import pytest
 
-from meltable_post.h5 import convert
-from meltable_post.params import deck_variables, shear_cell_params
-from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
+from meltable_post.drivers.h5 import convert
+from meltable_post.drivers.params import deck_variables, shear_cell_params
+from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
 
 POST = Path(__file__).resolve().parents[2] / "post"
 COLUMNS = "id type x y z vx vy vz radius f_Temp f_meltThickness c_cl"

@@ -1,11 +1,11 @@
-"""meltable_post.logfile on constructed logs laid out as LIGGGHTS 3.8 writes
+"""meltable_post.readers.logfile on constructed logs laid out as LIGGGHTS 3.8 writes
 them: two thermo quantities whose names LIGGGHTS cuts to the same 8
 characters keep both columns (WORD, WORD#2), a log cut off mid-run ends at
 its last complete row, several runs give several blocks, and join_blocks
 lets a continuation replace the rows from its first step on."""
 import numpy as np
 
-from meltable_post.logfile import column_keys, join_blocks, read_thermo
+from meltable_post.readers.logfile import column_keys, join_blocks, read_thermo
 
 LOG = """LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0)
 thermo_style custom step time v_theta_hat v_theta_hatmax f_wall[6]

@@ -1,4 +1,4 @@
-"""The Python table of fix outputs (meltable_post.outputs) is the C++ one:
+"""The Python table of fix outputs (meltable_post.readers.outputs) is the C++ one:
 for each fix style, the names and 1-based indices equal those of its
 `enum Output` in the header, read here from the header's text (OUT_X -> x,
 enum value v -> f_ID[v + 1]).  Adding, removing or reordering an enum value
@@ -7,9 +7,9 @@ import re
 
 import pytest
 
-from meltable_post.launch import REPO
-from meltable_post import outputs
-from meltable_post.outputs import CLUSTER_BOND, CLUSTER_HISTOGRAM_BINS, FIX_STYLES, MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.base.launch import REPO
+from meltable_post.readers import outputs
+from meltable_post.readers.outputs import CLUSTER_BOND, CLUSTER_HISTOGRAM_BINS, FIX_STYLES, MELT_LAYER, WALL_SHEAR_SPRING
 
 
 

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from meltable_post.params import deck_variables, shear_cell_params
+from meltable_post.drivers.params import deck_variables, shear_cell_params
 
 
 def conduction_time(d, cp, ks, rho=1.0):
@@ -42,7 +42,7 @@ def test_hertz_step_where_conduction_does_not_limit():
 def test_dt_fraction_option(capsys):
     """--dt-fraction (the quick example's 0.05) scales the Hertz-based step; the conduction cap
     still holds; a fraction <= 0 is refused by name."""
-    from meltable_post.params import main
+    from meltable_post.drivers.params import main
     t_hertz = hertz_time()
     quick = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, dt_fraction=0.05)
     assert quick["dt"] == pytest.approx(0.05 * t_hertz, rel=1e-12)
@@ -61,7 +61,7 @@ def test_heat_every_is_written_and_bounded_by_the_conduction_time():
     step N dt must stay within 0.5 of the smallest grain's conduction time
     (fix melt/layer's ERROR): where conduction sets dt = 0.1 t_k, N = 5 is the
     largest allowed."""
-    from meltable_post.params import deck_variables
+    from meltable_post.drivers.params import deck_variables
     p = shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6, heat_every=10)
     assert "variable heat_every            index 10" in deck_variables(p, 100)
     assert "variable heat_every            index 1\n" in deck_variables(shear_cell_params(G=1.0, M=0.5,
@@ -76,7 +76,7 @@ def test_heat_every_is_written_and_bounded_by_the_conduction_time():
 
 def test_ledger_is_written_and_checked():
     """ledger goes to the deck as the fix melt/layer keyword (default no); only no or yes."""
-    from meltable_post.params import deck_variables
+    from meltable_post.drivers.params import deck_variables
     assert "variable ledger                index no\n" in deck_variables(
         shear_cell_params(G=1.0, M=0.5, h_over_delta=0.1, h=6.6), 100)
     assert "variable ledger                index yes\n" in deck_variables(
@@ -87,7 +87,7 @@ def test_ledger_is_written_and_checked():
 
 def test_read_point_reads_what_deck_variables_writes(tmp_path):
     """The header line of a parameter file gives back the point it was written for."""
-    from meltable_post.paramfile import read_point
+    from meltable_post.readers.paramfile import read_point
     p = shear_cell_params(G=2.0, M=0.3, h_over_delta=0.03, h=6.6)
     (tmp_path / "params.in").write_text(deck_variables(p, 100))
     point = read_point(tmp_path / "params.in")

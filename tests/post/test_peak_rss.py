@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from meltable_post.launch import REPO
+from meltable_post.base.launch import REPO
 
 PEAK_RSS = REPO / "bench" / "peak_rss.py"
 sys.path.insert(0, str(PEAK_RSS.parent))

@@ -1,4 +1,4 @@
-"""The regime classifier (meltable_post.regime) on constructed time series
+"""The regime classifier (meltable_post.analysis.regime) on constructed time series
 of each class (synthetic.py: a spring-driven stick-slip with prescribed melt
 and temperature histories), read from LIGGGHTS-like logs by column name."""
 import json
@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 import synthetic
-from meltable_post.outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
-from meltable_post.regime import Thresholds, analyse_logs, read_series
+from meltable_post.readers.outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
+from meltable_post.analysis.regime import Thresholds, analyse_logs, read_series
 
 POST = Path(__file__).resolve().parents[2] / "post"
 KD = 0.4 / 66.0                     # tau_p = 0.4 sigma, Delta = 66 = 10 h (h/Delta = 0.1)
@@ -59,7 +59,7 @@ def test_events_against_the_construction(tmp_path):
 def test_columns_are_read_by_name(tmp_path):
     write_run(tmp_path, "intermediate")
     a = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
-    order = ["Step"] + list(reversed(synthetic.HEADERS[1:]))       # meltable_post.logfile: Step first
+    order = ["Step"] + list(reversed(synthetic.HEADERS[1:]))       # meltable_post.readers.logfile: Step first
     write_run(tmp_path, "intermediate", order=order)
     b = analyse_logs([tmp_path / "log.cell"], tmp_path / "params.in")
     assert a["events"] == b["events"]
@@ -185,7 +185,7 @@ def test_melt_through_of_a_refrozen_run_changes_nothing(tmp_path):
 
 def test_melt_through_messages_are_the_wall_fix_errors():
     """One owner of the message: the fragments the classifier looks for are in the wall fix's source."""
-    from meltable_post.regime import MELT_THROUGH_ERRORS
+    from meltable_post.analysis.regime import MELT_THROUGH_ERRORS
     src = (POST.parent / "src_meltable" / "fix_wall_shear_spring.cpp").read_text()
     for fragment in MELT_THROUGH_ERRORS:
         assert fragment in src
@@ -206,7 +206,7 @@ def test_no_slip_yet_is_undetermined(tmp_path):
 
 def _cli(*args):
     env = dict(os.environ, PYTHONPATH=str(POST))
-    return subprocess.run([sys.executable, "-m", "meltable_post.regime", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "meltable_post.analysis.regime", *args], capture_output=True, text=True,
                           env=env)
 
 
@@ -234,7 +234,7 @@ def test_cell_fields_by_hand():
     atoms lost, half of the asked heat removed, the coldest grain 0.1 below
     theta_0 with dtheta_m = 2, a quarter of the heat made (from 2 to 10) by
     the melt drag (from 1 to 3)."""
-    from meltable_post.regime import cell_fields
+    from meltable_post.analysis.regime import cell_fields
     series = {"gap": np.array([6.2, 6.0, 4.5, 5.0]), "atoms": np.array([100., 100., 99., 98.]),
               "grain_volume": np.full(4, 150.), "wall_grain_volume": np.full(4, 40.), "area": np.full(4, 50.),
               "heat_asked": np.array([0., 1., 2., 4.]), "heat_removed": np.array([0., 1., 1.5, 2.]),
@@ -254,7 +254,7 @@ def test_cooling_efold_of_constructed_intervals():
     """theta_hat falls from 0.8 to 0.8/e^2 over 6 t_gamma (to_next 7, slip 1): e-fold 3; the
     other melting interval from 0.9 to 0.9/e over 5: 5; the median of 3 and 5 is 4. A
     non-melting slip, a last slip and an interval that warms are left out."""
-    from meltable_post.regime import cooling_efold
+    from meltable_post.analysis.regime import cooling_efold
     import math as _m
 
     def row(melts, after, low, to_next, t0=0.0, t1=1.0):

@@ -1,4 +1,4 @@
-"""meltable_post.stages: which dump draws each of the four stages of a slip
+"""meltable_post.plots.stages: which dump draws each of the four stages of a slip
 (constructed events and melt series), the cluster sizes from the grains'
 cluster ids, the offscreen rendering (PyVista), and bad input."""
 import os
@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from meltable_post.dump import Snapshot
-from meltable_post.stages import STAGES, StageError, cluster_sizes, pick_event, render, stage_steps
+from meltable_post.readers.dump import Snapshot
+from meltable_post.plots.stages import STAGES, StageError, cluster_sizes, pick_event, render, stage_steps
 
 POST = Path(__file__).resolve().parents[2] / "post"
 
@@ -83,6 +83,6 @@ def test_render_draws_the_eight_pictures(tmp_path):
 
 
 def test_cli_names_the_missing_file(tmp_path):
-    p = subprocess.run([sys.executable, "-m", "meltable_post.stages", str(tmp_path)], capture_output=True,
+    p = subprocess.run([sys.executable, "-m", "meltable_post.plots.stages", str(tmp_path)], capture_output=True,
                        text=True, env=dict(os.environ, PYTHONPATH=str(POST)), timeout=60)
     assert p.returncode != 0 and "events.csv not found" in p.stderr and "Traceback" not in p.stderr

@@ -17,8 +17,8 @@ import numpy as np
 import pytest
 
 import synthetic
-from meltable_post.regime import read_series
-from meltable_post.params import shear_cell_params
+from meltable_post.analysis.regime import read_series
+from meltable_post.drivers.params import shear_cell_params
 from meltable_post.sweep import DECK, DECK_RUN_MARK, by_majority, resume_deck, restart_deck
 
 HERE = Path(__file__).resolve().parent

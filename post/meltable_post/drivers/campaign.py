@@ -27,10 +27,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic
+from ..base import atomic
 
-from .logfile import loop_core_seconds
-from .regime import RegimeError, read_series
+from ..readers.logfile import loop_core_seconds
+from ..analysis.regime import RegimeError, read_series
 
 POINT_FILES = ("events.csv", "params.json")
 SERIES_COLUMNS = ("t_over_t_gamma", "tau_over_sigma", "theta_hat", "melt_fraction", "gap")
@@ -47,7 +47,7 @@ def run_logs(run_dir: Path) -> list[Path]:
 
 
 def read_events(run_dir: Path) -> list[dict]:
-    """A run's events.csv (meltable_post.regime) as rows of strings; [] without one."""
+    """A run's events.csv (meltable_post.analysis.regime) as rows of strings; [] without one."""
     f = Path(run_dir) / "events.csv"
     if not f.is_file():
         return []
@@ -56,7 +56,7 @@ def read_events(run_dir: Path) -> list[dict]:
 
 
 def series_table(series: dict, vd: float) -> dict:
-    """The columns SERIES_COLUMNS of a point's series (meltable_post.regime.read_series), with
+    """The columns SERIES_COLUMNS of a point's series (meltable_post.analysis.regime.read_series), with
     time in t_gamma = gap(0)/v_D, every k-th row so that at most MAX_SERIES_ROWS remain (the
     last row kept)."""
     t_gamma = series["gap"][0] / vd

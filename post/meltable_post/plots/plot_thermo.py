@@ -1,18 +1,18 @@
 """Plot thermo columns of a LIGGGHTS log against one another.
 
-    python -m meltable_post.plot_thermo log.liggghts out.png --x Step --y c_ke v_tau
+    python -m meltable_post.plots.plot_thermo log.liggghts out.png --x Step --y c_ke v_tau
 All runs of the log are joined; each y column gets its own panel.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .logfile import read_thermo
+from ..readers.logfile import read_thermo
 
 
 def main(argv=None) -> None:
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.plot_thermo", description=__doc__.splitlines()[0])
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.plots.plot_thermo", description=__doc__.splitlines()[0])
     ap.add_argument("log", help="LIGGGHTS log file")
     ap.add_argument("png", help="picture to write")
     ap.add_argument("--x", default="Step", help="column on the x axis (default Step)")
@@ -40,5 +40,5 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.plot_thermo")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.plots.plot_thermo")

@@ -1,7 +1,7 @@
-"""Read a parameter file written by meltable_post.params (deck_variables):
+"""Read a parameter file written by meltable_post.drivers.params (deck_variables):
 its numeric deck variables and the point of its header line.
 
-    from meltable_post.paramfile import read_params
+    from meltable_post.readers.paramfile import read_params
     p = read_params("params.in")          # {"kd": .., "vd": .., ...}
 """
 from __future__ import annotations

@@ -12,21 +12,21 @@ K_D = tau_p / Delta with the one tau_p of the preset, and a time step from
 the Hertz contact time of the stiffest grains.  The defaults are the paper
 preset (constants below, each traced in docs/shear-cell.md).
 
-    python -m meltable_post.params --G 1 --M 0.5 --h-over-delta 0.1 --h 8 > params.in
+    python -m meltable_post.drivers.params --G 1 --M 0.5 --h-over-delta 0.1 --h 8 > params.in
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields, replace
 
-from .conditions import TAU_P_OVER_SIGMA, V_RATIO_PAPER, conditions, describe
+from ..analysis.conditions import TAU_P_OVER_SIGMA, V_RATIO_PAPER, conditions, describe
 from .packing import CELLS, D_MIN
 
 
 # ---- the paper preset (docs/shear-cell.md "The paper preset"; docs/model.md section 10) --------------
 # Every default below is the paper's setting or a measured property of the cell; the other choices are
 # named options (the CLI's --help says what each does).  The one tau_p, TAU_P_OVER_SIGMA, is that of
-# C1-C3 (meltable_post.conditions).
+# C1-C3 (meltable_post.analysis.conditions).
 BULK_MODULUS_OVER_SIGMA = 130.0  # Young's modulus of the prepared 604-grain packing at sigma = 1, grain
                              # E = 1e4 sigma, from an oedometric loading (docs/shear-cell.md)
 BULK_MODULUS_GRAIN_E = 1.0e4     # the grain modulus of that measurement (E_bulk ~ E^(2/3), Hertz packings)
@@ -291,8 +291,8 @@ def _model_args(ap):
 
 
 def build_parser():
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.params",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.drivers.params",
                         description="shear-cell deck variables from G, M, h/Delta (the paper preset; "
                                     "docs/shear-cell.md), printed as LIGGGHTS variable lines, then C1-C3 as "
                                     "comments",
@@ -339,7 +339,7 @@ def main(argv=None):
     print(conditions_comments(p), end="")
 
 
-# --- C1-C3 and the predicted regime of the point (meltable_post.conditions owns the formulas):
+# --- C1-C3 and the predicted regime of the point (meltable_post.analysis.conditions owns the formulas):
 # printed by the CLI as deck comments, the cell's warnings also on stderr.
 def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
     import sys
@@ -350,5 +350,5 @@ def conditions_comments(p: dict, v_ratio: float | None = None) -> str:
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.params")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.drivers.params")

@@ -9,7 +9,7 @@ A point is (G, M, h/Delta) with
     Delta = tau_p / K_D                            (slip for a full stress drop)
 
 and v*/v_D, the slip velocity over the drive velocity (the paper's natural
-value is 10; in a run it is measured: meltable_post.regime).  The
+value is 10; in a run it is measured: meltable_post.analysis.regime).  The
 cyclic-melting regime needs
 
     C1  M >= 2 h/Delta      (Eq. 6: a slip makes enough heat to melt)
@@ -22,7 +22,7 @@ with C1 or C2 the model's two rules disagree; C3 is taken first (the fault
 cannot cool between slips, so the heat of every slip stays in it) and the
 point is flagged `ambiguous`.
 
-    python -m meltable_post.conditions --G 1 --M 0.5 --h-over-delta 0.1 [--v-ratio 10]
+    python -m meltable_post.analysis.conditions --G 1 --M 0.5 --h-over-delta 0.1 [--v-ratio 10]
 """
 from __future__ import annotations
 
@@ -30,15 +30,15 @@ import math
 import sys
 from dataclasses import asdict, dataclass, field
 
-from .cliutil import ArgumentParser
+from ..base.cliutil import ArgumentParser
 
 NON_MELTING = "non_melting"
 CYCLIC = "cyclic"
 FULLY_MELTING = "fully_melting"
-INTERMEDIATE = "intermediate"          # observed only (meltable_post.regime): t_c ~ t_stick
+INTERMEDIATE = "intermediate"          # observed only (meltable_post.analysis.regime): t_c ~ t_stick
 REGIMES = (NON_MELTING, CYCLIC, FULLY_MELTING, INTERMEDIATE)
 
-# the one tau_p of the model and of the paper preset (meltable_post.params): K_D = tau_p/Delta, so the
+# the one tau_p of the model and of the paper preset (meltable_post.drivers.params): K_D = tau_p/Delta, so the
 # h/Delta of a point is the h/Delta of C1-C3 (the paper's Eqs. 6-8); measured peak shear stress of the
 # dry gouge at its first slip, 0.438-0.449 sigma (docs/shear-cell.md)
 TAU_P_OVER_SIGMA = 0.44
@@ -152,7 +152,7 @@ def lines(h_over_delta: float, v_ratio: float = V_RATIO_PAPER) -> dict:
 
 
 def describe(c: Conditions) -> list[str]:
-    """Human-readable lines (used by the CLIs; printed as deck comments by meltable_post.params)."""
+    """Human-readable lines (used by the CLIs; printed as deck comments by meltable_post.drivers.params)."""
     def mark(ok):
         return "holds" if ok else "fails"
     out = [f"C1 M >= 2 h/Delta: {c.M:g} >= {2 * c.h_over_delta:g} {mark(c.c1)} (margin x{c.margin_c1:.3g})",
@@ -166,7 +166,7 @@ def describe(c: Conditions) -> list[str]:
 
 
 def main(argv=None):
-    ap = ArgumentParser(prog="python -m meltable_post.conditions",
+    ap = ArgumentParser(prog="python -m meltable_post.analysis.conditions",
                                  description="C1-C3 (model section 8) and the predicted regime of a point")
     ap.add_argument("--G", type=float, required=True, help="Gruntfest-like number")
     ap.add_argument("--M", type=float, required=True, help="meltability")

@@ -1,7 +1,7 @@
 """Run lmp_meltable decks under MPI from Python: the one run driver of the
 tests, the benchmarks and the examples.
 
-The executable, the MPI launcher and the run's environment: meltable_post.launch.
+The executable, the MPI launcher and the run's environment: meltable_post.base.launch.
 
 The command line (`meltable run`) runs one deck and prints a progress line
 every few seconds (step, t/t_gamma, tau/sigma, melt fraction, ETA) read by
@@ -18,8 +18,8 @@ import subprocess
 import time
 from pathlib import Path
 
-from .launch import REPO, launcher, lmp_executable, mpi_env
-from .logfile import read_thermo
+from ..base.launch import REPO, launcher, lmp_executable, mpi_env
+from ..readers.logfile import read_thermo
 from .packing import periodic_cell, shear_cell
 
 STOCK_SHEAR = REPO / "examples" / "stock_shear"
@@ -58,7 +58,7 @@ def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None =
 
 def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = None, nranks: int = 1,
                        log: str = "log.prepare", lmp: str | None = None, **geometry):
-    """Write a shear-cell packing (meltable_post.packing.shear_cell) to
+    """Write a shear-cell packing (meltable_post.drivers.packing.shear_cell) to
     wdir/shear.data and compress it with examples/stock_shear/in.prepare into
     wdir/prepared.data.  Returns (geometry, common) where common holds the
     variables every stock-shear deck needs (deckdir, area, ntop) plus
@@ -72,13 +72,13 @@ def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = Non
 
 def periodic_prepare_variables(geo: dict, data: str = "periodic.data", prepared: str = "prepared.data") -> dict:
     """The variables of examples/shear_cell/in.prepare_periodic for the loose
-    gouge `geo` (meltable_post.packing.periodic_cell) in `data`."""
+    gouge `geo` (meltable_post.drivers.packing.periodic_cell) in `data`."""
     return {"data": data, "prepared": prepared, "lx": geo["lx"], "ly": geo["ly"], "lz": geo["lz"]}
 
 
 def prepare_periodic_cell(wdir: Path | str, seed: int, variables: dict | None = None, nranks: int = 1,
                           log: str = "log.prepare", lmp: str | None = None, **geometry) -> dict:
-    """Write the periodic cell's loose gouge (meltable_post.packing.periodic_cell)
+    """Write the periodic cell's loose gouge (meltable_post.drivers.packing.periodic_cell)
     to wdir/periodic.data and compress it with
     examples/shear_cell/in.prepare_periodic into wdir/prepared.data.  Returns
     the geometry with the prepared cell's height `h` (the last thermo row)."""
@@ -101,7 +101,7 @@ class Progress:
     """Progress lines of a running deck, from the thermo of its log, by
     column name: the step (of the final step when known), and for the shear
     cell (examples/shear_cell/in.shear_cell: fixes `wall` and `heat`)
-    t/t_gamma (time v_D / h0, h0 the first gap, as meltable_post.plot_cell),
+    t/t_gamma (time v_D / h0, h0 the first gap, as meltable_post.plots.plot_cell),
     tau/sigma and the melt fraction; the ETA from the steps per second seen
     so far.  upto: the run goes up to step nsteps (a continuation,
     examples/shear_cell/in.shear_cell with resume 1), not nsteps past its first step."""
@@ -112,7 +112,7 @@ class Progress:
         self.start_step = None       # first step of the log
 
     def line(self) -> str | None:
-        from .series import HEAT, WALL
+        from ..readers.series import HEAT, WALL
         if not self.log.exists():
             return None
         blocks = [b for b in read_thermo(str(self.log)) if "Step" in b and b.nrows]
@@ -180,8 +180,8 @@ def stop(proc, grace: float = 10.0):
 
 
 def build_parser():
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.run",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.drivers.run",
                         description="run one LIGGGHTS deck with lmp_meltable under MPI, printing a progress "
                                     "line (step, t/t_gamma, tau/sigma, melt fraction, ETA) every few seconds",
                         epilog="example: meltable run examples/shear_cell/in.shear_cell --np 2 \\\n"
@@ -206,7 +206,7 @@ def build_parser():
 
 def progress_params(a, variables: dict, wdir: Path) -> dict:
     """The parameter file's values (nsteps, vd) for the progress line: --params, else --var params."""
-    from .paramfile import read_params
+    from ..readers.paramfile import read_params
     params_file = a.params or variables.get("params")
     if not params_file:
         return {}
@@ -261,5 +261,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.run")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.drivers.run")

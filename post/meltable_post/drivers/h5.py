@@ -1,12 +1,12 @@
 """One HDF5 file per run, and an XDMF file beside it for ParaView.
 
-    meltable h5 RUN_DIR [--out FILE.h5]       (python -m meltable_post.h5)
+    meltable h5 RUN_DIR [--out FILE.h5]       (python -m meltable_post.drivers.h5)
 
 RUN_DIR is a run folder: examples/quick/out, a sweep point, any folder with
 the output of examples/shear_cell/in.shear_cell.  What it holds is found by
 content, every column read by the NAME in its header:
 
-- grain dumps (`dump custom`, plain or gzipped: meltable_post.dump), every
+- grain dumps (`dump custom`, plain or gzipped: meltable_post.readers.dump), every
   snapshot of every such file, by step (a later file wins a step);
 - `dump local` files (e.g. bonds or contacts from compute pair/gran/local);
 - the bond events file of fix melt/layer (`bond_events FILE`; header
@@ -36,7 +36,7 @@ Layout of the HDF5 file (default RUN_DIR/run.h5):
     /bond_events/        step, tag1, tag2 (int64), time, position (n, 3),
                          mode (strings: formed, melted, tension, shear)
     /thermo/<name>       the joined thermo series, one dataset per header
-                         key (meltable_post.logfile); attr `output` names a
+                         key (meltable_post.readers.logfile); attr `output` names a
                          fix output ("melt/layer melt_fraction") where the
                          log's `fix` lines tell the style of the column's ID
 
@@ -60,11 +60,11 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from . import atomic
-from . import dump as dump_mod
-from .launch import REPO
-from .logfile import join_blocks, read_thermo
-from .outputs import STYLE_TABLES
+from ..base import atomic
+from ..readers import dump as dump_mod
+from ..base.launch import REPO
+from ..readers.logfile import join_blocks, read_thermo
+from ..readers.outputs import STYLE_TABLES
 
 FORMAT = "meltable-h5 1"
 # field of the HDF5 file -> dump custom column names (first found wins)
@@ -80,7 +80,7 @@ GRAIN_SCALARS = {
     "melt_thickness": ("f_meltThickness",),
 }
 INTEGER_FIELDS = ("id", "type", "cluster_id")
-# compute cluster/bond per-atom output, under the IDs meltable_post.regime reads
+# compute cluster/bond per-atom output, under the IDs meltable_post.analysis.regime reads
 CLUSTER_COLUMNS = ("c_cl", "c_clus", "c_cb", "c_cluster", "c_clusters")
 BOND_EVENTS_HEADER = "# step time tag1 tag2 x y z mode"
 
@@ -132,7 +132,7 @@ def code_version() -> str:
                 return "git " + out.stdout.strip()
         except (OSError, subprocess.SubprocessError):
             pass
-    from .version import version
+    from ..base.version import version
     return "meltable-post " + version()
 
 
@@ -376,7 +376,7 @@ def convert(run_dir, out=None, logs=None, cluster_column=None, quiet=False) -> t
     p = {}
     params_in = run_dir / "params.in"
     if params_in.is_file():
-        from .paramfile import read_params
+        from ..readers.paramfile import read_params
         p = read_params(params_in)
     steps = np.array(sorted(grains), dtype=np.int64)
     if thermo and "Time" in thermo and len(thermo["Step"]) > 1:
@@ -455,8 +455,8 @@ def xdmf(h5_path) -> str:
 # ---------------------------------------------------------------- command line
 
 def main(argv=None):
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.h5",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.drivers.h5",
                         description="one HDF5 file of a run folder (grains over time, bonds and bond events, "
                                     "the thermo series, parameters and code version) and an XDMF file beside "
                                     "it for ParaView",
@@ -479,5 +479,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.h5")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.drivers.h5")

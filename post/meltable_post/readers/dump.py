@@ -7,7 +7,7 @@ then `ITEM: ATOMS <names>` (`ITEM: ENTRIES <names>`) and one row per atom
 (entry).  The names are what the deck asked for: `id`, `x`, `f_Temp`,
 `c_contacts[4]`, ...
 
-    from meltable_post.dump import read_dump
+    from meltable_post.readers.dump import read_dump
     snaps = read_dump("state")                 # every snapshot, in order
     last = snaps[-1]
     last.step, len(last), last["f_Temp"]       # a column by name

@@ -73,10 +73,10 @@ def main(argv=None):
     from dataclasses import asdict, fields
     from pathlib import Path
 
-    from .cliutil import ArgumentParser
-    from .paramfile import read_params
-    from .series import WALL, series
-    ap = ArgumentParser(prog="python -m meltable_post.events",
+    from ..base.cliutil import ArgumentParser
+    from ..readers.paramfile import read_params
+    from ..readers.series import WALL, series
+    ap = ArgumentParser(prog="python -m meltable_post.analysis.events",
                         description="slip events of a shear-cell run (examples/shear_cell/in.shear_cell), "
                                     "one line each; the regime of the run: meltable regime",
                         epilog="example: meltable events out/log.cell --csv out/events.csv")
@@ -117,5 +117,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.events")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.analysis.events")

@@ -155,8 +155,8 @@ def periodic_cell(path: str, lx: float = 10.0, lz: float = 5.0, layers: int = 9,
 
 def main(argv=None):
     import json
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.packing",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.drivers.packing",
                         description="write a shear-cell packing (gouge between two walls of grains) as a "
                                     "LIGGGHTS data file; prints its geometry as JSON",
                         epilog="example: meltable packing shear.data --seed 3\n"
@@ -193,5 +193,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.packing")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.drivers.packing")

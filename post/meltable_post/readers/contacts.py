@@ -21,7 +21,7 @@ records, docs/pair_gran_meltable.md "Contact history"); pass it as
 vector's components are its name with x, y, z appended (`force_normalx`,
 `shearx`, `bond_rollz`), as the history slots are named.
 
-    from meltable_post.contacts import deck_keywords, read_contacts
+    from meltable_post.readers.contacts import deck_keywords, read_contacts
     keywords = deck_keywords("in.common")      # "id force_normal force_tangential history"
     snaps = read_contacts("contacts", keywords)
     c = snaps[-1]

@@ -3,7 +3,7 @@
 Reads the thermo of examples/shear_cell/in.shear_cell (one or more logs of
 the same run in order, e.g. a run and its continuations from restart files)
 by column NAME (`COLUMNS`), finds the slip events with
-meltable_post.events.find_events, describes each one and classifies the run:
+meltable_post.analysis.events.find_events, describes each one and classifies the run:
 
 - every slip event: start and end (step, time, t/t_gamma), stress drop
   (drive stress K_D (x_D - x_w), also over sigma), slip, peak wall velocity
@@ -12,7 +12,7 @@ meltable_post.events.find_events, describes each one and classifies the run:
   the end, its peak and its minimum before the next melting slip, bonds and
   (when the deck outputs them) the clusters and largest cluster at the start
   and the end, and the time to the next event in t_gamma = h0/v_D (h0 the
-  initial gap, as in meltable_post.plot_cell);
+  initial gap, as in meltable_post.plots.plot_cell);
 - the peak of the grains' shear stress on the wall in the stick before each
   slip (`peak_step`):
   the bonds, clusters and largest cluster there (`*_at_peak`) and the bonds
@@ -49,7 +49,7 @@ meltable_post.events.find_events, describes each one and classifies the run:
 The thresholds are the fields of `Thresholds` (CLI options of the same
 names).  Writes DIR/events.csv and DIR/summary.json.
 
-    python -m meltable_post.regime log.cell [log.resume1 ...] --params params.in --out DIR
+    python -m meltable_post.analysis.regime log.cell [log.resume1 ...] --params params.in --out DIR
 """
 from __future__ import annotations
 
@@ -63,14 +63,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import replacing, write_text
+from ..base.atomic import replacing, write_text
 from .conditions import CYCLIC, FULLY_MELTING, INTERMEDIATE, NON_MELTING
 from .events import find_events
-from .logfile import read_thermo
-from .outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
+from ..readers.logfile import read_thermo
+from ..readers.outputs import CLUSTER_BOND, MELT_LAYER, WALL_SHEAR_SPRING
 from .conditions import TAU_P_OVER_SIGMA
-from .paramfile import read_params
-from .cliutil import ArgumentParser
+from ..readers.paramfile import read_params
+from ..base.cliutil import ArgumentParser
 
 UNDETERMINED = "undetermined"
 
@@ -308,7 +308,7 @@ def cooling_efold(rows) -> float | None:
 
 
 def run_summary(regime, reasons, rows, labels, melts, series, tn, t_gamma, noise, th, melted_through) -> dict:
-    """summary.json's fields of meltable_post.regime (module doc)."""
+    """summary.json's fields of meltable_post.analysis.regime (module doc)."""
     def median(key, only_melting):
         vals = [r[key] for r in rows if r[key] is not None and (r["melts"] or not only_melting)]
         return _f(np.median(vals)) if vals else None
@@ -464,7 +464,7 @@ def analyse_logs(logs, params_path, thresholds=None, columns=None) -> dict:
 
 
 def main(argv=None):
-    ap = ArgumentParser(prog="python -m meltable_post.regime",
+    ap = ArgumentParser(prog="python -m meltable_post.analysis.regime",
                                  description="slip events and regime of a shear-cell run "
                                              "(writes OUT/events.csv and OUT/summary.json)")
     ap.add_argument("logs", nargs="+", metavar="LOG", help="LIGGGHTS log(s) of one run, in order")

@@ -22,7 +22,7 @@ import shlex
 import shutil
 from pathlib import Path
 
-POST = Path(__file__).resolve().parents[1]      # the folder holding meltable_post (its PYTHONPATH)
+POST = Path(__file__).resolve().parents[2]      # the folder holding meltable_post (its PYTHONPATH)
 REPO = POST.parent                              # the repository: examples/, build/
 
 

@@ -3,7 +3,7 @@ column name, its logs joined; HEAT and WALL name the outputs of its fixes
 `heat` (fix melt/layer) and `wall` (fix wall/shear/spring or
 shear/periodic/spring).
 
-    from meltable_post.series import WALL, series
+    from meltable_post.readers.series import WALL, series
     s = series(["log.cell", "log.resume1"])
     tau = s[WALL("tau_over_sigma")]
 """

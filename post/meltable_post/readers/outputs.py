@@ -10,7 +10,7 @@ Each output's name here is its enum name without `OUT_`, in lower case
 (OUT_MELT_FRACTION -> melt_fraction); tests/post/test_output_names.py
 checks the tables against the headers, name for name and index for index.
 
-    from meltable_post.outputs import MELT_LAYER, WALL_SHEAR_SPRING, column
+    from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING, column
     heat = MELT_LAYER.of("heat")            # the fix melt/layer whose ID is heat
     block[heat("melt_fraction")]            # block["heat[3]"]
     heat.ref("melt_fraction")               # "f_heat[3]", for a deck

@@ -3,16 +3,16 @@ against t/t_gamma (t_gamma = h0/v_D, h0 the initial gap), with the melt
 fraction, from the thermo of
 examples/shear_cell/in.shear_cell; slip events marked.
 
-    python -m meltable_post.plot_cell log.cell [log.resume1 ...] [--params params.in] [--out out.png]
+    python -m meltable_post.plots.plot_cell log.cell [log.resume1 ...] [--params params.in] [--out out.png]
     meltable plot log.cell --out out.png
 """
 from __future__ import annotations
 
 from pathlib import Path
 
-from .events import find_events
-from .paramfile import read_params
-from .series import HEAT, WALL, series
+from ..analysis.events import find_events
+from ..readers.paramfile import read_params
+from ..readers.series import HEAT, WALL, series
 
 
 def slip_events(s, p):
@@ -23,12 +23,12 @@ def slip_events(s, p):
 
 
 def main(argv=None):
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.plot_cell",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.plots.plot_cell",
                         description="plot a shear-cell run (examples/shear_cell/in.shear_cell): tau/sigma, "
                                     "theta_hat and the melt fraction against t/t_gamma, slip events marked",
                         epilog="example: meltable plot out/log.cell --out out/cell.png\n"
-                               "(other thermo columns: python -m meltable_post.plot_thermo)")
+                               "(other thermo columns: python -m meltable_post.plots.plot_thermo)")
     ap.add_argument("logs", nargs="+", metavar="LOG",
                     help="LIGGGHTS log(s) of one run, in order (a run and its continuations)")
     ap.add_argument("--params", help="deck variables file (kd, vd, sigma); default: params.in beside the first log")
@@ -73,5 +73,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.plot_cell")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.plots.plot_cell")

@@ -6,7 +6,7 @@ and `# TimeStep <names>`, the names being the fix's inputs as the deck
 wrote them (`v_sig`, `c_ke_gouge`, `f_wall[6]`); then one row per output
 step.
 
-    from meltable_post.avetime import read_ave_time
+    from meltable_post.readers.avetime import read_ave_time
     d = read_ave_time("levels.dat")
     d["TimeStep"], d["v_sig"]
 """

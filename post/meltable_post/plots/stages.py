@@ -14,7 +14,7 @@ Here the stages are those of one melting slip that begins welded:
 
 The run needs grain dumps with `f_Temp` and `c_cl` (examples/shear_cell/
 in.shear_cell writes them every `dump_every` steps) and its events
-(meltable_post.regime).  The pictures are rendered offscreen with PyVista
+(meltable_post.analysis.regime).  The pictures are rendered offscreen with PyVista
 (VTK), looking along z onto the shear plane (x the slip direction, y the
 height).
 
@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic
+from ..base import atomic
 
 STAGES = ("stick", "crushing", "melting", "refreezing")
 WELDED_MIN = 10        # a slip begins welded: a cluster of at least this many grains at its stress peak
@@ -90,10 +90,10 @@ def cluster_sizes(cluster_id: np.ndarray) -> np.ndarray:
 
 def load_run(run_dir: Path):
     """events, the melt series (steps, fraction), the dumps by step, and theta_0, dtheta_m of a run."""
-    from .campaign import read_events, run_logs
-    from .dump import read_dump
-    from .paramfile import read_params
-    from .regime import RegimeError, read_series
+    from ..drivers.campaign import read_events, run_logs
+    from ..readers.dump import read_dump
+    from ..readers.paramfile import read_params
+    from ..analysis.regime import RegimeError, read_series
     run_dir = Path(run_dir)
     for name in ("events.csv", "params.in", "cell.grains"):
         if not (run_dir / name).is_file():
@@ -175,8 +175,8 @@ def render(snaps: dict, theta0: float, dtheta_m: float, titles: dict, png: Path)
 
 
 def main(argv=None):
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.stages",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.plots.stages",
                         description="the four stages of one cyclic slip (the paper's Fig. 4), rendered offscreen")
     ap.add_argument("run_dir", help="a run folder: log.cell, params.in, cell.grains (with c_cl), events.csv")
     ap.add_argument("--event", type=int, help="the slip (events.csv's event; default: the first melting slip "

@@ -21,7 +21,7 @@ Quantities take a unit (SI when none): lengths m, cm, mm, km; velocities
 m/s, cm/yr, mm/yr, m/yr; stresses Pa, kPa, MPa, GPa; stiffness Pa/m, MPa/m,
 GPa/m.  A year is the Julian year (365.25 days).
 
-    python -m meltable_post.field --H 7km --theta0 210 --theta-m 1000 --rho 2700 --cp 1000 \\
+    python -m meltable_post.analysis.field --H 7km --theta0 210 --theta-m 1000 --rho 2700 --cp 1000 \\
         --ks 1.89 --h 1cm --vd 10cm/yr --kd 1e8Pa/m --tau-p 1e8Pa --recurrence-t-gamma 100
 """
 from __future__ import annotations
@@ -34,7 +34,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from .conditions import V_RATIO_PAPER, conditions, describe
-from .cliutil import ArgumentParser
+from ..base.cliutil import ArgumentParser
 
 G_ACCEL = 9.8                      # m/s^2, the paper's value (section 2)
 YEAR = 365.25 * 86400.0            # s, Julian year
@@ -115,9 +115,9 @@ def field_point(f: Fault, v_ratio: float = V_RATIO_PAPER,
 
 def main(argv=None):
     ap = ArgumentParser(
-        prog="python -m meltable_post.field", formatter_class=argparse.RawDescriptionHelpFormatter,
+        prog="python -m meltable_post.analysis.field", formatter_class=argparse.RawDescriptionHelpFormatter,
         description="G, M, h/Delta, C1-C3, the predicted regime and the recurrence in years of a real fault",
-        epilog="example (the paper's 10-year interval):\n  python -m meltable_post.field --H 7km --theta0 210 "
+        epilog="example (the paper's 10-year interval):\n  python -m meltable_post.analysis.field --H 7km --theta0 210 "
                "--theta-m 1000 --rho 2700 --cp 1000 --ks 1.89 \\\n    --h 1cm --vd 10cm/yr --kd 1e8Pa/m "
                "--tau-p 1e8Pa --recurrence-t-gamma 100")
     ap.add_argument("--H", required=True, help="depth (length, e.g. 7km)")
