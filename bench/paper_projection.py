@@ -10,17 +10,18 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "post"))
 from meltable_post.analysis import cost  # noqa: E402
 from meltable_post.drivers import params  # noqa: E402
-from meltable_post import sweep  # noqa: E402
+from meltable_post.drivers import sweep_plan  # noqa: E402
+from meltable_post.base.launch import REPO  # noqa: E402
 from meltable_post.analysis.conditions import conditions  # noqa: E402
 
 GRAINS = 10_000
-HEIGHT = sweep.NOMINAL_GEOMETRY[("periodic", "paper")]["h"] * GRAINS / cost.GRAINS[("periodic", "paper")]
+HEIGHT = sweep_plan.NOMINAL_GEOMETRY[("periodic", "paper")]["h"] * GRAINS / cost.GRAINS[("periodic", "paper")]
 
 rows = []
-for hd, G, M, _ in sweep.read_points(Path(__file__).resolve().parents[1] / "docs/data/paper_campaign_points.csv"):
+for hd, G, M, _ in sweep_plan.read_points(REPO / "docs/data/paper_campaign_points.csv"):
     p = params.shear_cell_params(G, M, hd, h=HEIGHT, dt_fraction=0.065)
-    n = sweep.default_nsteps(sweep.PERIODIC_SIZES["paper"]["nsteps"], hd, p["t_gamma"], p["dt"])
+    n = sweep_plan.default_nsteps(sweep_plan.PERIODIC_SIZES["paper"]["nsteps"], hd, p["t_gamma"], p["dt"])
     predicted = conditions(G, M, hd).predicted
-    rows.append((sweep.point_name(G, M, hd), n, predicted,
+    rows.append((sweep_plan.point_name(G, M, hd), n, predicted,
                  cost.point_core_seconds(n, "periodic", "paper", predicted, grains=GRAINS)))
 print("\n".join(cost.estimate_lines(rows)))

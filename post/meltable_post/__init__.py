@@ -18,13 +18,16 @@ without a cycle (tests/post/test_layers.py checks both):
             cost (a sweep point's core-hours)
   drivers   what makes and runs decks and exports results: packing, params
             (deck variables from G, M, h/Delta), run (lmp_meltable under MPI,
-            progress lines), campaign (publishing a sweep's points), h5 (HDF5
-            + XDMF of a run)
+            progress lines), sweep_plan, sweep_points and sweep_tables (a
+            (G, M) sweep's plan, the running and resuming of its points, its
+            tables), campaign (publishing a sweep's points), h5 (HDF5 + XDMF
+            of a run)
   plots     figures: plot_cell, plot_thermo, stages (the four stages of a
-            slip)
+            slip), phase_diagram (a sweep's figures, the paper's Fig. 3)
 
-On top, beside this file: cli (the `meltable` command, pip install -e
-./post) and sweep (the (G, M) sweeps and their command line).
+On top, beside this file, the command lines that use several layers: cli
+(the `meltable` command, pip install -e ./post) and sweep (`meltable
+sweep`, which plans, runs, tabulates and draws).
 """
 # the layers, bottom first: the subpackages of the same names
 LAYERS = ("base", "readers", "analysis", "drivers", "plots")

@@ -8,7 +8,7 @@ import numpy as np
 
 from meltable_post.readers.dump import read_last
 from meltable_post.drivers.run import run_deck
-from meltable_post.sweep import DECK_RUN_MARK
+from meltable_post.drivers.sweep_plan import DECK_RUN_MARK
 from shear_cell import DECK, HEAT, WALL, prepare, write_params
 
 N1, N2 = 3000, 2000

@@ -73,6 +73,6 @@ def test_sweep_point_runs_and_continues_after_a_kill(cell):
             np.testing.assert_array_equal(ta[name], tb[name], err_msg=name)
     assert s["events"] == sb["events"] and s["regime"] == sb["regime"]
     # the kept restart file carries the checksum LIGGGHTS wrote after it, and it matches
-    from meltable_post.sweep import restart_files, restart_problem
+    from meltable_post.drivers.sweep_points import restart_files, restart_problem
     kept = restart_files(point)
     assert len(kept) == 1 and (point / f"{kept[0][1].name}.sha256").is_file() and restart_problem(kept[0][1]) is None

@@ -13,7 +13,7 @@ import pytest
 
 import synthetic
 from meltable_post.cli import SUBCOMMANDS
-from meltable_post.sweep import DECK
+from meltable_post.drivers.sweep_plan import DECK
 from meltable_post.readers.outputs import MELT_LAYER, WALL_SHEAR_SPRING  # noqa: E402
 
 HERE = Path(__file__).resolve().parent

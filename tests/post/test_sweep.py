@@ -19,7 +19,8 @@ import pytest
 import synthetic
 from meltable_post.analysis.regime import read_series
 from meltable_post.drivers.params import shear_cell_params
-from meltable_post.sweep import DECK, DECK_RUN_MARK, by_majority, resume_deck, restart_deck
+from meltable_post.drivers.sweep_plan import DECK, DECK_RUN_MARK, resume_deck, restart_deck
+from meltable_post.drivers.sweep_tables import by_majority
 
 HERE = Path(__file__).resolve().parent
 POST = HERE.parents[1] / "post"
@@ -341,7 +342,7 @@ def test_default_length_follows_delta_over_h():
     """Five sticks of (Delta/h) t_gamma (the first and STICKS = 4 more), rounded up to
     10,000 steps, never below the size's minimum: at h/Delta = 0.03, t_gamma 65.8 and
     dt 1.26e-3, 5 x 33.3 x 52,200 = 8.70M steps."""
-    from meltable_post.sweep import STICKS, default_nsteps
+    from meltable_post.drivers.sweep_plan import STICKS, default_nsteps
     assert STICKS == 4
     steps = 5 / 0.03 * 65.8 / 1.26e-3
     assert default_nsteps(1_500_000, 0.03, 65.8, 1.26e-3) == int(np.ceil(steps / 1e4)) * 10000
