@@ -1,19 +1,7 @@
 """Run lmp_meltable decks under MPI from Python: the one run driver of the
 tests, the benchmarks and the examples.
 
-Environment:
-  MELTABLE_LMP      the executable (default <repository>/build/lmp_meltable)
-  MELTABLE_MPIRUN   the launcher prefix, `{np}` replaced by the rank count,
-                    e.g. "mpirun -np {np}", "srun", "srun -n {np}"; "none"
-                    runs the executable directly (one process).  Without
-                    `{np}` the prefix is used as given (it fixes the ranks):
-                    `meltable run` and the examples take it so, while
-                    run_deck (the tests, which need their rank counts) uses
-                    it only when it holds `{np}`.
-  MELTABLE_MPIEXEC  else the MPI launcher given `-np N` (default mpirun on PATH)
-
-Open MPI is allowed to run as root and to start more ranks than cores
-(mpi_env) unless the environment says otherwise.
+The executable, the MPI launcher and the run's environment: meltable_post.base.launch.
 
 The command line (`meltable run`) runs one deck and prints a progress line
 every few seconds (step, t/t_gamma, tau/sigma, melt fraction, ETA) read by
@@ -24,67 +12,22 @@ name from the thermo of its log:
 """
 from __future__ import annotations
 
-import os
 import shlex
 import shutil
 import subprocess
 import time
 from pathlib import Path
 
-from .logfile import read_thermo
+from ..base.launch import REPO, launcher, lmp_executable, mpi_env
+from ..readers.logfile import read_thermo
 from .packing import periodic_cell, shear_cell
 
-REPO = Path(__file__).resolve().parents[2]
 STOCK_SHEAR = REPO / "examples" / "stock_shear"
 SHEAR_CELL = REPO / "examples" / "shear_cell"
 
 
 class LammpsError(RuntimeError):
     pass
-
-
-def lmp_executable() -> str:
-    """The lmp_meltable to run: MELTABLE_LMP, else the build folder's."""
-    exe = os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable")
-    if not Path(exe).is_file():
-        raise FileNotFoundError(f"lmp_meltable not found at {exe}; build first (scripts/setup.sh)")
-    return exe
-
-
-def mpiexec() -> str:
-    """The MPI launcher: MELTABLE_MPIEXEC, else mpirun."""
-    return os.environ.get("MELTABLE_MPIEXEC") or shutil.which("mpirun") or "mpirun"
-
-
-def launcher(nranks: int, fixed_ok: bool = True) -> list[str]:
-    """The launcher prefix for `nranks` ranks: MELTABLE_MPIRUN ({np} replaced;
-    "none" = no launcher, one process), else MELTABLE_MPIEXEC -np N.  With
-    fixed_ok=False a MELTABLE_MPIRUN without {np} is passed over (the rank
-    count must be honoured)."""
-    template = os.environ.get("MELTABLE_MPIRUN", "").strip()
-    if template == "none":
-        if nranks != 1:
-            raise ValueError(f"MELTABLE_MPIRUN=none runs one process; {nranks} ranks asked for")
-        return []
-    if template and ("{np}" in template or fixed_ok):
-        return shlex.split(template.replace("{np}", str(nranks)))
-    return [mpiexec(), "-np", str(nranks)]
-
-
-def mpi_env() -> dict:
-    """The environment for an MPI run: Open MPI allowed as root and to
-    oversubscribe, and not binding ranks to cores.  Open MPI binds the ranks of
-    a run of one or two ranks to cores counted from core 0, so two such runs
-    started side by side (a sweep, ctest -j) share the same core at half speed
-    each; with the policy `none` the kernel spreads them.  Each setting can be
-    overridden from the environment (e.g. OMPI_MCA_hwloc_base_binding_policy=core
-    for a benchmark that owns the machine)."""
-    env = dict(os.environ)
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
-    env.setdefault("OMPI_MCA_hwloc_base_binding_policy", "none")
-    return env
 
 
 def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None = None,
@@ -115,7 +58,7 @@ def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None =
 
 def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = None, nranks: int = 1,
                        log: str = "log.prepare", lmp: str | None = None, **geometry):
-    """Write a shear-cell packing (meltable_post.packing.shear_cell) to
+    """Write a shear-cell packing (meltable_post.drivers.packing.shear_cell) to
     wdir/shear.data and compress it with examples/stock_shear/in.prepare into
     wdir/prepared.data.  Returns (geometry, common) where common holds the
     variables every stock-shear deck needs (deckdir, area, ntop) plus
@@ -129,13 +72,13 @@ def prepare_shear_cell(wdir: Path | str, seed: int, variables: dict | None = Non
 
 def periodic_prepare_variables(geo: dict, data: str = "periodic.data", prepared: str = "prepared.data") -> dict:
     """The variables of examples/shear_cell/in.prepare_periodic for the loose
-    gouge `geo` (meltable_post.packing.periodic_cell) in `data`."""
+    gouge `geo` (meltable_post.drivers.packing.periodic_cell) in `data`."""
     return {"data": data, "prepared": prepared, "lx": geo["lx"], "ly": geo["ly"], "lz": geo["lz"]}
 
 
 def prepare_periodic_cell(wdir: Path | str, seed: int, variables: dict | None = None, nranks: int = 1,
                           log: str = "log.prepare", lmp: str | None = None, **geometry) -> dict:
-    """Write the periodic cell's loose gouge (meltable_post.packing.periodic_cell)
+    """Write the periodic cell's loose gouge (meltable_post.drivers.packing.periodic_cell)
     to wdir/periodic.data and compress it with
     examples/shear_cell/in.prepare_periodic into wdir/prepared.data.  Returns
     the geometry with the prepared cell's height `h` (the last thermo row)."""
@@ -158,7 +101,7 @@ class Progress:
     """Progress lines of a running deck, from the thermo of its log, by
     column name: the step (of the final step when known), and for the shear
     cell (examples/shear_cell/in.shear_cell: fixes `wall` and `heat`)
-    t/t_gamma (time v_D / h0, h0 the first gap, as meltable_post.plot_cell),
+    t/t_gamma (time v_D / h0, h0 the first gap, as meltable_post.plots.plot_cell),
     tau/sigma and the melt fraction; the ETA from the steps per second seen
     so far.  upto: the run goes up to step nsteps (a continuation,
     examples/shear_cell/in.shear_cell with resume 1), not nsteps past its first step."""
@@ -169,7 +112,7 @@ class Progress:
         self.start_step = None       # first step of the log
 
     def line(self) -> str | None:
-        from .plot_cell import HEAT, WALL
+        from ..readers.series import HEAT, WALL
         if not self.log.exists():
             return None
         blocks = [b for b in read_thermo(str(self.log)) if "Step" in b and b.nrows]
@@ -237,8 +180,8 @@ def stop(proc, grace: float = 10.0):
 
 
 def build_parser():
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.run",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.drivers.run",
                         description="run one LIGGGHTS deck with lmp_meltable under MPI, printing a progress "
                                     "line (step, t/t_gamma, tau/sigma, melt fraction, ETA) every few seconds",
                         epilog="example: meltable run examples/shear_cell/in.shear_cell --np 2 \\\n"
@@ -263,7 +206,7 @@ def build_parser():
 
 def progress_params(a, variables: dict, wdir: Path) -> dict:
     """The parameter file's values (nsteps, vd) for the progress line: --params, else --var params."""
-    from .params import read_params
+    from ..readers.paramfile import read_params
     params_file = a.params or variables.get("params")
     if not params_file:
         return {}
@@ -318,5 +261,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.run")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.drivers.run")

@@ -3,32 +3,16 @@ against t/t_gamma (t_gamma = h0/v_D, h0 the initial gap), with the melt
 fraction, from the thermo of
 examples/shear_cell/in.shear_cell; slip events marked.
 
-    python -m meltable_post.plot_cell log.cell [log.resume1 ...] [--params params.in] [--out out.png]
+    python -m meltable_post.plots.plot_cell log.cell [log.resume1 ...] [--params params.in] [--out out.png]
     meltable plot log.cell --out out.png
 """
 from __future__ import annotations
 
 from pathlib import Path
 
-from .events import find_events
-from .logfile import join_blocks, read_thermo
-from .outputs import MELT_LAYER, WALL_SHEAR_SPRING
-from .params import read_params
-
-# the fixes of examples/shear_cell/in.shear_cell
-HEAT, WALL = MELT_LAYER.of("heat"), WALL_SHEAR_SPRING.of("wall")
-
-
-def series(logs):
-    """The thermo of the shear-cell runs of a log, or of several logs of one
-    run in order (a run and its continuations), joined: column name -> array.
-    Only the blocks with the wall's outputs count; a block starting at step s
-    replaces the rows at steps >= s before it (a continuation)."""
-    logs = [logs] if isinstance(logs, (str, Path)) else list(logs)
-    blocks = [b for log in logs for b in read_thermo(str(log)) if WALL("tau_over_sigma") in b and b.nrows]
-    if not blocks:
-        raise ValueError(f"no shear-cell thermo (column {WALL('tau_over_sigma')}) in {', '.join(map(str, logs))}")
-    return join_blocks(blocks)
+from ..analysis.events import find_events
+from ..readers.paramfile import read_params
+from ..readers.series import HEAT, WALL, series
 
 
 def slip_events(s, p):
@@ -39,12 +23,12 @@ def slip_events(s, p):
 
 
 def main(argv=None):
-    from .cliutil import ArgumentParser
-    ap = ArgumentParser(prog="python -m meltable_post.plot_cell",
+    from ..base.cliutil import ArgumentParser
+    ap = ArgumentParser(prog="python -m meltable_post.plots.plot_cell",
                         description="plot a shear-cell run (examples/shear_cell/in.shear_cell): tau/sigma, "
                                     "theta_hat and the melt fraction against t/t_gamma, slip events marked",
                         epilog="example: meltable plot out/log.cell --out out/cell.png\n"
-                               "(other thermo columns: python -m meltable_post.plot_thermo)")
+                               "(other thermo columns: python -m meltable_post.plots.plot_thermo)")
     ap.add_argument("logs", nargs="+", metavar="LOG",
                     help="LIGGGHTS log(s) of one run, in order (a run and its continuations)")
     ap.add_argument("--params", help="deck variables file (kd, vd, sigma); default: params.in beside the first log")
@@ -89,5 +73,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    from .cliutil import guarded
-    guarded(main, prog="python -m meltable_post.plot_cell")
+    from ..base.cliutil import guarded
+    guarded(main, prog="python -m meltable_post.plots.plot_cell")
