@@ -72,7 +72,7 @@ inline int flip_of(double tilt, double length)
 
 /* The global outputs of the shear cell's top, f_ID[1 + value], the same for
  * fix wall/shear/spring and fix shear/periodic/spring so that one table
- * (meltable_post.outputs) reads both; a value that one fix has not is 0
+ * (meltable_post.readers.outputs) reads both; a value that one fix has not is 0
  * there (the walls have no tilt, the periodic cell contains no grain). */
 enum Output {
   OUT_DRIVER_X = 0,   /* x_D */

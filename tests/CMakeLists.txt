@@ -28,7 +28,7 @@ set(MELTABLE_MPIEXEC "${MPIEXEC_EXECUTABLE}")
 # tests side by side.  A deck test that starts 2-rank runs asks for 2
 # processors, so it runs alone on a 2-core machine; these deck tests run
 # LIGGGHTS on one rank only and ask for one (the launcher does not bind ranks
-# to cores, meltable_post.run.mpi_env, so two of them get a core each).
+# to cores, meltable_post.base.launch.mpi_env, so two of them get a core each).
 set(MELTABLE_ONE_RANK_DECK_TESTS
     test_bad_input test_melt_layer_bad_input test_wall_bad_input test_errors_catalogue
     test_shear_cell_restart test_shear_cell_resume test_shear_cell_ledger test_soak_short
