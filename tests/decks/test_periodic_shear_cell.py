@@ -73,28 +73,81 @@ def test_same_on_1_and_2_ranks(prepared):
         assert np.allclose(a, b, rtol=1e-8, atol=1e-12 * max(1.0, float(np.max(np.abs(a))))), name
 
 
-def test_restart_of_the_full_cell_across_flips(prepared):
+FAST = dict(kd=1.0, vd=2.0)       # a stiff spring and a fast driver: the top slides, the box flips
+
+
+def resume_flips(src, nranks, name, **extra):
+    """The flips run resumed from its restart file at step 2000 on nranks: (last thermo block, folder)."""
+    wd = workdir(f"periodic_shear_cell/{name}")
+    for f in ("prepared.data", "params.in", "cell.restart.2000"):
+        (wd / f).write_bytes((src / f).read_bytes())
+    blocks, _, _ = run_deck(CELL, nranks, wd, {"data": "prepared.data", "params": "params.in", "out": "cell",
+                                               "restart_every": 2000, "resume": 1, **FAST,
+                                               "restart_file": "cell.restart.2000", **extra}, timeout=600)
+    return blocks[-1], wd
+
+
+def row_difference(a, b, step=None):
+    """The largest difference of two thermo blocks' rows at `step` (default: their last
+    rows), each column over its scale (its largest magnitude in a), and the column."""
+    ka, kb = (-1, -1) if step is None else (int(np.flatnonzero(a["Step"] == step)[0]),
+                                            int(np.flatnonzero(b["Step"] == step)[0]))
+    out = {col: abs(b[col][kb] - a[col][ka]) / (np.abs(a[col]).max() or 1.)
+           for col in a if col not in ("Time", "v_t_norm")}
+    worst = max(out, key=out.get)
+    return out[worst], worst
+
+
+@pytest.mark.parametrize("nranks", [1, 2])
+def test_restart_of_the_full_cell_across_flips(prepared, nranks):
     """A stiff spring and a fast driver (kd 1, v_D 2) make the top slide, so
     the box flips before the restart at step 2000 and again after it.  The
-    run resumed from that restart file (-var resume 1) ends with the same
-    thermo row, bit for bit, as the run left alone (1 rank): the flipped
-    box, the tilt, the top's state and every grain's state are carried."""
-    fast = dict(kd=1.0, vd=2.0)
-    whole, _, src = shear(prepared, 1, 4000, 250, name="flips", restart_every=2000, **fast)
+    run resumed from that restart file (-var resume 1) on the same rank
+    count ends with the thermo row of the run left alone: bit for bit on 1
+    rank; on 2, where read_restart hands the ranks their grains in another
+    order and the sums over them round differently, to 1e-10 of each
+    column's scale.  The flipped box, the tilt, the top's state and every
+    grain's state are carried."""
+    whole, _, src = shear(prepared, nranks, 4000, 250, name="flips", restart_every=2000, **FAST)
     flips = whole[WALL("flips")]
     half = int(np.searchsorted(whole["Step"], 2000))
     assert flips[half] >= 1 and flips[-1] > flips[half], flips
-    wd = workdir("periodic_shear_cell/flips_resumed")
-    for f in ("prepared.data", "params.in", "cell.restart.2000"):
-        (wd / f).write_bytes((src / f).read_bytes())
-    blocks, _, _ = run_deck(CELL, 1, wd, {"data": "prepared.data", "params": "params.in", "out": "cell",
-                                          "restart_every": 2000, "resume": 1, **fast,
-                                          "restart_file": "cell.restart.2000"}, timeout=600)
-    resumed = blocks[-1]
+    resumed, _ = resume_flips(src, nranks, f"flips_resumed.{nranks}")
     assert resumed["Step"][-1] == whole["Step"][-1] == 4000
-    for col in whole:
-        if col not in ("Time", "v_t_norm"):
-            assert resumed[col][-1] == whole[col][-1], col
+    if nranks == 1:
+        for col in whole:
+            if col not in ("Time", "v_t_norm"):
+                assert resumed[col][-1] == whole[col][-1], col
+    else:
+        diff, col = row_difference(whole, resumed)
+        print(f"written and read on 2 ranks: the last rows differ by {diff:.2g} ({col})")
+        assert diff < 1e-10, (col, diff)
+
+
+# steps after the restart over which the rank layout's round-off stays below 1e-10: the fast
+# slide amplifies it about 1e4 times per 100 steps (measured from 1e-15: 4e-13 after 200
+# steps, 3e-3 after 500), so later rows compare the slide's chaos, not the restart
+HORIZON = 150
+
+
+def test_restart_of_the_full_cell_read_on_other_rank_counts(prepared):
+    """The flips run's restart file, written on 1 rank, read on 2 and 4: the
+    first row after the read (step 2000) equals the 1-rank run's to 1e-12 of
+    each column's scale (the top, the box, the stresses, the heat and melt
+    ledger: nothing is lost), and the rows of the next HORIZON steps to
+    1e-10 (only the rank layout's round-off differs)."""
+    end = 2000 + HORIZON
+    whole, _, src = shear(prepared, 1, end, 10, name="flips_thermo10", restart_every=2000, **FAST)
+    assert whole[WALL("flips")][int(np.searchsorted(whole["Step"], 2000))] >= 1
+    for n in (2, 4):
+        resumed, _ = resume_flips(src, n, f"flips_read_on.{n}", thermo_every=10, nsteps=end)
+        assert resumed["Step"][0] == 2000 and resumed["Step"][-1] == end
+        first, col = row_difference(whole, resumed, 2000)
+        assert first < 1e-12, (n, col, first)
+        later = max(row_difference(whole, resumed, k) for k in range(2010, 2000 + HORIZON + 1, 10))
+        print(f"read on {n} ranks: step 2000 rows differ by {first:.2g} ({col}), "
+              f"the next {HORIZON} steps' by at most {later[0]:.2g} ({later[1]})")
+        assert later[0] < 1e-10, (n, later)
 
 
 def test_1_2_and_4_ranks_agree_grain_by_grain(prepared):
