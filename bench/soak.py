@@ -16,7 +16,7 @@ ledger_deck: the contacts dumped at the first and last step, every cumulative it
 one point after the other, one rank each unless --np; a point with its result file is not run
 again (resumable).  Prints one table of invariants and one of ledger terms.
 
-    python bench/soak.py [--cell periodic] [--nsteps 1000000] [--out /tmp/meltable-soak] [--points cyclic ...]
+    python bench/soak.py [--cell periodic] [--nsteps 1000000] [--dt-fraction 0.065] [--out /tmp/meltable-soak] [--points cyclic ...]
     python bench/soak.py --cell walls --points nonmelting --nsteps 200000 --dt-factor 0.5 --out DIR   # first order in dt
 """
 from __future__ import annotations
@@ -63,9 +63,11 @@ def cell_params(pdir: Path, cell: str, point: dict, lmp: str) -> tuple[dict, dic
 
 
 def run_point(root: Path, name: str, nsteps: int, nranks: int, lmp: str, dt_factor: float = 1.0,
-              cell: str = "walls") -> dict:
-    point = POINTS[cell][name]
-    pdir = root / f"{cell}_G{point['G']:g}_M{point['M']:g}_r0.1"
+              cell: str = "walls", dt_fraction: float | None = None) -> dict:
+    """One soak point in root (resumable: a folder with its soak.json is read, not run);
+    dt_fraction: the helper's time-step rule (default the preset's), before dt_factor."""
+    point = dict(POINTS[cell][name], **({"dt_fraction": dt_fraction} if dt_fraction else {}))
+    pdir = root / (f"{cell}_G{point['G']:g}_M{point['M']:g}_r0.1" + (f"_dtf{dt_fraction:g}" if dt_fraction else ""))
     result = pdir / "soak.json"
     if result.exists():
         return json.loads(result.read_text())
@@ -96,12 +98,14 @@ def main():
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--cell", choices=sorted(POINTS), default="periodic")
     ap.add_argument("--points", nargs="+", choices=sorted(POINTS["periodic"]), default=list(POINTS["periodic"]))
+    ap.add_argument("--dt-fraction", type=float,
+                    help="the helper's dt_fraction (default the preset's; the sweeps of docs/phase-diagram.md use 0.065)")
     ap.add_argument("--dt-factor", type=float, default=1.0,
                     help="time step times this (the ledger's mismatch is first order in dt)")
     ap.add_argument("--lmp", default=None)
     a = ap.parse_args()
     lmp = a.lmp or lmp_executable()
-    rows = [run_point(Path(a.out), name, a.nsteps, a.np, lmp, a.dt_factor, a.cell) for name in a.points]
+    rows = [run_point(Path(a.out), name, a.nsteps, a.np, lmp, a.dt_factor, a.cell, a.dt_fraction) for name in a.points]
     print("| point | steps | wall s | ended | finite | lost atoms | min gap | melt in [0, f R] | min T - theta_0 |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
