@@ -69,11 +69,11 @@ from pathlib import Path
 from .analysis.conditions import V_RATIO_PAPER
 from .analysis.regime import RegimeError
 from .base.cliutil import ArgumentParser
-from .base.launch import default_lmp
+from .base.launch import default_lmp, executable_path
 from .drivers.campaign import publish
 from .drivers.sweep_plan import (CELL_SIZES, DECK, SIZES, SweepError, cell_geometry, estimate, make_point,
                                  option_pairs, sweep_points)
-from .drivers.sweep_points import (executable, prepare_packing, reanalyse, run_point, run_points, slurm_script,
+from .drivers.sweep_points import (prepare_packing, reanalyse, run_point, run_points, slurm_script,
                                    status_lines)
 from .drivers.sweep_tables import (agreement_lines, by_majority, has_replicas, table, write_majority_table,
                                    write_ratio_tables, write_table)
@@ -259,7 +259,7 @@ def dispatch(a):
         return
     if a.np < 1:
         raise SweepError(f"sweep {a.cmd}: --np must be >= 1 (got {a.np})")
-    cfg = {"lmp": executable(a.lmp), "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
+    cfg = {"lmp": executable_path(a.lmp), "mpirun": a.mpirun, "np": a.np, "progress_every": a.progress_every}
     if a.cmd == "point":
         res = run_point(Path(a.point_dir), cfg)
         print(f"{Path(a.point_dir).name}: {res['line']}", flush=True)

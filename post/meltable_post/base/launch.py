@@ -26,9 +26,16 @@ POST = Path(__file__).resolve().parents[2]      # the folder holding meltable_po
 REPO = POST.parent                              # the repository: examples/, build/
 
 
+def executable_path(lmp: str) -> str:
+    """An executable as a run in another folder sees it: a path (it names a
+    folder) made absolute, since every run starts in its own work folder; a
+    bare name is left to PATH."""
+    return str(Path(lmp).resolve()) if os.sep in lmp else lmp
+
+
 def default_lmp() -> str:
     """The executable's default: MELTABLE_LMP, else the build folder's lmp_meltable."""
-    return os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable")
+    return executable_path(os.environ.get("MELTABLE_LMP") or str(REPO / "build" / "lmp_meltable"))
 
 
 def lmp_executable() -> str:

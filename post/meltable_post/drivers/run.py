@@ -18,7 +18,7 @@ import subprocess
 import time
 from pathlib import Path
 
-from ..base.launch import REPO, launcher, lmp_executable, mpi_env
+from ..base.launch import REPO, executable_path, launcher, lmp_executable, mpi_env
 from ..readers.logfile import read_thermo
 from .packing import periodic_cell, shear_cell
 
@@ -38,7 +38,7 @@ def run_deck(deck: Path | str, nranks: int, wdir: Path, variables: dict | None =
     With check=False an error exit is returned, not raised (for bad-input tests).
     """
     screen = log + ".screen"
-    cmd = launcher(nranks, fixed_ok=False) + [lmp or lmp_executable(), "-in", str(deck), "-log", log,
+    cmd = launcher(nranks, fixed_ok=False) + [executable_path(lmp) if lmp else lmp_executable(), "-in", str(deck), "-log", log,
                                                "-echo", "none", "-screen", screen]
     for k, v in (variables or {}).items():
         cmd += ["-var", k, str(v)]
@@ -229,7 +229,7 @@ def main(argv=None):
     wdir = Path(a.dir)
     if not wdir.is_dir():
         raise FileNotFoundError(f"--dir {a.dir}: no such folder")
-    exe = a.lmp or lmp_executable()
+    exe = executable_path(a.lmp) if a.lmp else lmp_executable()
     if not (Path(exe).is_file() or shutil.which(exe)):
         raise FileNotFoundError(f"--lmp {exe}: executable not found")
     variables = dict(a.var)

@@ -8,7 +8,6 @@ from __future__ import annotations
 import fcntl
 import itertools
 import json
-import os
 import re
 import shlex
 import subprocess
@@ -58,12 +57,6 @@ def restart_files(pdir: Path) -> list[tuple[int, Path]]:
         if m:
             out.append((int(m.group(1)), f))
     return sorted(out, reverse=True)
-
-
-def executable(lmp: str) -> str:
-    """--lmp as every point folder sees it: a path (it names a folder) made absolute,
-    since each point runs in its own folder; a bare name is left to PATH."""
-    return str(Path(lmp).resolve()) if os.sep in lmp else lmp
 
 
 def point_launcher(cfg: dict) -> list[str]:
